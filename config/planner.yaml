@@ -1,0 +1,16 @@
+# Parameters of the planner node (ros__parameters) and defaults of `cruise-planner plan`.
+cruise_planner:
+  ros__parameters:
+    default_aircraft: b747
+    default_cruise_altitude_m: 11000.0
+    default_mach: 0.9                 # the seed's case: its aero data are for M0.9 at 11 km
+    default_earth_models: [flat, rotating_sphere]
+    default_integrator: rk4
+    default_sample_interval_s: 30.0
+    default_route: zagreb_london
+    max_samples: 100000
+    max_concurrent_requests: 4
+    rk4_max_step_s: 30.0
+    bank_limit_deg: 25.0
+    history_depth: 10
+    path_frame_id: route_enu

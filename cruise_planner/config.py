@@ -1,0 +1,84 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Reading the data in ``config/``: aircraft, routes and the planner's default parameters.
+
+This is the edge where files are read; the physics receives plain values.
+"""
+
+import os
+import re
+
+import yaml
+
+from cruise_planner.physics.aircraft import aircraft_from_mapping
+from cruise_planner.physics.errors import PlanningError
+
+_NAME = re.compile(r'^[a-z0-9_][a-z0-9_.-]{0,63}$')
+
+
+def config_dir():
+    """The config directory: $CRUISE_PLANNER_CONFIG_DIR, the installed share, or the repo's."""
+    override = os.environ.get('CRUISE_PLANNER_CONFIG_DIR')
+    if override:
+        return override
+    here = os.path.dirname(os.path.abspath(__file__))
+    source_tree = os.path.join(os.path.dirname(here), 'config')
+    if os.path.isdir(source_tree):
+        return source_tree
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return os.path.join(get_package_share_directory('cruise_planner'), 'config')
+    except (ImportError, LookupError):
+        return source_tree
+
+
+def _read_yaml(path):
+    with open(path, encoding='utf-8') as stream:
+        return yaml.safe_load(stream)
+
+
+def available_aircraft(directory=None):
+    """Names of the aircraft with a YAML file in config/aircraft/."""
+    folder = os.path.join(directory or config_dir(), 'aircraft')
+    return sorted(name[:-5] for name in os.listdir(folder) if name.endswith('.yaml'))
+
+
+def load_aircraft(name, directory=None):
+    """The Aircraft of config/aircraft/<name>.yaml; PlanningError names an unknown one."""
+    known = available_aircraft(directory)
+    if not isinstance(name, str) or not _NAME.match(name) or name not in known:
+        shown = name if isinstance(name, str) and len(name) <= 40 else f'{str(name)[:40]}...'
+        raise PlanningError('aircraft', f'unknown aircraft {shown!r}; known: {", ".join(known)}')
+    path = os.path.join(directory or config_dir(), 'aircraft', f'{name}.yaml')
+    return aircraft_from_mapping(name, _read_yaml(path))
+
+
+def parse_dms(text):
+    """Decimal degrees of 'DD MM SS H' (H in N, S, E, W), or of a plain number."""
+    parts = str(text).split()
+    if len(parts) == 1:
+        return float(parts[0])
+    hemisphere = parts[-1].upper()
+    numbers = [float(value) for value in parts[:-1]]
+    degrees = sum(value / 60.0 ** i for i, value in enumerate(numbers))
+    if hemisphere in ('S', 'W'):
+        return -degrees
+    if hemisphere not in ('N', 'E'):
+        raise ValueError(f'bad hemisphere in {text!r}')
+    return degrees
+
+
+def load_routes(directory=None):
+    """Named routes: {name: ((lat_deg, lon_deg), (lat_deg, lon_deg))}, and the default name."""
+    data = _read_yaml(os.path.join(directory or config_dir(), 'routes.yaml'))
+    routes = {}
+    for name, route in data['routes'].items():
+        routes[name] = tuple((parse_dms(route[end]['latitude']), parse_dms(route[end]['longitude']))
+                             for end in ('origin', 'destination'))
+    return routes, data['default_route']
+
+
+def load_planner_defaults(directory=None):
+    """The planner node's ros__parameters from config/planner.yaml, as a dict."""
+    data = _read_yaml(os.path.join(directory or config_dir(), 'planner.yaml'))
+    return dict(data['cruise_planner']['ros__parameters'])

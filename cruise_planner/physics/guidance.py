@@ -1,0 +1,190 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Guidance: hold altitude and Mach and follow the great circle (numba kernels).
+
+The hold laws are model-based (inverse dynamics): the guidance asks for the accelerations
+of a first-order approach to the references and removes the model's own gravity, curvature
+and Coriolis terms (``dynamics.model_accelerations``), which gives the specific force the
+wings and engines must produce. That force is split along and across the *air-relative*
+velocity (constant wind) into thrust minus drag, lift and bank; the bank is limited; the
+forces that result are fed to the equations of motion. In steady conditions the references
+are held exactly, so what the integration shows is what each Earth model demands of the
+aircraft (for example the left bank of about 2 Omega V sin(phi) / g that holds a great circle
+against Coriolis in the northern hemisphere).
+
+Path geometry, in each model's own geometry:
+- ``flat``: the great circle is projected into the origin's local frame with the azimuthal
+  equidistant projection centred at the origin. In it the great circle through the origin is
+  the straight line at the initial course and distances from the origin are true, so the
+  flat model flies that straight line for the great-circle length. Flown on the real Earth
+  (dead reckoning in ``dynamics``) that constant course is a rhumb line: the flat model's drift.
+- ``sphere`` / ``rotating_sphere``: cross-track and along-track on the sphere from the
+  great-circle plane's normal n: cross-track = -R asin(u.n), along = R atan2(u.t, u.o) for the
+  position unit vector u; the path course is that of n x u.
+"""
+
+import math
+
+from numba import njit
+
+from cruise_planner.physics import layout as L
+from cruise_planner.physics.aerodynamics import (
+    drag_coefficient, dynamic_pressure_pa, trim_alpha_elevator)
+from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.dynamics import model_accelerations, state_derivative
+from cruise_planner.physics.propulsion import fuel_flow_kgps, thrust_available_n
+
+
+@njit(cache=True)
+def wrap_angle_rad(angle_rad):
+    """Wrap an angle to [-pi, pi)."""
+    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@njit(cache=True)
+def path_geometry(y, p):
+    """Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
+
+    Cross-track is positive right of the path; the course rate is the feed-forward turn rate
+    of the great circle itself (zero for the flat model's straight line).
+    """
+    if int(p[L.P_MODEL]) == L.MODEL_FLAT:
+        course0 = p[L.P_INITIAL_COURSE]
+        east, north = y[L.FLAT_EAST], y[L.FLAT_NORTH]
+        along = east * math.sin(course0) + north * math.cos(course0)
+        cross = east * math.cos(course0) - north * math.sin(course0)
+        return cross, along, course0, 0.0
+    lon, lat = y[L.LONGITUDE], y[L.LATITUDE]
+    cl, sl = math.cos(lat), math.sin(lat)
+    co, so = math.cos(lon), math.sin(lon)
+    ux, uy, uz = cl * co, cl * so, sl
+    nx, ny, nz = p[L.P_NORMAL], p[L.P_NORMAL + 1], p[L.P_NORMAL + 2]
+    radius = p[L.P_RADIUS]
+    s_n = ux * nx + uy * ny + uz * nz
+    s_n = min(1.0, max(-1.0, s_n))
+    cross = -radius * math.asin(s_n)
+    along = radius * math.atan2(
+        ux * p[L.P_TANGENT] + uy * p[L.P_TANGENT + 1] + uz * p[L.P_TANGENT + 2],
+        ux * p[L.P_ORIGIN] + uy * p[L.P_ORIGIN + 1] + uz * p[L.P_ORIGIN + 2])
+    # Direction of travel parallel to the great circle: n x u, expressed east / north.
+    dx, dy, dz = ny * uz - nz * uy, nz * ux - nx * uz, nx * uy - ny * ux
+    d_east = -so * dx + co * dy
+    d_north = -sl * co * dx - sl * so * dy + cl * dz
+    path_course = math.atan2(d_east, d_north)
+    speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
+    rate = (speed * math.cos(gamma) * math.sin(course) * math.tan(lat)
+            / (radius + y[L.ALTITUDE]))
+    return cross, along, path_course, rate
+
+
+@njit(cache=True)
+def distance_to_go_m(y, p):
+    """Route length minus the along-track distance flown (m), the arrival event function."""
+    return p[L.P_ROUTE_LENGTH] - path_geometry(y, p)[1]
+
+
+@njit(cache=True)
+def evaluate(y, p, dydt, aux):
+    """Guidance, aerodynamics, propulsion and equations of motion at one state.
+
+    Fills dydt (the state derivative) and aux (the controls and coefficients, see layout).
+    """
+    speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
+    altitude, mass = y[L.ALTITUDE], y[L.MASS]
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    cc, sc = math.cos(course), math.sin(course)
+    _, _, density, sound_speed = isa_state(altitude)
+    wind_e, wind_n = p[L.P_WIND_EAST], p[L.P_WIND_NORTH]
+
+    # Ground-velocity frame (east, north, up): along, normal-up, right.
+    t_e, t_n, t_u = cg * sc, cg * cc, sg
+    n_e, n_n, n_u = -sg * sc, -sg * cc, cg
+    l_e, l_n, l_u = cc, -sc, 0.0
+    # Air-relative velocity and its frame: along, up-normal, right.
+    va_e, va_n, va_u = speed * t_e - wind_e, speed * t_n - wind_n, speed * t_u
+    airspeed = math.sqrt(va_e * va_e + va_n * va_n + va_u * va_u)
+    a_e, a_n, a_u = va_e / airspeed, va_n / airspeed, va_u / airspeed
+    horizontal = math.sqrt(max(1e-300, 1.0 - a_u * a_u))
+    an_e, an_n, an_u = -a_u * a_e / horizontal, -a_u * a_n / horizontal, horizontal
+    ar_e = a_n * an_u - a_u * an_n
+    ar_n = a_u * an_e - a_e * an_u
+    ar_u = a_e * an_n - a_n * an_e
+
+    cross, along, path_course, path_rate = path_geometry(y, p)
+    grav_t, grav_n, grav_l = model_accelerations(y, p)
+
+    if p[L.P_CONTROLS] == 0.0:
+        # Desired accelerations (first-order approach to the references).
+        airspeed_ref = p[L.P_MACH] * sound_speed
+        wind_along = wind_e * sc + wind_n * cc
+        wind_cross = wind_e * cc - wind_n * sc
+        speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
+                                               - wind_cross * wind_cross))
+        acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]
+        climb = (p[L.P_ALTITUDE] - altitude) / (p[L.P_TAU_ALTITUDE] * speed)
+        limit = math.sin(p[L.P_GAMMA_LIMIT])
+        gamma_cmd = math.asin(min(limit, max(-limit, climb)))
+        acc_n = speed * (gamma_cmd - gamma) / p[L.P_TAU_GAMMA]
+        course_cmd = path_course - math.atan(cross / p[L.P_TRACK_LENGTH])
+        course_rate = path_rate + wrap_angle_rad(course_cmd - course) / p[L.P_TAU_COURSE]
+        acc_l = speed * cg * course_rate
+        # Specific force the aircraft must produce (east, north, up).
+        f_t, f_n, f_l = acc_t - grav_t, acc_n - grav_n, acc_l - grav_l
+        fe = f_t * t_e + f_n * n_e + f_l * l_e
+        fn = f_t * t_n + f_n * n_n + f_l * l_n
+        fu = f_t * t_u + f_n * n_u + f_l * l_u
+        tangential = fe * a_e + fn * a_n + fu * a_u
+        pe, pn, pu = fe - tangential * a_e, fn - tangential * a_n, fu - tangential * a_u
+        lift_up = pe * an_e + pn * an_n + pu * an_u
+        lift_right = pe * ar_e + pn * ar_n + pu * ar_u
+        bank = math.atan2(lift_right, lift_up)
+        lift_per_mass = math.sqrt(lift_up * lift_up + lift_right * lift_right)
+        bank_limit = p[L.P_BANK_LIMIT]
+        if abs(bank) > bank_limit:
+            bank = math.copysign(bank_limit, bank)
+            lift_per_mass = lift_up / math.cos(bank_limit)
+    else:
+        tangential = p[L.P_FIXED_TANGENTIAL]
+        lift_per_mass = p[L.P_FIXED_LIFT]
+        bank = p[L.P_FIXED_BANK]
+
+    q = dynamic_pressure_pa(density, airspeed)
+    lift = mass * lift_per_mass
+    cl = lift / (q * p[L.P_AREA])
+    cd = drag_coefficient(cl, p[L.P_CD_MIN], p[L.P_INDUCED], p[L.P_CL_MIN_DRAG])
+    drag = q * p[L.P_AREA] * cd
+    if p[L.P_CONTROLS] == 0.0:
+        thrust = mass * tangential + drag
+        fuel_flow = fuel_flow_kgps(thrust, p[L.P_TSFC])
+    else:
+        thrust = math.nan
+        fuel_flow = 0.0
+    alpha, elevator = trim_alpha_elevator(cl, p[L.P_CL0], p[L.P_CL_ALPHA], p[L.P_CL_DELTA],
+                                          p[L.P_CM0], p[L.P_CM_ALPHA], p[L.P_CM_DELTA])
+
+    # Force actually produced, back in the ground-velocity frame.
+    cb, sb = math.cos(bank), math.sin(bank)
+    fe = tangential * a_e + lift_per_mass * (cb * an_e + sb * ar_e)
+    fn = tangential * a_n + lift_per_mass * (cb * an_n + sb * ar_n)
+    fu = tangential * a_u + lift_per_mass * (cb * an_u + sb * ar_u)
+    f_t = fe * t_e + fn * t_n + fu * t_u
+    f_n = fe * n_e + fn * n_n + fu * n_u
+    f_l = fe * l_e + fn * l_n + fu * l_u
+    state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt)
+
+    aux[L.AUX_AIRSPEED] = airspeed
+    aux[L.AUX_MACH] = airspeed / sound_speed
+    aux[L.AUX_HEADING] = math.atan2(a_e, a_n) % (2.0 * math.pi)
+    aux[L.AUX_BANK] = bank
+    aux[L.AUX_ALPHA] = alpha
+    aux[L.AUX_ELEVATOR] = elevator
+    aux[L.AUX_CL] = cl
+    aux[L.AUX_CD] = cd
+    aux[L.AUX_THRUST] = thrust
+    aux[L.AUX_THRUST_AVAILABLE] = thrust_available_n(density, p[L.P_STATIC_THRUST], p[L.P_LAPSE])
+    aux[L.AUX_FUEL_FLOW] = fuel_flow
+    aux[L.AUX_CROSS_TRACK] = cross
+    aux[L.AUX_ALONG_TRACK] = along
+    aux[L.AUX_TO_GO] = p[L.P_ROUTE_LENGTH] - along
+    aux[L.AUX_LIFT] = lift
+    aux[L.AUX_DRAG] = drag

@@ -1,0 +1,178 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Integrators with the arrival event: the seed's fixed-step RK4 and scipy's adaptive DOP853.
+
+Both integrate the same right-hand side (``guidance.evaluate``) and stop where the distance
+to go along the model's own path crosses zero (an event, not a fixed end time).
+
+- ``integrate_rk4``: classical 4th-order Runge-Kutta, as in the seed's ``rk.m``, compiled with
+  numba. The step divides the sample interval, so samples are step points; the last step
+  is shortened to land on the arrival event (secant iteration to 1e-6 m in distance to go).
+  It runs in chunks of samples so that a caller can report progress and cancel.
+- ``integrate_adaptive``: ``scipy.integrate.solve_ivp(method='DOP853')`` with a terminal
+  event and dense output resampled at the sample interval. Tolerances: rtol (default
+  1e-10) and per-component absolute tolerances of 1e-6 m/s, 1e-9 rad, 1e-3 m, 1e-3 kg;
+  the reference path of the tests and the converged run of the benchmarks.
+
+Each returns (times_s, states) with the arrival state last, and the number of steps taken.
+"""
+
+import numpy as np
+from numba import njit
+from scipy.integrate import solve_ivp
+
+from cruise_planner.physics import layout as L
+from cruise_planner.physics.errors import PlanningCanceled, PlanningError, INFEASIBLE
+from cruise_planner.physics.guidance import distance_to_go_m, evaluate
+
+ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3])
+ARRIVAL_TOLERANCE_M = 1e-6
+
+
+@njit(cache=True)
+def _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, out):
+    evaluate(y, p, k1, aux)
+    for i in range(L.STATE_SIZE):
+        stage[i] = y[i] + 0.5 * h * k1[i]
+    evaluate(stage, p, k2, aux)
+    for i in range(L.STATE_SIZE):
+        stage[i] = y[i] + 0.5 * h * k2[i]
+    evaluate(stage, p, k3, aux)
+    for i in range(L.STATE_SIZE):
+        stage[i] = y[i] + h * k3[i]
+    evaluate(stage, p, k4, aux)
+    for i in range(L.STATE_SIZE):
+        out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
+
+
+@njit(cache=True)
+def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
+    """Advance y (in place) by up to sample_count samples, writing each into samples.
+
+    Returns (written, arrived, steps, arrival_offset_s). When the arrival event falls inside
+    a step, that step is shortened to reach it; the arrival state is then the last written
+    sample and arrival_offset_s its time after the sample before it.
+    """
+    k1 = np.empty(L.STATE_SIZE)
+    k2 = np.empty(L.STATE_SIZE)
+    k3 = np.empty(L.STATE_SIZE)
+    k4 = np.empty(L.STATE_SIZE)
+    stage = np.empty(L.STATE_SIZE)
+    aux = np.empty(L.AUX_SIZE)
+    trial = np.empty(L.STATE_SIZE)
+    steps = 0
+    for written in range(sample_count):
+        for whole_steps in range(steps_per_sample):
+            to_go_before = distance_to_go_m(y, p)
+            _rk4_step(y, p, step_s, k1, k2, k3, k4, stage, aux, trial)
+            steps += 1
+            to_go_after = distance_to_go_m(trial, p)
+            if to_go_after > 0.0:
+                y[:] = trial
+                continue
+            # Arrival inside this step: secant (regula falsi) on the step length.
+            lo, hi = 0.0, step_s
+            f_lo, f_hi = to_go_before, to_go_after
+            h = step_s * f_lo / (f_lo - f_hi)
+            for _ in range(30):
+                _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, trial)
+                steps += 1
+                f_h = distance_to_go_m(trial, p)
+                if abs(f_h) < ARRIVAL_TOLERANCE_M:
+                    break
+                if f_h > 0.0:
+                    lo, f_lo = h, f_h
+                else:
+                    hi, f_hi = h, f_h
+                h = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+            y[:] = trial
+            samples[written, :] = y
+            return written + 1, True, steps, whole_steps * step_s + h
+        samples[written, :] = y
+    return sample_count, False, steps, 0.0
+
+
+def _steps_per_sample(sample_interval_s, max_step_s):
+    return max(1, int(np.ceil(sample_interval_s / max_step_s - 1e-9)))
+
+
+def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
+                  progress=None, chunk_samples=None):
+    """Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
+
+    ``progress(sim_time_s, state)`` is called after every chunk of samples; when it
+    returns False the integration stops with PlanningCanceled. More than ``max_samples``
+    samples (the arrival never reached) raise PlanningError INFEASIBLE.
+    """
+    steps_per_sample = _steps_per_sample(sample_interval_s, max_step_s)
+    step_s = sample_interval_s / steps_per_sample
+    y = np.array(y0, dtype=float)
+    if chunk_samples is None:
+        chunk_samples = max_samples if progress is None else 200
+    chunks = [y[np.newaxis, :].copy()]
+    total = 1
+    steps = 0
+    while True:
+        count = min(chunk_samples, max_samples - total)
+        if count <= 0:
+            raise PlanningError('sample_interval_s',
+                                f'the flight needs more than the cap of {max_samples} samples'
+                                ' before reaching the destination', INFEASIBLE)
+        buffer = np.empty((count, L.STATE_SIZE))
+        written, arrived, chunk_steps, arrival_offset_s = rk4_advance(
+            y, params, step_s, steps_per_sample, count, buffer)
+        steps += chunk_steps
+        chunks.append(buffer[:written])
+        total += written
+        if arrived:
+            break
+        if progress is not None and not progress((total - 1) * sample_interval_s, y):
+            raise PlanningCanceled()
+    states = np.concatenate(chunks)
+    times = np.arange(states.shape[0], dtype=float) * sample_interval_s
+    times[-1] = times[-2] + arrival_offset_s
+    return times, states, steps
+
+
+def _rhs(t, y, params):
+    dydt = np.empty(L.STATE_SIZE)
+    aux = np.empty(L.AUX_SIZE)
+    evaluate(y, params, dydt, aux)
+    return dydt
+
+
+def integrate_adaptive(y0, params, sample_interval_s, max_time_s, max_samples, rtol=1e-10,
+                       atol=ADAPTIVE_ATOL, progress=None):
+    """Integrate with scipy's DOP853 to the arrival event; resample at the sample interval."""
+    def arrival(t, y, p):
+        return distance_to_go_m(y, p)
+    arrival.terminal = True
+    arrival.direction = -1.0
+
+    calls = [0]
+
+    def rhs(t, y, p):
+        calls[0] += 1
+        if progress is not None and calls[0] % 500 == 0 and not progress(t, y):
+            raise PlanningCanceled()
+        return _rhs(t, y, p)
+
+    solution = solve_ivp(rhs, (0.0, max_time_s), np.asarray(y0, dtype=float), method='DOP853',
+                         rtol=rtol, atol=atol, events=arrival, dense_output=True,
+                         args=(params,))
+    if solution.status != 1 or len(solution.t_events[0]) == 0:
+        raise PlanningError('destination', 'not reached within the time limit of '
+                            f'{max_time_s:.0f} s ({solution.message})', INFEASIBLE)
+    arrival_s = float(solution.t_events[0][0])
+    count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
+    if count + 1 > max_samples:
+        raise PlanningError('sample_interval_s', f'the flight needs {count + 1} samples, more'
+                            f' than the cap of {max_samples}', INFEASIBLE)
+    times = np.arange(count, dtype=float) * sample_interval_s
+    if arrival_s - times[-1] > 1e-9:
+        times = np.append(times, arrival_s)
+    else:
+        times[-1] = arrival_s
+    states = solution.sol(times).T.copy()
+    states[-1] = solution.y_events[0][0]
+    return times, states, int(solution.t.size - 1)

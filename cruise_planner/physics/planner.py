@@ -1,0 +1,285 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""The one public entry point of the physics core: a RouteRequest in, a RoutePlan out.
+
+``plan`` validates the request, integrates each requested Earth model from the origin to
+the arrival event, turns the state history into the published time series and summary, and
+compares the models. Nothing here reads files or knows about ROS.
+"""
+
+from dataclasses import dataclass
+import math
+import time
+
+from numba import njit
+import numpy as np
+
+from cruise_planner.physics import geodesy
+from cruise_planner.physics import layout as L
+from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.earth import EARTH_RADIUS_M, EARTH_RATE_RADPS
+from cruise_planner.physics.errors import INFEASIBLE, PlanningError
+from cruise_planner.physics.gravity import normal_gravity_mps2
+from cruise_planner.physics.guidance import evaluate
+from cruise_planner.physics.integrate import integrate_adaptive, integrate_rk4
+from cruise_planner.physics.request import validate_request
+from cruise_planner.physics.results import (
+    Comparison, ModelResult, RoutePlan, Summary, Trajectory)
+
+
+@dataclass(frozen=True)
+class PlannerSettings:
+    """Numerical and guidance settings (the node's parameters map onto these)."""
+
+    max_samples: int = 100000
+    rk4_max_step_s: float = 30.0
+    adaptive_rtol: float = 1e-10
+    bank_limit_deg: float = 25.0
+    tau_speed_s: float = 30.0
+    tau_gamma_s: float = 20.0
+    tau_altitude_s: float = 60.0
+    tau_course_s: float = 20.0
+    track_capture_length_m: float = 20000.0
+    gamma_limit_deg: float = 3.0
+
+
+def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH_RATE_RADPS,
+                      gravity_model=None, centripetal=False):
+    """Pack a request, an aircraft and an Earth model into the kernel's parameter array."""
+    p = np.zeros(L.PARAMETER_SIZE)
+    model_index = L.MODEL_NAMES.index(model)
+    lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
+        request.origin_longitude_deg)
+    lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
+        request.destination_longitude_deg)
+    p[L.P_MODEL] = model_index
+    p[L.P_EARTH_RATE] = earth_rate_radps if model_index == L.MODEL_ROTATING_SPHERE else 0.0
+    p[L.P_CENTRIPETAL] = 1.0 if centripetal else 0.0
+    if gravity_model is None:
+        gravity_model = L.GRAVITY_CONSTANT if model_index == L.MODEL_FLAT else L.GRAVITY_NORMAL
+    p[L.P_GRAVITY_MODEL] = gravity_model
+    # The flat model's one gravity value: eq. 3.8 at the origin and the cruise altitude.
+    p[L.P_CONSTANT_GRAVITY] = normal_gravity_mps2(lat1, request.cruise_altitude_m)
+    p[L.P_RADIUS] = EARTH_RADIUS_M
+    p[L.P_AREA] = aircraft.reference_area_m2
+    p[L.P_CD_MIN] = aircraft.cd_min
+    p[L.P_INDUCED] = aircraft.induced_drag_factor
+    p[L.P_CL_MIN_DRAG] = aircraft.cl_min_drag
+    p[L.P_CL0] = aircraft.cl0
+    p[L.P_CL_ALPHA] = aircraft.cl_alpha_per_rad
+    p[L.P_CL_DELTA] = aircraft.cl_delta_per_rad
+    p[L.P_CM0] = aircraft.cm0
+    p[L.P_CM_ALPHA] = aircraft.cm_alpha_per_rad
+    p[L.P_CM_DELTA] = aircraft.cm_delta_per_rad
+    p[L.P_TSFC] = aircraft.tsfc_kgpns
+    p[L.P_STATIC_THRUST] = aircraft.sea_level_static_thrust_n
+    p[L.P_LAPSE] = aircraft.thrust_lapse_density_exponent
+    p[L.P_MACH] = request.mach
+    p[L.P_ALTITUDE] = request.cruise_altitude_m
+    p[L.P_WIND_EAST] = request.wind_east_mps
+    p[L.P_WIND_NORTH] = request.wind_north_mps
+    origin = geodesy.unit_vector(lat1, lon1)
+    destination = geodesy.unit_vector(lat2, lon2)
+    normal = np.cross(origin, destination)
+    normal /= np.linalg.norm(normal)
+    p[L.P_ORIGIN:L.P_ORIGIN + 3] = origin
+    p[L.P_NORMAL:L.P_NORMAL + 3] = normal
+    p[L.P_TANGENT:L.P_TANGENT + 3] = np.cross(normal, origin)
+    angle = float(geodesy.central_angle_rad(lat1, lon1, lat2, lon2))
+    p[L.P_ROUTE_ANGLE] = angle
+    p[L.P_ROUTE_LENGTH] = EARTH_RADIUS_M * angle
+    p[L.P_INITIAL_COURSE] = float(geodesy.initial_course_rad(lat1, lon1, lat2, lon2))
+    p[L.P_TAU_SPEED] = settings.tau_speed_s
+    p[L.P_TAU_GAMMA] = settings.tau_gamma_s
+    p[L.P_TAU_ALTITUDE] = settings.tau_altitude_s
+    p[L.P_TAU_COURSE] = settings.tau_course_s
+    p[L.P_TRACK_LENGTH] = settings.track_capture_length_m
+    p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
+    p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
+    return p
+
+
+def initial_state(request, params):
+    """Level flight at the origin on the great-circle course, airspeed at the commanded Mach."""
+    course = params[L.P_INITIAL_COURSE]
+    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
+    airspeed = request.mach * sound_speed
+    wind_along = request.wind_east_mps * math.sin(course) + request.wind_north_mps * math.cos(
+        course)
+    wind_cross = request.wind_east_mps * math.cos(course) - request.wind_north_mps * math.sin(
+        course)
+    y = np.zeros(L.STATE_SIZE)
+    y[L.SPEED] = wind_along + math.sqrt(airspeed ** 2 - wind_cross ** 2)
+    y[L.COURSE] = course
+    y[L.LONGITUDE] = math.radians(request.origin_longitude_deg)
+    y[L.LATITUDE] = math.radians(request.origin_latitude_deg)
+    y[L.ALTITUDE] = request.cruise_altitude_m
+    y[L.MASS] = request.mass_kg
+    return y
+
+
+def time_limit_s(request, params):
+    """Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min."""
+    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
+    slowest = request.mach * sound_speed - math.hypot(request.wind_east_mps,
+                                                       request.wind_north_mps)
+    return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
+
+
+@njit(cache=True)
+def evaluate_states(states, params):
+    """Auxiliary outputs (see layout.AUX_*) at each state row: shape (n, AUX_SIZE)."""
+    aux = np.empty((states.shape[0], L.AUX_SIZE))
+    dydt = np.empty(L.STATE_SIZE)
+    for row in range(states.shape[0]):
+        evaluate(states[row], params, dydt, aux[row])
+    return aux
+
+
+def integrate_model(request, aircraft, model, settings, progress=None, params=None):
+    """Integrate one Earth model: returns (times_s, states, params, step_count)."""
+    if params is None:
+        params = kernel_parameters(request, aircraft, model, settings)
+    y0 = initial_state(request, params)
+    if request.integrator == 'adaptive':
+        times, states, steps = integrate_adaptive(
+            y0, params, request.sample_interval_s, time_limit_s(request, params),
+            settings.max_samples, rtol=settings.adaptive_rtol, progress=progress)
+    else:
+        times, states, steps = integrate_rk4(
+            y0, params, request.sample_interval_s, settings.rk4_max_step_s,
+            settings.max_samples, progress=progress)
+    return times, states, params, steps
+
+
+def build_trajectory(request, times, states, params):
+    """Turn a state history into the published time series (geographic truth for all)."""
+    aux = evaluate_states(states, params)
+    lat = states[:, L.LATITUDE]
+    lon = states[:, L.LONGITUDE]
+    lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
+        request.origin_longitude_deg)
+    lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
+        request.destination_longitude_deg)
+    east, north = geodesy.azimuthal_equidistant_m(lat, lon, lat1, lon1)
+    cross, _ = geodesy.cross_and_along_track_m(lat, lon, lat1, lon1, lat2, lon2)
+    to_go = EARTH_RADIUS_M * geodesy.central_angle_rad(lat, lon, lat2, lon2)
+    gamma = states[:, L.GAMMA]
+    return Trajectory(
+        time_s=times, latitude_deg=np.degrees(lat),
+        longitude_deg=np.degrees((lon + np.pi) % (2 * np.pi) - np.pi),
+        altitude_m=states[:, L.ALTITUDE].copy(), east_m=east, north_m=north,
+        airspeed_mps=aux[:, L.AUX_AIRSPEED], ground_speed_mps=states[:, L.SPEED] * np.cos(gamma),
+        mach=aux[:, L.AUX_MACH], flight_path_angle_rad=gamma.copy(),
+        course_rad=np.mod(states[:, L.COURSE], 2 * np.pi), heading_rad=aux[:, L.AUX_HEADING],
+        bank_angle_rad=aux[:, L.AUX_BANK], angle_of_attack_rad=aux[:, L.AUX_ALPHA],
+        elevator_rad=aux[:, L.AUX_ELEVATOR], lift_coefficient=aux[:, L.AUX_CL],
+        drag_coefficient=aux[:, L.AUX_CD], thrust_n=aux[:, L.AUX_THRUST],
+        thrust_available_n=aux[:, L.AUX_THRUST_AVAILABLE], fuel_flow_kgps=aux[:, L.AUX_FUEL_FLOW],
+        mass_kg=states[:, L.MASS].copy(), distance_m=states[:, L.DISTANCE].copy(),
+        cross_track_m=cross, distance_to_go_m=to_go)
+
+
+def _time_mean(times, values):
+    duration = times[-1] - times[0]
+    return float(np.trapezoid(values, times) / duration) if duration > 0 else float(values[0])
+
+
+def summarize(request, model, trajectory, steps, compute_time_s):
+    """Summary figures of one model's trajectory."""
+    t = trajectory.time_s
+    return Summary(
+        earth_model=model, aircraft=request.aircraft,
+        cruise_altitude_m=request.cruise_altitude_m, mach=request.mach,
+        initial_mass_kg=request.mass_kg, flight_time_s=float(t[-1]),
+        fuel_burned_kg=float(trajectory.mass_kg[0] - trajectory.mass_kg[-1]),
+        ground_distance_m=float(trajectory.distance_m[-1]),
+        great_circle_distance_m=float(geodesy.great_circle_distance_m(
+            request.origin_latitude_deg, request.origin_longitude_deg,
+            request.destination_latitude_deg, request.destination_longitude_deg)),
+        geodesic_distance_m=geodesy.wgs84_geodesic_distance_m(
+            request.origin_latitude_deg, request.origin_longitude_deg,
+            request.destination_latitude_deg, request.destination_longitude_deg),
+        arrival_latitude_deg=float(trajectory.latitude_deg[-1]),
+        arrival_longitude_deg=float(trajectory.longitude_deg[-1]),
+        arrival_altitude_m=float(trajectory.altitude_m[-1]),
+        arrival_miss_m=float(trajectory.distance_to_go_m[-1]),
+        max_abs_cross_track_m=float(np.max(np.abs(trajectory.cross_track_m))),
+        mean_bank_angle_rad=_time_mean(t, trajectory.bank_angle_rad),
+        max_abs_bank_angle_rad=float(np.max(np.abs(trajectory.bank_angle_rad))),
+        mean_lift_coefficient=_time_mean(t, trajectory.lift_coefficient),
+        mean_drag_coefficient=_time_mean(t, trajectory.drag_coefficient),
+        mean_airspeed_mps=_time_mean(t, trajectory.airspeed_mps),
+        mean_ground_speed_mps=_time_mean(t, trajectory.ground_speed_mps),
+        max_thrust_fraction=float(np.max(trajectory.thrust_n / trajectory.thrust_available_n)),
+        integrator=request.integrator, step_count=int(steps), compute_time_s=compute_time_s)
+
+
+def _at_fractions(trajectory, fractions):
+    flown = trajectory.distance_m / trajectory.distance_m[-1]
+    lat = np.radians(np.interp(fractions, flown, trajectory.latitude_deg))
+    lon = np.radians(np.interp(fractions, flown, np.unwrap(np.radians(
+        trajectory.longitude_deg)) * 180 / np.pi))
+    bank = np.interp(fractions, flown, trajectory.bank_angle_rad)
+    return lat, lon, bank
+
+
+def compare(reference, other):
+    """Compare two ModelResults at equal fractions of the distance flown."""
+    fractions = np.linspace(0.0, 1.0, 501)
+    lat_r, lon_r, bank_r = _at_fractions(reference.trajectory, fractions)
+    lat_o, lon_o, bank_o = _at_fractions(other.trajectory, fractions)
+    separation = EARTH_RADIUS_M * geodesy.central_angle_rad(lat_r, lon_r, lat_o, lon_o)
+    rs, os_ = reference.summary, other.summary
+    return Comparison(
+        reference_model=reference.earth_model, other_model=other.earth_model,
+        flight_time_difference_s=os_.flight_time_s - rs.flight_time_s,
+        fuel_difference_kg=os_.fuel_burned_kg - rs.fuel_burned_kg,
+        arrival_separation_m=float(EARTH_RADIUS_M * geodesy.central_angle_rad(
+            math.radians(rs.arrival_latitude_deg), math.radians(rs.arrival_longitude_deg),
+            math.radians(os_.arrival_latitude_deg), math.radians(os_.arrival_longitude_deg))),
+        max_track_separation_m=float(np.max(separation)),
+        max_bank_difference_rad=float(np.max(np.abs(bank_o - bank_r))))
+
+
+def plan(request, aircraft, settings=PlannerSettings(), progress=None):
+    """Plan a route for every requested Earth model.
+
+    ``progress(model, fraction_of_model, sim_time_s, distance_to_go_m)`` is called during
+    the integration when given; returning False cancels (PlanningCanceled).
+    Raises PlanningError (INVALID_REQUEST or INFEASIBLE) naming the field at fault.
+    """
+    validate_request(request, aircraft, settings.max_samples)
+    results = []
+    for model in request.earth_models:
+        started = time.perf_counter()
+        callback = None
+        if progress is not None:
+            callback = _model_progress(progress, model, request, aircraft, settings)
+        times, states, params, steps = integrate_model(request, aircraft, model, settings,
+                                                       progress=callback)
+        trajectory = build_trajectory(request, times, states, params)
+        if not np.all(np.isfinite(trajectory.thrust_n)):
+            raise PlanningError('earth_models', f'{model}: the integration left the valid '
+                                'state space', INFEASIBLE)
+        summary = summarize(request, model, trajectory, steps, time.perf_counter() - started)
+        if summary.max_thrust_fraction > 1.0 + 1e-9:
+            raise PlanningError('cruise_altitude_m, mach, mass_kg', f'{model}: thrust required '
+                                f'reaches {summary.max_thrust_fraction:.3f} x thrust available',
+                                INFEASIBLE)
+        results.append(ModelResult(model, trajectory, summary))
+    comparisons = [compare(results[0], other) for other in results[1:]]
+    return RoutePlan(request=request, models=results, comparisons=comparisons)
+
+
+def _model_progress(progress, model, request, aircraft, settings):
+    route_length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(
+        *map(math.radians, (request.origin_latitude_deg, request.origin_longitude_deg,
+                            request.destination_latitude_deg,
+                            request.destination_longitude_deg))))
+
+    def callback(sim_time_s, state):
+        flown = min(1.0, max(0.0, state[L.DISTANCE] / route_length_m))
+        to_go = max(0.0, route_length_m - state[L.DISTANCE])
+        return progress(model, flown, float(sim_time_s), to_go)
+    return callback

@@ -1,0 +1,159 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""The route request as plain values (SI units, degrees for positions) and its validation.
+
+Every range check of the project lives in :func:`validate_request`; the ROS node and the
+command line only convert their inputs into a RouteRequest. Field names in messages are the
+ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the culprit.
+"""
+
+from dataclasses import dataclass, field
+import math
+
+from cruise_planner.physics import geodesy
+from cruise_planner.physics.aerodynamics import drag_coefficient, dynamic_pressure_pa
+from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M, isa_state
+from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.errors import INFEASIBLE, PlanningError
+from cruise_planner.physics.gravity import normal_gravity_mps2
+from cruise_planner.physics.layout import MODEL_NAMES
+from cruise_planner.physics.propulsion import thrust_available_n
+
+INTEGRATORS = ('rk4', 'adaptive')
+MAX_ROUTE_ID_LENGTH = 256
+MIN_ROUTE_LENGTH_M = 1000.0
+MIN_ANTIPODE_CLEARANCE_M = 10000.0
+MAX_ROUTE_LATITUDE_DEG = 89.5
+MIN_SAMPLE_INTERVAL_S = 0.1
+MAX_SAMPLE_INTERVAL_S = 3600.0
+
+
+@dataclass(frozen=True)
+class RouteRequest:
+    """One planning request, fully specified (defaults are resolved by the caller)."""
+
+    origin_latitude_deg: float
+    origin_longitude_deg: float
+    destination_latitude_deg: float
+    destination_longitude_deg: float
+    cruise_altitude_m: float
+    mach: float
+    mass_kg: float
+    aircraft: str
+    earth_models: tuple = ('flat', 'rotating_sphere')
+    wind_east_mps: float = 0.0
+    wind_north_mps: float = 0.0
+    sample_interval_s: float = 30.0
+    integrator: str = 'rk4'
+    route_id: str = field(default='route')
+
+
+def _finite(name, value):
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise PlanningError(name, f'must be a number, got {type(value).__name__}')
+    if not math.isfinite(value):
+        raise PlanningError(name, f'must be finite, got {value!r}')
+    return float(value)
+
+
+def _within(name, value, low, high, unit):
+    if not low <= value <= high:
+        raise PlanningError(name, f'must be within [{low:g}, {high:g}] {unit}, got {value:g}')
+
+
+def _shorten(text, limit=40):
+    return text if len(text) <= limit else text[:limit] + f'... ({len(text)} characters)'
+
+
+def validate_request(request, aircraft, max_samples):
+    """Check every field of a RouteRequest; raise PlanningError naming the first bad one.
+
+    ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
+    unknown name); ``max_samples`` the cap on samples per trajectory.
+    """
+    if not isinstance(request.route_id, str) or len(request.route_id) > MAX_ROUTE_ID_LENGTH:
+        raise PlanningError('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
+                            f'characters, got {len(str(request.route_id))}')
+    if not request.route_id.isprintable():
+        raise PlanningError('route_id', 'must contain printable characters only')
+    lat1 = _finite('origin.latitude', request.origin_latitude_deg)
+    lon1 = _finite('origin.longitude', request.origin_longitude_deg)
+    lat2 = _finite('destination.latitude', request.destination_latitude_deg)
+    lon2 = _finite('destination.longitude', request.destination_longitude_deg)
+    altitude_m = _finite('cruise_altitude_m', request.cruise_altitude_m)
+    mach = _finite('mach', request.mach)
+    mass_kg = _finite('mass_kg', request.mass_kg)
+    wind_e = _finite('wind_mps.x', request.wind_east_mps)
+    wind_n = _finite('wind_mps.y', request.wind_north_mps)
+    interval_s = _finite('sample_interval_s', request.sample_interval_s)
+    _within('origin.latitude', lat1, -90.0, 90.0, 'deg')
+    _within('origin.longitude', lon1, -180.0, 180.0, 'deg')
+    _within('destination.latitude', lat2, -90.0, 90.0, 'deg')
+    _within('destination.longitude', lon2, -180.0, 180.0, 'deg')
+
+    models = tuple(request.earth_models)
+    if not models:
+        raise PlanningError('earth_models', f'must name at least one of {", ".join(MODEL_NAMES)}')
+    for name in models:
+        if name not in MODEL_NAMES:
+            raise PlanningError('earth_models', f'unknown model {_shorten(str(name))!r}; '
+                                f'known: {", ".join(MODEL_NAMES)}')
+    if len(set(models)) != len(models):
+        raise PlanningError('earth_models', f'each model at most once, got {", ".join(models)}')
+    if request.integrator not in INTEGRATORS:
+        raise PlanningError('integrator', f'unknown integrator '
+                            f'{_shorten(str(request.integrator))!r}; known: '
+                            f'{", ".join(INTEGRATORS)}')
+
+    ceiling_m = min(aircraft.ceiling_m, MAX_ALTITUDE_M)
+    _within('cruise_altitude_m', altitude_m, 0.0, ceiling_m, f'm (ceiling of {aircraft.name})')
+    if not 0.0 < mach <= aircraft.maximum_operating_mach:
+        raise PlanningError('mach', f'must be within (0, {aircraft.maximum_operating_mach:g}] '
+                            f'(maximum operating Mach of {aircraft.name}), got {mach:g}')
+    _within('mass_kg', mass_kg, aircraft.operating_empty_mass_kg,
+            aircraft.maximum_takeoff_mass_kg,
+            f'kg (operating empty to maximum take-off mass of {aircraft.name})')
+    _within('sample_interval_s', interval_s, MIN_SAMPLE_INTERVAL_S, MAX_SAMPLE_INTERVAL_S, 's')
+
+    phi1, lam1, phi2, lam2 = map(math.radians, (lat1, lon1, lat2, lon2))
+    length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(phi1, lam1, phi2, lam2))
+    if length_m < MIN_ROUTE_LENGTH_M:
+        raise PlanningError('destination', f'must be at least {MIN_ROUTE_LENGTH_M:g} m from the '
+                            f'origin, got {length_m:.1f} m')
+    if math.pi * EARTH_RADIUS_M - length_m < MIN_ANTIPODE_CLEARANCE_M:
+        raise PlanningError('destination', 'must not be (nearly) antipodal to the origin: no '
+                            'unique great circle; keep it more than '
+                            f'{MIN_ANTIPODE_CLEARANCE_M / 1000:g} km from the antipode')
+    top_deg = math.degrees(geodesy.highest_latitude_rad(phi1, lam1, phi2, lam2))
+    if top_deg > MAX_ROUTE_LATITUDE_DEG:
+        raise PlanningError('destination', f'the great circle reaches latitude {top_deg:.2f} deg;'
+                            f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
+                            'geocentric longitude/latitude are regular')
+
+    _, _, density, sound_speed = isa_state(altitude_m)
+    airspeed = mach * sound_speed
+    wind = math.hypot(wind_e, wind_n)
+    if wind >= airspeed:
+        raise PlanningError('wind_mps', f'wind speed must be below the airspeed '
+                            f'{airspeed:.1f} m/s (Mach {mach:g} at {altitude_m:g} m), '
+                            f'got {wind:.1f} m/s')
+    expected_samples = int(length_m / (airspeed - wind) * 1.05 / interval_s) + 2
+    if expected_samples > max_samples:
+        shortest = length_m / (airspeed - wind) * 1.05 / (max_samples - 2)
+        raise PlanningError('sample_interval_s', f'gives about {expected_samples} samples, more '
+                            f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
+                            'for this route')
+
+    # Level-flight thrust required at the start against thrust available.
+    weight_n = mass_kg * normal_gravity_mps2(phi1, altitude_m)
+    q = dynamic_pressure_pa(density, airspeed)
+    cl = weight_n / (q * aircraft.reference_area_m2)
+    cd = drag_coefficient(cl, aircraft.cd_min, aircraft.induced_drag_factor, aircraft.cl_min_drag)
+    required_n = q * aircraft.reference_area_m2 * cd
+    available_n = thrust_available_n(density, aircraft.sea_level_static_thrust_n,
+                                     aircraft.thrust_lapse_density_exponent)
+    if required_n > available_n:
+        raise PlanningError('cruise_altitude_m, mach, mass_kg',
+                            f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
+                            f'available {available_n / 1000:.1f} kN at {altitude_m:g} m, '
+                            f'Mach {mach:g}, {mass_kg:g} kg', INFEASIBLE)

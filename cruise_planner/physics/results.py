@@ -1,0 +1,144 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Result types of a plan: time series per model, a summary, and the models' comparison."""
+
+from dataclasses import asdict, dataclass, fields
+import math
+
+import numpy as np
+
+#: Time series of a trajectory, in the order of cruise_planner_msgs/Trajectory.
+TRAJECTORY_FIELDS = (
+    'time_s', 'latitude_deg', 'longitude_deg', 'altitude_m', 'east_m', 'north_m',
+    'airspeed_mps', 'ground_speed_mps', 'mach', 'flight_path_angle_rad', 'course_rad',
+    'heading_rad', 'bank_angle_rad', 'angle_of_attack_rad', 'elevator_rad', 'lift_coefficient',
+    'drag_coefficient', 'thrust_n', 'thrust_available_n', 'fuel_flow_kgps', 'mass_kg',
+    'distance_m', 'cross_track_m', 'distance_to_go_m')
+
+
+@dataclass
+class Trajectory:
+    """Struct of arrays, all of one length; angles in rad, course/heading from north."""
+
+    time_s: np.ndarray
+    latitude_deg: np.ndarray
+    longitude_deg: np.ndarray
+    altitude_m: np.ndarray
+    east_m: np.ndarray
+    north_m: np.ndarray
+    airspeed_mps: np.ndarray
+    ground_speed_mps: np.ndarray
+    mach: np.ndarray
+    flight_path_angle_rad: np.ndarray
+    course_rad: np.ndarray
+    heading_rad: np.ndarray
+    bank_angle_rad: np.ndarray
+    angle_of_attack_rad: np.ndarray
+    elevator_rad: np.ndarray
+    lift_coefficient: np.ndarray
+    drag_coefficient: np.ndarray
+    thrust_n: np.ndarray
+    thrust_available_n: np.ndarray
+    fuel_flow_kgps: np.ndarray
+    mass_kg: np.ndarray
+    distance_m: np.ndarray
+    cross_track_m: np.ndarray
+    distance_to_go_m: np.ndarray
+
+    def __len__(self):
+        """Number of samples."""
+        return int(self.time_s.size)
+
+    def as_dict(self):
+        """Mapping of series name to list of floats (JSON-ready)."""
+        return {name: getattr(self, name).tolist() for name in TRAJECTORY_FIELDS}
+
+    @classmethod
+    def from_dict(cls, data):
+        """Inverse of as_dict (e.g. from ``cruise-planner plan --json`` output)."""
+        return cls(**{name: np.asarray(data[name], dtype=float) for name in TRAJECTORY_FIELDS})
+
+
+@dataclass
+class Summary:
+    """Summary figures of one model's trajectory (SI units, angles in rad)."""
+
+    earth_model: str
+    aircraft: str
+    cruise_altitude_m: float
+    mach: float
+    initial_mass_kg: float
+    flight_time_s: float
+    fuel_burned_kg: float
+    ground_distance_m: float
+    great_circle_distance_m: float
+    geodesic_distance_m: float
+    arrival_latitude_deg: float
+    arrival_longitude_deg: float
+    arrival_altitude_m: float
+    arrival_miss_m: float
+    max_abs_cross_track_m: float
+    mean_bank_angle_rad: float
+    max_abs_bank_angle_rad: float
+    mean_lift_coefficient: float
+    mean_drag_coefficient: float
+    mean_airspeed_mps: float
+    mean_ground_speed_mps: float
+    max_thrust_fraction: float
+    integrator: str
+    step_count: int
+    compute_time_s: float
+
+    def as_dict(self):
+        """JSON-ready mapping, with the bank angles also in degrees."""
+        data = asdict(self)
+        data['mean_bank_deg'] = math.degrees(self.mean_bank_angle_rad)
+        data['max_abs_bank_deg'] = math.degrees(self.max_abs_bank_angle_rad)
+        return data
+
+    @classmethod
+    def from_dict(cls, data):
+        """Inverse of as_dict."""
+        return cls(**{f.name: data[f.name] for f in fields(cls)})
+
+
+@dataclass
+class ModelResult:
+    """One Earth model's trajectory and summary."""
+
+    earth_model: str
+    trajectory: Trajectory
+    summary: Summary
+
+
+@dataclass
+class Comparison:
+    """How another model differs from the reference model (other minus reference)."""
+
+    reference_model: str
+    other_model: str
+    flight_time_difference_s: float
+    fuel_difference_kg: float
+    arrival_separation_m: float
+    max_track_separation_m: float
+    max_bank_difference_rad: float
+
+    def as_dict(self):
+        """JSON-ready mapping."""
+        return asdict(self)
+
+
+@dataclass
+class RoutePlan:
+    """The answer to a RouteRequest: one ModelResult per requested model, in order."""
+
+    request: object
+    models: list
+    comparisons: list
+
+    def model(self, name):
+        """The ModelResult of an Earth model by name."""
+        for result in self.models:
+            if result.earth_model == name:
+                return result
+        raise KeyError(name)
