@@ -45,7 +45,7 @@ def _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, out):
         out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
     """Advance y (in place) by up to sample_count samples, writing each into samples.
 

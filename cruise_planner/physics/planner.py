@@ -126,7 +126,7 @@ def time_limit_s(request, params):
     return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def evaluate_states(states, params):
     """Auxiliary outputs (see layout.AUX_*) at each state row: shape (n, AUX_SIZE)."""
     aux = np.empty((states.shape[0], L.AUX_SIZE))

@@ -1,0 +1,36 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""The JSON form of a plan (``cruise-planner plan --json``) and its reading back.
+
+Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "trajectory":
+{"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}}``.
+"""
+
+from dataclasses import asdict
+
+from cruise_planner.physics.results import Summary, Trajectory
+
+
+def route_to_dict(request):
+    """The request as a JSON-ready mapping."""
+    data = asdict(request)
+    data['earth_models'] = list(request.earth_models)
+    return data
+
+
+def plan_to_dict(route_plan):
+    """A RoutePlan as a JSON-ready mapping."""
+    return {
+        'route': route_to_dict(route_plan.request),
+        'models': {result.earth_model: {'summary': result.summary.as_dict(),
+                                        'trajectory': result.trajectory.as_dict()}
+                   for result in route_plan.models},
+        'comparison': {f'{c.other_model}_vs_{c.reference_model}': c.as_dict()
+                       for c in route_plan.comparisons},
+    }
+
+
+def models_from_dict(data):
+    """{model: (Trajectory, Summary)} from a mapping made by plan_to_dict."""
+    return {name: (Trajectory.from_dict(entry['trajectory']), Summary.from_dict(entry['summary']))
+            for name, entry in data['models'].items()}
