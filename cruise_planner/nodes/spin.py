@@ -1,0 +1,58 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Running a node until SIGINT or SIGTERM, cleanly, every time.
+
+rclpy 7.1.6's own signal handling missed signals under background job control and a
+KeyboardInterrupt inside spin crashed at destroy_node in some runs on this platform
+(shared/notes/ros-jazzy-on-pip.md). So rclpy's handlers are off, Python handlers set a flag,
+and the executor spins in short slices until the flag is set.
+"""
+
+import signal
+import sys
+import threading
+
+import rclpy
+from rclpy.executors import MultiThreadedExecutor
+from rclpy.signals import SignalHandlerOptions
+
+SPIN_SLICE_S = 0.25
+
+
+def run_node(node_factory, args=None, threads=4):
+    """Create a node with node_factory(), spin it until a signal, destroy it; exit code.
+
+    The node may define ``close()``, called after spinning stops and before destruction
+    (for example to flush and close files). A node that fails to start (bad parameters)
+    gives exit code 2 after its error is printed.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = threading.Event()
+
+    def request_stop(signum, frame):
+        stop.set()
+    previous = {sig: signal.signal(sig, request_stop) for sig in (signal.SIGINT, signal.SIGTERM)}
+    node = None
+    executor = None
+    exit_code = 0
+    try:
+        try:
+            node = node_factory()
+        except (ValueError, RuntimeError) as error:
+            print(f'error: {error}', file=sys.stderr)
+            return 2
+        executor = MultiThreadedExecutor(num_threads=threads)
+        executor.add_node(node)
+        while not stop.is_set() and rclpy.ok():
+            executor.spin_once(timeout_sec=SPIN_SLICE_S)
+    finally:
+        if node is not None and hasattr(node, 'close'):
+            node.close()
+        if executor is not None:
+            executor.shutdown(timeout_sec=2.0)
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+    return exit_code
