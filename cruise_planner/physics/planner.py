@@ -32,7 +32,7 @@ class PlannerSettings:
     """Numerical and guidance settings (the node's parameters map onto these)."""
 
     max_samples: int = 100000
-    rk4_max_step_s: float = 30.0
+    rk4_max_step_s: float = 15.0
     adaptive_rtol: float = 1e-10
     bank_limit_deg: float = 25.0
     tau_speed_s: float = 30.0

@@ -1,0 +1,190 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Command line: ``cruise-planner plan`` (plan a route) and ``cruise-planner plot`` (figures).
+
+``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
+given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere). Bad input exits
+with code 2 and one line on stderr naming the field.
+"""
+
+import argparse
+import json
+import math
+import sys
+
+from cruise_planner.config import (
+    load_aircraft, load_planner_defaults, load_routes, planner_settings)
+from cruise_planner.physics import MODEL_NAMES, PlanningError, RouteRequest, plan
+from cruise_planner.plan_json import plan_to_dict
+
+PROGRAM = 'cruise-planner'
+_POSITION_OPTIONS = ('--origin', '--destination')
+
+
+class _OneLineParser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line on stderr and exit code 2."""
+
+    def error(self, message):
+        """Print one line and exit 2."""
+        print(f'{self.prog}: error: {message}', file=sys.stderr)
+        sys.exit(2)
+
+
+def _position(text):
+    parts = text.split(',')
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f'expected LAT,LON in decimal degrees, got {text!r}')
+    try:
+        return float(parts[0]), float(parts[1])
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f'expected LAT,LON in decimal degrees, got {text!r}') from None
+
+
+def _models(text):
+    names = tuple(name.strip() for name in text.split(',') if name.strip())
+    if not names:
+        raise argparse.ArgumentTypeError(f'expected a comma-separated list of {MODEL_NAMES}')
+    return names
+
+
+def _join_negative_positions(argv):
+    # "--origin -33.94,151.17" would be read as an unknown option: glue the value on.
+    joined = []
+    index = 0
+    while index < len(argv):
+        token = argv[index]
+        if token in _POSITION_OPTIONS and index + 1 < len(argv) and argv[index + 1][:1] == '-':
+            joined.append(f'{token}={argv[index + 1]}')
+            index += 2
+            continue
+        joined.append(token)
+        index += 1
+    return joined
+
+
+def build_parser():
+    """The argument parser of the command line."""
+    parser = _OneLineParser(prog=PROGRAM, description=__doc__.split('\n')[0])
+    commands = parser.add_subparsers(dest='command', required=True, parser_class=_OneLineParser)
+    plan_parser = commands.add_parser('plan', help='plan a route and print the results')
+    plan_parser.add_argument('--origin', type=_position, help='LAT,LON in decimal degrees')
+    plan_parser.add_argument('--destination', type=_position, help='LAT,LON in decimal degrees')
+    plan_parser.add_argument('--altitude-m', type=float, help='cruise altitude, m')
+    plan_parser.add_argument('--mach', type=float, help='cruise Mach number')
+    plan_parser.add_argument('--mass-kg', type=float, help='initial mass, kg')
+    plan_parser.add_argument('--aircraft', help='aircraft name (config/aircraft/<name>.yaml)')
+    plan_parser.add_argument('--wind-east-mps', type=float, default=0.0,
+                             help='constant wind toward east, m/s')
+    plan_parser.add_argument('--wind-north-mps', type=float, default=0.0,
+                             help='constant wind toward north, m/s')
+    plan_parser.add_argument('--models', type=_models,
+                             help=f'comma-separated Earth models of {", ".join(MODEL_NAMES)}')
+    plan_parser.add_argument('--integrator', help='rk4 (fast, default) or adaptive (DOP853)')
+    plan_parser.add_argument('--sample-interval-s', type=float, help='output sample interval, s')
+    plan_parser.add_argument('--route-id', default=None, help='name of the route in the output')
+    plan_parser.add_argument('--json', action='store_true', help='print one JSON object')
+    plot_parser = commands.add_parser('plot', help='draw the figures of a bag or a plan JSON')
+    plot_parser.add_argument('source', help='a recorded bag directory or a `plan --json` file')
+    plot_parser.add_argument('--out', required=True, help='directory for the PNG figures')
+    return parser
+
+
+def request_from_arguments(arguments, defaults, routes, default_route):
+    """RouteRequest from parsed arguments, filling the gaps from the configured defaults."""
+    origin, destination = routes[defaults.get('default_route', default_route)]
+    if arguments.origin is not None:
+        origin = arguments.origin
+    if arguments.destination is not None:
+        destination = arguments.destination
+    aircraft_name = arguments.aircraft or defaults['default_aircraft']
+    route_id = arguments.route_id
+    if route_id is None:
+        route_id = (defaults.get('default_route', default_route)
+                    if arguments.origin is None and arguments.destination is None else 'route')
+    return RouteRequest(
+        origin_latitude_deg=origin[0], origin_longitude_deg=origin[1],
+        destination_latitude_deg=destination[0], destination_longitude_deg=destination[1],
+        cruise_altitude_m=(arguments.altitude_m if arguments.altitude_m is not None
+                           else float(defaults['default_cruise_altitude_m'])),
+        mach=arguments.mach if arguments.mach is not None else float(defaults['default_mach']),
+        mass_kg=arguments.mass_kg if arguments.mass_kg is not None else math.nan,
+        aircraft=aircraft_name,
+        earth_models=arguments.models or tuple(defaults['default_earth_models']),
+        wind_east_mps=arguments.wind_east_mps, wind_north_mps=arguments.wind_north_mps,
+        sample_interval_s=(arguments.sample_interval_s if arguments.sample_interval_s is not None
+                           else float(defaults['default_sample_interval_s'])),
+        integrator=arguments.integrator or defaults['default_integrator'],
+        route_id=route_id)
+
+
+def format_table(route_plan):
+    """A readable table of the summaries and the model differences."""
+    rows = [('model', 'time [min]', 'fuel [kg]', 'ground [km]', 'great circle [km]',
+             'arrival miss [m]', 'max |xtrack| [m]', 'mean bank [deg]', 'mean CL', 'mean CD')]
+    for result in route_plan.models:
+        s = result.summary
+        rows.append((s.earth_model, f'{s.flight_time_s / 60:.2f}', f'{s.fuel_burned_kg:.1f}',
+                     f'{s.ground_distance_m / 1000:.2f}',
+                     f'{s.great_circle_distance_m / 1000:.2f}', f'{s.arrival_miss_m:.1f}',
+                     f'{s.max_abs_cross_track_m:.1f}',
+                     f'{math.degrees(s.mean_bank_angle_rad):.4f}',
+                     f'{s.mean_lift_coefficient:.4f}', f'{s.mean_drag_coefficient:.5f}'))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    lines = ['  '.join(cell.rjust(width) for cell, width in zip(row, widths)) for row in rows]
+    for c in route_plan.comparisons:
+        lines.append(f'{c.other_model} - {c.reference_model}: time {c.flight_time_difference_s:+.1f}'
+                     f' s, fuel {c.fuel_difference_kg:+.1f} kg, arrival separation '
+                     f'{c.arrival_separation_m / 1000:.2f} km, max track separation '
+                     f'{c.max_track_separation_m / 1000:.2f} km, max bank difference '
+                     f'{math.degrees(c.max_bank_difference_rad):.4f} deg')
+    return '\n'.join(lines)
+
+
+def _run_plan(arguments):
+    defaults = load_planner_defaults()
+    routes, default_route = load_routes()
+    request = request_from_arguments(arguments, defaults, routes, default_route)
+    aircraft = load_aircraft(request.aircraft)
+    if math.isnan(request.mass_kg) and arguments.mass_kg is None:
+        request = _with_mass(request, aircraft.reference_mass_kg)
+    route_plan = plan(request, aircraft, planner_settings(defaults))
+    if arguments.json:
+        json.dump(plan_to_dict(route_plan), sys.stdout, allow_nan=False)
+        sys.stdout.write('\n')
+    else:
+        print(format_table(route_plan))
+    return 0
+
+
+def _with_mass(request, mass_kg):
+    from dataclasses import replace
+    return replace(request, mass_kg=mass_kg)
+
+
+def _run_plot(arguments):
+    from cruise_planner.plots import plot_command
+    for path in plot_command(arguments.source, arguments.out):
+        print(path)
+    return 0
+
+
+def main(argv=None):
+    """Entry point of ``cruise-planner``; returns the exit code."""
+    parser = build_parser()
+    arguments = parser.parse_args(_join_negative_positions(
+        list(sys.argv[1:] if argv is None else argv)))
+    try:
+        if arguments.command == 'plan':
+            return _run_plan(arguments)
+        return _run_plot(arguments)
+    except PlanningError as error:
+        print(f'{PROGRAM}: error: {error}', file=sys.stderr)
+        return 2
+    except (OSError, ValueError) as error:
+        print(f'{PROGRAM}: error: {error}', file=sys.stderr)
+        return 2
+
+
+if __name__ == '__main__':
+    sys.exit(main())
