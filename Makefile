@@ -1,0 +1,28 @@
+# cruise_planner: set-up and tests. `make test` creates/updates .venv first (make setup).
+SHELL := /bin/bash
+.DEFAULT_GOAL := test
+
+VENV := .venv
+# Extra pytest arguments, e.g. make test PYTEST_ARGS='-k interfaces -x'
+PYTEST_ARGS ?=
+# Runs a command inside the project's environment (scripts/env.sh is the one place for it).
+IN_ENV := . scripts/env.sh &&
+
+.PHONY: setup test lint clean distclean
+
+setup:
+	@scripts/setup_env.sh
+
+test: setup
+	@$(IN_ENV) $(VENV)/bin/python -m pytest test $(PYTEST_ARGS)
+
+lint: setup
+	@$(IN_ENV) $(VENV)/bin/python -m pytest test -m linter $(PYTEST_ARGS)
+
+# Build outputs and caches; keeps .venv (use distclean for a fresh set-up).
+clean:
+	rm -rf build install log out .pytest_cache .hypothesis *.egg-info
+	find . -name __pycache__ -type d -not -path './$(VENV)/*' -prune -exec rm -rf {} +
+
+distclean: clean
+	rm -rf $(VENV)
