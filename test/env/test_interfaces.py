@@ -1,0 +1,145 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""The generated cruise_planner_msgs Python types: fields (the contract), constants, CDR."""
+
+import array
+
+from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
+from cruise_planner_msgs.msg import GeoPoint
+from cruise_planner_msgs.msg import HeadingProfile
+from cruise_planner_msgs.msg import ModelComparison
+from cruise_planner_msgs.msg import RouteSummary
+from cruise_planner_msgs.msg import Trajectory
+from cruise_planner_msgs.srv import PlanRoute
+import numpy as np
+import pytest
+from rclpy.serialization import deserialize_message
+from rclpy.serialization import serialize_message
+
+HEADER_FIELDS = {'header': 'std_msgs/Header', 'route_id': 'string', 'earth_model': 'string'}
+
+TRAJECTORY_ARRAYS = [
+    'time_s', 'latitude_deg', 'longitude_deg', 'altitude_m', 'east_m', 'north_m',
+    'airspeed_mps', 'ground_speed_mps', 'mach', 'flight_path_angle_rad', 'course_rad',
+    'heading_rad', 'bank_angle_rad', 'angle_of_attack_rad', 'elevator_rad', 'lift_coefficient',
+    'drag_coefficient', 'thrust_n', 'thrust_available_n', 'fuel_flow_kgps', 'mass_kg',
+    'distance_m', 'cross_track_m', 'distance_to_go_m',
+]
+HEADING_ARRAYS = [
+    'time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
+    'bank_angle_rad',
+]
+ROUTE_SUMMARY = {
+    **HEADER_FIELDS,
+    'aircraft': 'string',
+    'cruise_altitude_m': 'double', 'mach': 'double', 'initial_mass_kg': 'double',
+    'flight_time_s': 'double', 'fuel_burned_kg': 'double', 'ground_distance_m': 'double',
+    'great_circle_distance_m': 'double', 'geodesic_distance_m': 'double',
+    'arrival': 'cruise_planner_msgs/GeoPoint', 'arrival_miss_m': 'double',
+    'max_abs_cross_track_m': 'double', 'mean_bank_angle_rad': 'double',
+    'max_abs_bank_angle_rad': 'double', 'mean_lift_coefficient': 'double',
+    'mean_drag_coefficient': 'double', 'mean_airspeed_mps': 'double',
+    'mean_ground_speed_mps': 'double', 'max_thrust_fraction': 'double',
+    'integrator': 'string', 'step_count': 'uint32', 'compute_time_s': 'double',
+}
+MODEL_COMPARISON = {
+    'reference_model': 'string', 'other_model': 'string',
+    'flight_time_difference_s': 'double', 'fuel_difference_kg': 'double',
+    'arrival_separation_m': 'double', 'max_track_separation_m': 'double',
+    'max_bank_difference_rad': 'double',
+}
+PLAN_REQUEST = {
+    'route_id': 'string',
+    'origin': 'cruise_planner_msgs/GeoPoint', 'destination': 'cruise_planner_msgs/GeoPoint',
+    'cruise_altitude_m': 'double', 'mach': 'double', 'mass_kg': 'double',
+    'aircraft': 'string', 'earth_models': 'sequence<string>',
+    'wind_mps': 'geometry_msgs/Vector3', 'sample_interval_s': 'double', 'integrator': 'string',
+}
+PLAN_RESPONSE = {
+    'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
+    'trajectories': 'sequence<cruise_planner_msgs/Trajectory>',
+    'summaries': 'sequence<cruise_planner_msgs/RouteSummary>',
+    'comparisons': 'sequence<cruise_planner_msgs/ModelComparison>',
+}
+PLAN_FEEDBACK = {
+    'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
+    'distance_to_go_m': 'double',
+}
+ERROR_CODES = {'NONE': 0, 'INVALID_REQUEST': 1, 'INFEASIBLE': 2, 'BUSY': 3, 'CANCELED': 4,
+               'INTERNAL': 5}
+
+
+def fields(msg_type):
+    """Return a message type's field names and types, in declaration order."""
+    return list(msg_type.get_fields_and_field_types().items())
+
+
+@pytest.mark.parametrize('msg_type, expected', [
+    (GeoPoint, {'latitude': 'double', 'longitude': 'double', 'altitude': 'double'}),
+    (Trajectory, {**HEADER_FIELDS, **dict.fromkeys(TRAJECTORY_ARRAYS, 'sequence<double>')}),
+    (HeadingProfile, {**HEADER_FIELDS, **dict.fromkeys(HEADING_ARRAYS, 'sequence<double>')}),
+    (RouteSummary, ROUTE_SUMMARY),
+    (ModelComparison, MODEL_COMPARISON),
+    (PlanRoute.Request, PLAN_REQUEST),
+    (PlanRoute.Response, PLAN_RESPONSE),
+    (PlanRouteAction.Feedback, PLAN_FEEDBACK),
+], ids=lambda v: getattr(v, '__qualname__', None))
+def test_fields_are_the_contract(msg_type, expected):
+    assert fields(msg_type) == list(expected.items())
+
+
+def test_action_goal_has_the_fields_of_the_service_request():
+    assert fields(PlanRouteAction.Goal) == fields(PlanRoute.Request)
+
+
+def test_action_result_has_the_fields_of_the_service_response():
+    assert fields(PlanRouteAction.Result) == fields(PlanRoute.Response)
+
+
+@pytest.mark.parametrize('msg_type', [PlanRoute.Response, PlanRouteAction.Result],
+                         ids=['srv_response', 'action_result'])
+def test_error_code_constants(msg_type):
+    assert {name: getattr(msg_type, name) for name in ERROR_CODES} == ERROR_CODES
+    assert msg_type().error_code == msg_type.NONE
+
+
+def test_defaults_are_zero_and_empty():
+    request = PlanRoute.Request()
+    assert (request.origin.latitude, request.origin.longitude) == (0.0, 0.0)
+    assert request.mach == 0.0 and request.mass_kg == 0.0 and request.sample_interval_s == 0.0
+    assert list(request.earth_models) == [] and request.aircraft == '' and request.integrator == ''
+
+
+def test_trajectory_with_10000_samples_round_trips_through_cdr():
+    n = 10_000
+    msg = Trajectory(route_id='LDZA-EGLL', earth_model='rotating_sphere')
+    msg.header.frame_id = 'map'
+    msg.header.stamp.sec = 1_700_000_000
+    expected = {}
+    for k, name in enumerate(TRAJECTORY_ARRAYS):
+        values = np.linspace(-1.0, 1.0, n) * (k + 1) + np.pi * k
+        expected[name] = values
+        # float64[] fields are array.array('d'); numpy arrays are not accepted directly.
+        setattr(msg, name, array.array('d', values.tobytes()))
+    data = serialize_message(msg)
+    assert len(data) > len(TRAJECTORY_ARRAYS) * n * 8
+    back = deserialize_message(data, Trajectory)
+    assert back == msg
+    assert (back.route_id, back.earth_model) == ('LDZA-EGLL', 'rotating_sphere')
+    assert back.header.frame_id == 'map' and back.header.stamp.sec == 1_700_000_000
+    for name in TRAJECTORY_ARRAYS:
+        np.testing.assert_array_equal(np.frombuffer(getattr(back, name), dtype=np.float64),
+                                      expected[name], err_msg=name)
+
+
+def test_service_response_round_trips_with_nested_messages():
+    response = PlanRoute.Response(success=False, error_code=PlanRoute.Response.INFEASIBLE,
+                                  message='mach: above the maximum')
+    response.trajectories = [Trajectory(earth_model='flat', time_s=[0.0, 1.0])]
+    response.summaries = [RouteSummary(earth_model='flat', step_count=7,
+                                       arrival=GeoPoint(latitude=51.47, longitude=-0.45))]
+    response.comparisons = [ModelComparison(reference_model='flat', other_model='sphere',
+                                            max_bank_difference_rad=-0.01)]
+    back = deserialize_message(serialize_message(response), PlanRoute.Response)
+    assert back == response
+    assert back.summaries[0].arrival.longitude == -0.45
