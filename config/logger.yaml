@@ -1,0 +1,7 @@
+# Parameters of the logger node (ros__parameters), e.g.
+#   logger_node --ros-args --params-file config/logger.yaml
+cruise_logger:
+  ros__parameters:
+    output_dir: ""                # empty: out/bags/<UTC timestamp> (relative to the working dir)
+    topics: [trajectory, heading, summary]   # any of these (or /cruise_planner/<name>), >= 1
+    write_csv: true               # also csv/<route_id>_<earth_model>.csv per trajectory
