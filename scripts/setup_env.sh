@@ -27,6 +27,9 @@ PYTHON="${PYTHON:-python3.11}"
 START_S=$SECONDS
 
 say() { printf 'setup: %s\n' "$*"; }
+STEP_S=$SECONDS
+step() { STEP_S=$SECONDS; say "$*"; }
+step_done() { say "  done in $((SECONDS - STEP_S)) s"; }
 die() { printf 'setup: ERROR: %s\n' "$*" >&2; exit 1; }
 
 # Run a command, its output going to a log file (or the terminal with SETUP_VERBOSE=1);
@@ -75,9 +78,10 @@ if ! venv_python_ok; then
     command -v "$PYTHON" >/dev/null || die "$PYTHON not found (need CPython 3.11)"
     "$PYTHON" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' ||
         die "$PYTHON is not CPython 3.11"
-    say "creating .venv with $("$PYTHON" --version 2>&1)"
+    step "creating .venv with $("$PYTHON" --version 2>&1)"
     rm -rf "$VENV"
     "$PYTHON" -m venv "$VENV" || die "venv creation failed (Debian: apt-get install python3.11-venv)"
+    step_done
 fi
 mkdir -p "$STAMPS"
 PY_ID="$("$VENV/bin/python" -S -c 'import sys; print(sys.version)')"
@@ -91,18 +95,19 @@ export PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_NO_INPUT=1
 REQ_HASH="$(printf '%s\n%s\n' "$PY_ID" "$(hash_files requirements.txt scripts/fix_cmake_paths.py)" |
     sha256sum | cut -d' ' -f1)"
 if ! stamp_ok requirements "$REQ_HASH"; then
-    say "installing requirements.txt into .venv (about a minute on a fresh machine)"
+    step "installing requirements.txt into .venv (30-60 s on a fresh machine)"
     rm -f "$STAMPS/requirements"
     run_logged pip "$VENV/bin/python" -m pip install -r "$ROOT/requirements.txt"
     run_logged pip-check "$VENV/bin/python" -m pip check
     run_logged fix-cmake "$VENV/bin/python" "$ROOT/scripts/fix_cmake_paths.py"
     stamp_set requirements "$REQ_HASH"
+    step_done
 fi
 
 # 4. The interface package, built against and installed into the venv.
 MSG_HASH="$(printf '%s\n%s\n' "$REQ_HASH" "$(hash_files msg_schemas)" | sha256sum | cut -d' ' -f1)"
 if ! stamp_ok msgs "$MSG_HASH"; then
-    say "building msg_schemas/ (cruise_planner_msgs) with cmake (about 30 s)"
+    step "building msg_schemas/ (cruise_planner_msgs) with cmake (15-45 s)"
     rm -f "$STAMPS/msgs"
     # Remove what the previous build installed, so a deleted interface leaves nothing behind.
     if [ -f "$STAMPS/msgs.manifest" ]; then
@@ -121,6 +126,7 @@ if ! stamp_ok msgs "$MSG_HASH"; then
     run_logged msgs-install cmake --install "$MSG_BUILD"
     cp "$MSG_BUILD/install_manifest.txt" "$STAMPS/msgs.manifest"
     stamp_set msgs "$MSG_HASH"
+    step_done
 fi
 
 # 5. This package, editable (PEP 660, so console scripts land in .venv/bin). setuptools'
@@ -131,12 +137,13 @@ PKG_HASH="$(printf '%s\n%s\n' "$REQ_HASH" \
         scripts/install_data_files.py)" |
     sha256sum | cut -d' ' -f1)"
 if ! stamp_ok package "$PKG_HASH"; then
-    say "installing cruise_planner into .venv (pip install -e . --no-deps, data files linked)"
+    step "installing cruise_planner into .venv (pip install -e . --no-deps, data files linked)"
     rm -f "$STAMPS/package"
     run_logged pip-editable "$VENV/bin/python" -m pip install --no-deps --no-build-isolation \
         --use-pep517 -e "$ROOT"
     run_logged data-files "$VENV/bin/python" "$ROOT/scripts/install_data_files.py" "$ROOT"
     stamp_set package "$PKG_HASH"
+    step_done
 fi
 
 say "ready in $((SECONDS - START_S)) s: .venv ($("$VENV/bin/python" -S --version)); run commands after '. scripts/env.sh'"
