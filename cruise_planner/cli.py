@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Command line: ``cruise-planner plan`` (plan a route) and ``cruise-planner plot`` (figures).
+"""
+Command line: ``cruise-planner plan`` (plan a route) and ``cruise-planner plot`` (figures).
 
 ``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
 given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere). Bad input exits
@@ -12,9 +13,14 @@ import json
 import math
 import sys
 
-from cruise_planner.config import (
-    load_aircraft, load_planner_defaults, load_routes, planner_settings)
-from cruise_planner.physics import MODEL_NAMES, PlanningError, RouteRequest, plan
+from cruise_planner.config import load_aircraft
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.config import load_routes
+from cruise_planner.config import planner_settings
+from cruise_planner.physics import MODEL_NAMES
+from cruise_planner.physics import plan
+from cruise_planner.physics import PlanningError
+from cruise_planner.physics import RouteRequest
 from cruise_planner.plan_json import plan_to_dict
 
 PROGRAM = 'cruise-planner'
@@ -64,7 +70,7 @@ def _join_negative_positions(argv):
 
 
 def build_parser():
-    """The argument parser of the command line."""
+    """Build the argument parser of the command line."""
     parser = _OneLineParser(prog=PROGRAM, description=__doc__.split('\n')[0])
     commands = parser.add_subparsers(dest='command', required=True, parser_class=_OneLineParser)
     plan_parser = commands.add_parser('plan', help='plan a route and print the results')
@@ -91,7 +97,7 @@ def build_parser():
 
 
 def request_from_arguments(arguments, defaults, routes, default_route):
-    """RouteRequest from parsed arguments, filling the gaps from the configured defaults."""
+    """Build a RouteRequest from parsed arguments, filling gaps from the configured defaults."""
     origin, destination = routes[defaults.get('default_route', default_route)]
     if arguments.origin is not None:
         origin = arguments.origin
@@ -119,7 +125,7 @@ def request_from_arguments(arguments, defaults, routes, default_route):
 
 
 def format_table(route_plan):
-    """A readable table of the summaries and the model differences."""
+    """Format the summaries and the model differences as a readable table."""
     rows = [('model', 'time [min]', 'fuel [kg]', 'ground [km]', 'great circle [km]',
              'arrival miss [m]', 'max |xtrack| [m]', 'mean bank [deg]', 'mean CL', 'mean CD')]
     for result in route_plan.models:
@@ -133,8 +139,9 @@ def format_table(route_plan):
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     lines = ['  '.join(cell.rjust(width) for cell, width in zip(row, widths)) for row in rows]
     for c in route_plan.comparisons:
-        lines.append(f'{c.other_model} - {c.reference_model}: time {c.flight_time_difference_s:+.1f}'
-                     f' s, fuel {c.fuel_difference_kg:+.1f} kg, arrival separation '
+        lines.append(f'{c.other_model} - {c.reference_model}: time '
+                     f'{c.flight_time_difference_s:+.1f} s, fuel {c.fuel_difference_kg:+.1f} kg, '
+                     'arrival separation '
                      f'{c.arrival_separation_m / 1000:.2f} km, max track separation '
                      f'{c.max_track_separation_m / 1000:.2f} km, max bank difference '
                      f'{math.degrees(c.max_bank_difference_rad):.4f} deg')

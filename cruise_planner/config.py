@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Reading the data in ``config/``: aircraft, routes and the planner's default parameters.
+"""
+Reading the data in ``config/``: aircraft, routes and the planner's default parameters.
 
 This is the edge where files are read; the physics receives plain values.
 """
@@ -8,16 +9,15 @@ This is the edge where files are read; the physics receives plain values.
 import os
 import re
 
-import yaml
-
 from cruise_planner.physics.aircraft import aircraft_from_mapping
 from cruise_planner.physics.errors import PlanningError
+import yaml
 
 _NAME = re.compile(r'^[a-z0-9_][a-z0-9_.-]{0,63}$')
 
 
 def config_dir():
-    """The config directory: $CRUISE_PLANNER_CONFIG_DIR, the installed share, or the repo's."""
+    """Return the config directory: $CRUISE_PLANNER_CONFIG_DIR, the source tree's, or the share."""
     override = os.environ.get('CRUISE_PLANNER_CONFIG_DIR')
     if override:
         return override
@@ -44,7 +44,7 @@ def available_aircraft(directory=None):
 
 
 def load_aircraft(name, directory=None):
-    """The Aircraft of config/aircraft/<name>.yaml; PlanningError names an unknown one."""
+    """Load config/aircraft/<name>.yaml as an Aircraft; PlanningError names an unknown one."""
     known = available_aircraft(directory)
     if not isinstance(name, str) or not _NAME.match(name) or name not in known:
         shown = name if isinstance(name, str) and len(name) <= 40 else f'{str(name)[:40]}...'
@@ -73,19 +73,20 @@ def load_routes(directory=None):
     data = _read_yaml(os.path.join(directory or config_dir(), 'routes.yaml'))
     routes = {}
     for name, route in data['routes'].items():
-        routes[name] = tuple((parse_dms(route[end]['latitude']), parse_dms(route[end]['longitude']))
-                             for end in ('origin', 'destination'))
+        routes[name] = tuple(
+            (parse_dms(route[end]['latitude']), parse_dms(route[end]['longitude']))
+            for end in ('origin', 'destination'))
     return routes, data['default_route']
 
 
 def load_planner_defaults(directory=None):
-    """The planner node's ros__parameters from config/planner.yaml, as a dict."""
+    """Return the planner node's ros__parameters from config/planner.yaml, as a dict."""
     data = _read_yaml(os.path.join(directory or config_dir(), 'planner.yaml'))
     return dict(data['cruise_planner']['ros__parameters'])
 
 
 def planner_settings(parameters):
-    """PlannerSettings from planner parameters (a dict as load_planner_defaults returns)."""
+    """Build PlannerSettings from planner parameters (as load_planner_defaults returns)."""
     from cruise_planner.physics.planner import PlannerSettings
     return PlannerSettings(max_samples=int(parameters['max_samples']),
                            rk4_max_step_s=float(parameters['rk4_max_step_s']),

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""The JSON form of a plan (``cruise-planner plan --json``) and its reading back.
+"""
+The JSON form of a plan (``cruise-planner plan --json``) and its reading back.
 
 Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "trajectory":
 {"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}}``.
@@ -8,18 +9,19 @@ Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "trajectory":
 
 from dataclasses import asdict
 
-from cruise_planner.physics.results import Summary, Trajectory
+from cruise_planner.physics.results import Summary
+from cruise_planner.physics.results import Trajectory
 
 
 def route_to_dict(request):
-    """The request as a JSON-ready mapping."""
+    """Return the request as a JSON-ready mapping."""
     data = asdict(request)
     data['earth_models'] = list(request.earth_models)
     return data
 
 
 def plan_to_dict(route_plan):
-    """A RoutePlan as a JSON-ready mapping."""
+    """Return a RoutePlan as a JSON-ready mapping."""
     return {
         'route': route_to_dict(route_plan.request),
         'models': {result.earth_model: {'summary': result.summary.as_dict(),
@@ -31,6 +33,6 @@ def plan_to_dict(route_plan):
 
 
 def models_from_dict(data):
-    """{model: (Trajectory, Summary)} from a mapping made by plan_to_dict."""
+    """Return {model: (Trajectory, Summary)} from a mapping made by plan_to_dict."""
     return {name: (Trajectory.from_dict(entry['trajectory']), Summary.from_dict(entry['summary']))
             for name, entry in data['models'].items()}

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Running a node until SIGINT or SIGTERM, cleanly, every time.
+"""
+Running a node until SIGINT or SIGTERM, cleanly, every time.
 
 rclpy 7.1.6's own signal handling missed signals under background job control and a
 KeyboardInterrupt inside spin crashed at destroy_node in some runs on this platform
@@ -20,7 +21,8 @@ SPIN_SLICE_S = 0.25
 
 
 def run_node(node_factory, args=None, threads=4):
-    """Create a node with node_factory(), spin it until a signal, destroy it; exit code.
+    """
+    Create a node with node_factory(), spin it until a signal, destroy it; exit code.
 
     The node may define ``close()``, called after spinning stops and before destruction
     (for example to flush and close files). A node that fails to start (bad parameters)

@@ -1,18 +1,27 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Physics core of cruise_planner: point-mass cruise over flat, spherical and rotating Earths.
+"""
+Physics core of cruise_planner: point-mass cruise over flat, spherical and rotating Earths.
 
 Plain functions and dataclasses on floats and numpy arrays in SI units; no ROS, no files.
 The public entry point is :func:`plan`.
 """
 
-from cruise_planner.physics.aircraft import Aircraft, aircraft_from_mapping
-from cruise_planner.physics.errors import PlanningCanceled, PlanningError
+from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.aircraft import aircraft_from_mapping
+from cruise_planner.physics.errors import PlanningCanceled
+from cruise_planner.physics.errors import PlanningError
 from cruise_planner.physics.layout import MODEL_NAMES
-from cruise_planner.physics.planner import PlannerSettings, plan
-from cruise_planner.physics.request import RouteRequest, validate_request
-from cruise_planner.physics.results import (
-    Comparison, ModelResult, RoutePlan, Summary, TRAJECTORY_FIELDS, Trajectory)
+from cruise_planner.physics.planner import plan
+from cruise_planner.physics.planner import PlannerSettings
+from cruise_planner.physics.request import RouteRequest
+from cruise_planner.physics.request import validate_request
+from cruise_planner.physics.results import Comparison
+from cruise_planner.physics.results import ModelResult
+from cruise_planner.physics.results import RoutePlan
+from cruise_planner.physics.results import Summary
+from cruise_planner.physics.results import Trajectory
+from cruise_planner.physics.results import TRAJECTORY_FIELDS
 
 __all__ = ['Aircraft', 'Comparison', 'MODEL_NAMES', 'ModelResult', 'PlannerSettings',
            'PlanningCanceled', 'PlanningError', 'RoutePlan', 'RouteRequest', 'Summary',

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Aerodynamics of the point-mass aircraft (seed chapter 4), as plain numba functions.
+"""
+Aerodynamics of the point-mass aircraft (seed chapter 4), as plain numba functions.
 
 - lift coefficient required: CL = L / (q S), q = rho V^2 / 2 (eq. 4.1 with L = W in level flight);
 - drag polar: CD = CDmin + K (CL - CL_minD)^2 with K = 1 / (pi A e). The seed prints

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""The aircraft data model: plain values in SI units, built from a mapping (a parsed YAML).
+"""
+The aircraft data model: plain values in SI units, built from a mapping (a parsed YAML).
 
 No file is read here: ``cruise_planner.config`` reads ``config/aircraft/<name>.yaml`` and
 passes the mapping to :func:`aircraft_from_mapping`. Adding an aircraft is a new YAML file.
@@ -42,12 +43,12 @@ class Aircraft:
 
     @property
     def induced_drag_factor(self):
-        """K = 1 / (pi A e) of the drag polar."""
+        """Return K = 1 / (pi A e) of the drag polar."""
         return induced_drag_factor(self.aspect_ratio, self.oswald_efficiency)
 
     @property
     def sea_level_static_thrust_n(self):
-        """Static thrust of all engines at sea level (N)."""
+        """Return the static thrust of all engines at sea level (N)."""
         return self.engine_count * self.static_thrust_per_engine_n
 
 

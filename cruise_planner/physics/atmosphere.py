@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""ISO 2533 standard atmosphere (ISA) from 0 to 20 km geometric altitude.
+"""
+ISO 2533 standard atmosphere (ISA) from 0 to 20 km geometric altitude.
 
 Two layers: the troposphere (lapse -6.5 K/km from 288.15 K, 101325 Pa) up to 11 km
 geopotential and the isothermal lower stratosphere (216.65 K) above it. The input is
@@ -14,10 +15,9 @@ extrapolating.
 
 import math
 
-from numba import njit
-
 from cruise_planner.physics.earth import ISA_EARTH_RADIUS_M
 from cruise_planner.physics.errors import PlanningError
+from numba import njit
 
 SEA_LEVEL_TEMPERATURE_K = 288.15
 SEA_LEVEL_PRESSURE_PA = 101325.0
@@ -45,7 +45,8 @@ def geopotential_altitude_m(altitude_m):
 
 @njit(cache=True)
 def isa_state(altitude_m):
-    """Return (temperature_K, pressure_Pa, density_kgpm3, sound_speed_mps) at a geometric altitude.
+    """
+    Return (temperature_K, pressure_Pa, density_kgpm3, sound_speed_mps) at a geometric altitude.
 
     No range check (kernel use); callers validate the altitude first.
     """
@@ -65,7 +66,8 @@ def isa_state(altitude_m):
 
 
 def isa(altitude_m):
-    """ISA at a geometric altitude in [0, 20000] m, as a dict with units in the keys.
+    """
+    ISA at a geometric altitude in [0, 20000] m, as a dict with units in the keys.
 
     Raises PlanningError naming ``altitude_m`` outside that range (no extrapolation).
     """

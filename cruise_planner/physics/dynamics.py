@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Point-mass equations of motion, one function per Earth model (numba kernels).
+"""
+Point-mass equations of motion, one function per Earth model (numba kernels).
 
 All models share the state of ``layout`` (ground speed V, flight-path angle gamma, course
 psi from north clockwise, longitude, latitude, altitude h, distance s, mass m) and take the
@@ -37,10 +38,10 @@ the sphere: where an aircraft flying the flat plan's course and speed really goe
 
 import math
 
-from numba import njit
-
 from cruise_planner.physics import layout as L
-from cruise_planner.physics.gravity import gravitation_mps2, normal_gravity_mps2
+from cruise_planner.physics.gravity import gravitation_mps2
+from cruise_planner.physics.gravity import normal_gravity_mps2
+from numba import njit
 
 
 @njit(cache=True)

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Earth constants shared by every model (SI units).
+"""
+Earth constants shared by every model (SI units).
 
 The seed thesis prints Earth's rate as 7.2710e-5 1/s; that is a typo for the sidereal
 rate 7.2921159e-5 rad/s (IERS), used here.

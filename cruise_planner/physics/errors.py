@@ -8,7 +8,8 @@ CANCELED = 'CANCELED'
 
 
 class PlanningError(ValueError):
-    """A request the planner cannot serve, naming the field and the allowed range.
+    """
+    A request the planner cannot serve, naming the field and the allowed range.
 
     ``field`` is the request field at fault (as named in RouteRequest and the ROS
     request), ``reason`` what is wrong with it, ``kind`` one of INVALID_REQUEST (the

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Transformation matrices of the seed's chapter 2 and the Coriolis acceleration of chapter 3.
+"""
+Transformation matrices of the seed's chapter 2 and the Coriolis acceleration of chapter 3.
 
 Frames: geocentric Earth-fixed E (z on the rotation axis, x through Greenwich), carried
 frame O at the aircraft (x at azimuth A from north in the horizontal plane, z down) and
@@ -48,7 +49,8 @@ def earth_rate_velocity_frame(latitude_rad, flight_path_angle_rad, course_rad, e
 
 def coriolis_acceleration_velocity_frame(speed_mps, latitude_rad, flight_path_angle_rad,
                                          course_rad, earth_rate_radps):
-    """Coriolis acceleration a_K = 2 Omega x V in the velocity frame, eq. 3.2-3.5 (m/s^2).
+    """
+    Coriolis acceleration a_K = 2 Omega x V in the velocity frame, eq. 3.2-3.5 (m/s^2).
 
     The equations of motion in the Earth-fixed frame carry -a_K: with z down, the vertical
     component enters V dgamma/dt with a plus sign (the seed's eq. 3.7 subtracts it).

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Great-circle geometry on the sphere of radius R, and the WGS-84 geodesic for comparison.
+"""
+Great-circle geometry on the sphere of radius R, and the WGS-84 geodesic for comparison.
 
 Angles in and out of the public functions are in degrees where named ``_deg`` and radians
 where named ``_rad``; distances in metres. Vector forms (unit position vectors in the
@@ -9,10 +10,9 @@ Earth-fixed frame) avoid the singularities of the spherical-trigonometry formula
 
 import math
 
+from cruise_planner.physics.earth import EARTH_RADIUS_M
 from geographiclib.geodesic import Geodesic
 import numpy as np
-
-from cruise_planner.physics.earth import EARTH_RADIUS_M
 
 
 def unit_vector(latitude_rad, longitude_rad):
@@ -36,7 +36,7 @@ def great_circle_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=EAR
 
 
 def initial_course_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
-    """Initial great-circle course from point 1 to point 2, from north clockwise, [0, 2 pi)."""
+    """Return the initial great-circle course 1 -> 2, from north clockwise, in [0, 2 pi)."""
     dlon = lon2_rad - lon1_rad
     y = np.sin(dlon) * np.cos(lat2_rad)
     x = np.cos(lat1_rad) * np.sin(lat2_rad) - np.sin(lat1_rad) * np.cos(lat2_rad) * np.cos(dlon)
@@ -57,7 +57,8 @@ def cross_and_along_track_m(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2
 
 
 def azimuthal_equidistant_m(lat_rad, lon_rad, lat0_rad, lon0_rad, radius_m=EARTH_RADIUS_M):
-    """East and north (m) of points in the azimuthal equidistant projection about point 0.
+    """
+    East and north (m) of points in the azimuthal equidistant projection about point 0.
 
     Distance and azimuth from point 0 are true; great circles through it are straight lines.
     """
@@ -86,7 +87,8 @@ def highest_latitude_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
 
 
 def orthodrome_latitude_rad(lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
-    """Latitude of the orthodrome at a longitude, seed eq. 3.9/3.10 (both branches).
+    """
+    Latitude of the orthodrome at a longitude, seed eq. 3.9/3.10 (both branches).
 
     tan(phi) = tan(phi1) sin(lambda - lambda1 + beta) / sin(beta) for phi1 != 0, with
     cot(beta) = tan(phi2) / (tan(phi1) sin(dlambda)) - cot(dlambda). The seed's eq. 3.10

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Gravity models.
+"""
+Gravity models.
 
 ``normal_gravity_mps2`` is the seed's eq. 3.8 (after ISO 5878):
 g = g0 f(phi) / (1 + h/R)^2 with g0 = 9.80616 m/s^2 and
@@ -16,14 +17,15 @@ terms switched on (the inertial-frame cross-check).
 
 import math
 
+from cruise_planner.physics.earth import EARTH_GM_M3PS2
+from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.earth import NORMAL_GRAVITY_G0_MPS2
 from numba import njit
-
-from cruise_planner.physics.earth import EARTH_GM_M3PS2, EARTH_RADIUS_M, NORMAL_GRAVITY_G0_MPS2
 
 
 @njit(cache=True)
 def normal_gravity_mps2(latitude_rad, altitude_m):
-    """Normal gravity (m/s^2) of eq. 3.8 with the inverse-square altitude factor."""
+    """Return normal gravity (m/s^2) of eq. 3.8 with the inverse-square altitude factor."""
     cos_2lat = math.cos(2.0 * latitude_rad)
     latitude_factor = 1.0 - 0.0026372 * cos_2lat + 0.0000059 * cos_2lat * cos_2lat
     height_ratio = 1.0 + altitude_m / EARTH_RADIUS_M

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Guidance: hold altitude and Mach and follow the great circle (numba kernels).
+"""
+Guidance: hold altitude and Mach and follow the great circle (numba kernels).
 
 The hold laws are model-based (inverse dynamics): the guidance asks for the accelerations
 of a first-order approach to the references and removes the model's own gravity, curvature
@@ -25,14 +26,16 @@ Path geometry, in each model's own geometry:
 
 import math
 
-from numba import njit
-
 from cruise_planner.physics import layout as L
-from cruise_planner.physics.aerodynamics import (
-    drag_coefficient, dynamic_pressure_pa, trim_alpha_elevator)
+from cruise_planner.physics.aerodynamics import drag_coefficient
+from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
+from cruise_planner.physics.aerodynamics import trim_alpha_elevator
 from cruise_planner.physics.atmosphere import isa_state
-from cruise_planner.physics.dynamics import model_accelerations, state_derivative
-from cruise_planner.physics.propulsion import fuel_flow_kgps, thrust_available_n
+from cruise_planner.physics.dynamics import model_accelerations
+from cruise_planner.physics.dynamics import state_derivative
+from cruise_planner.physics.propulsion import fuel_flow_kgps
+from cruise_planner.physics.propulsion import thrust_available_n
+from numba import njit
 
 
 @njit(cache=True)
@@ -43,7 +46,8 @@ def wrap_angle_rad(angle_rad):
 
 @njit(cache=True)
 def path_geometry(y, p):
-    """Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
+    """
+    Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
 
     Cross-track is positive right of the path; the course rate is the feed-forward turn rate
     of the great circle itself (zero for the flat model's straight line).
@@ -85,7 +89,8 @@ def distance_to_go_m(y, p):
 
 @njit(cache=True)
 def evaluate(y, p, dydt, aux):
-    """Guidance, aerodynamics, propulsion and equations of motion at one state.
+    """
+    Guidance, aerodynamics, propulsion and equations of motion at one state.
 
     Fills dydt (the state derivative) and aux (the controls and coefficients, see layout).
     """

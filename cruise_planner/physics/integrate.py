@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Integrators with the arrival event: the seed's fixed-step RK4 and scipy's adaptive DOP853.
+"""
+Integrators with the arrival event: the seed's fixed-step RK4 and scipy's adaptive DOP853.
 
 Both integrate the same right-hand side (``guidance.evaluate``) and stop where the distance
 to go along the model's own path crosses zero (an event, not a fixed end time).
@@ -17,13 +18,15 @@ to go along the model's own path crosses zero (an event, not a fixed end time).
 Each returns (times_s, states) with the arrival state last, and the number of steps taken.
 """
 
-import numpy as np
-from numba import njit
-from scipy.integrate import solve_ivp
-
 from cruise_planner.physics import layout as L
-from cruise_planner.physics.errors import PlanningCanceled, PlanningError, INFEASIBLE
-from cruise_planner.physics.guidance import distance_to_go_m, evaluate
+from cruise_planner.physics.errors import INFEASIBLE
+from cruise_planner.physics.errors import PlanningCanceled
+from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.guidance import distance_to_go_m
+from cruise_planner.physics.guidance import evaluate
+from numba import njit
+import numpy as np
+from scipy.integrate import solve_ivp
 
 ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3])
 ARRIVAL_TOLERANCE_M = 1e-6
@@ -47,7 +50,8 @@ def _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, out):
 
 @njit(cache=True, nogil=True)
 def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
-    """Advance y (in place) by up to sample_count samples, writing each into samples.
+    """
+    Advance y (in place) by up to sample_count samples, writing each into samples.
 
     Returns (written, arrived, steps, arrival_offset_s). When the arrival event falls inside
     a step, that step is shortened to reach it; the arrival state is then the last written
@@ -98,7 +102,8 @@ def _steps_per_sample(sample_interval_s, max_step_s):
 
 def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
                   progress=None, chunk_samples=None):
-    """Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
+    """
+    Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
 
     ``progress(sim_time_s, state)`` is called after every chunk of samples; when it
     returns False the integration stops with PlanningCanceled. More than ``max_samples``

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Index layout of the flat float64 arrays the numba kernels exchange.
+"""
+Index layout of the flat float64 arrays the numba kernels exchange.
 
 The kernels work on plain arrays so that they compile with numba; these names are the only
 place where a position in an array gets its meaning. Build the parameter array with

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""The one public entry point of the physics core: a RouteRequest in, a RoutePlan out.
+"""
+The one public entry point of the physics core: a RouteRequest in, a RoutePlan out.
 
 ``plan`` validates the request, integrates each requested Earth model from the origin to
 the arrival event, turns the state history into the published time series and summary, and
@@ -11,20 +12,25 @@ from dataclasses import dataclass
 import math
 import time
 
-from numba import njit
-import numpy as np
-
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
-from cruise_planner.physics.earth import EARTH_RADIUS_M, EARTH_RATE_RADPS
-from cruise_planner.physics.errors import INFEASIBLE, PlanningError
+from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.earth import EARTH_RATE_RADPS
+from cruise_planner.physics.errors import INFEASIBLE
+from cruise_planner.physics.errors import PlanningError
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.integrate import integrate_adaptive, integrate_rk4
+from cruise_planner.physics.integrate import integrate_adaptive
+from cruise_planner.physics.integrate import integrate_rk4
 from cruise_planner.physics.request import validate_request
-from cruise_planner.physics.results import (
-    Comparison, ModelResult, RoutePlan, Summary, Trajectory)
+from cruise_planner.physics.results import Comparison
+from cruise_planner.physics.results import ModelResult
+from cruise_planner.physics.results import RoutePlan
+from cruise_planner.physics.results import Summary
+from cruise_planner.physics.results import Trajectory
+from numba import njit
+import numpy as np
 
 
 @dataclass(frozen=True)
@@ -121,8 +127,8 @@ def initial_state(request, params):
 def time_limit_s(request, params):
     """Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min."""
     _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
-    slowest = request.mach * sound_speed - math.hypot(request.wind_east_mps,
-                                                       request.wind_north_mps)
+    wind = math.hypot(request.wind_east_mps, request.wind_north_mps)
+    slowest = request.mach * sound_speed - wind
     return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
 
 
@@ -243,7 +249,8 @@ def compare(reference, other):
 
 
 def plan(request, aircraft, settings=PlannerSettings(), progress=None):
-    """Plan a route for every requested Earth model.
+    """
+    Plan a route for every requested Earth model.
 
     ``progress(model, fraction_of_model, sim_time_s, distance_to_go_m)`` is called during
     the integration when given; returning False cancels (PlanningCanceled).

@@ -1,6 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Propulsion: thrust available and fuel flow, as plain numba functions.
+"""
+Propulsion: thrust available and fuel flow, as plain numba functions.
 
 Thrust available follows the density-ratio lapse commonly used for high-bypass turbofans in
 cruise performance work, T_avail = n T_static sigma^x with sigma = rho / rho_SL (e.g. Ruijgrok,
@@ -9,9 +10,8 @@ It neglects the Mach lapse; the aircraft YAML says where its numbers come from.
 Fuel flow is TSFC x thrust with a constant thrust-specific fuel consumption (the seed's c_t).
 """
 
-from numba import njit
-
 from cruise_planner.physics.atmosphere import SEA_LEVEL_DENSITY_KGPM3
+from numba import njit
 
 
 @njit(cache=True)

@@ -1,20 +1,25 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""The route request as plain values (SI units, degrees for positions) and its validation.
+"""
+The route request as plain values (SI units, degrees for positions) and its validation.
 
 Every range check of the project lives in :func:`validate_request`; the ROS node and the
 command line only convert their inputs into a RouteRequest. Field names in messages are the
 ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the culprit.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field
 import math
 
 from cruise_planner.physics import geodesy
-from cruise_planner.physics.aerodynamics import drag_coefficient, dynamic_pressure_pa
-from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M, isa_state
+from cruise_planner.physics.aerodynamics import drag_coefficient
+from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
+from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
-from cruise_planner.physics.errors import INFEASIBLE, PlanningError
+from cruise_planner.physics.errors import INFEASIBLE
+from cruise_planner.physics.errors import PlanningError
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.propulsion import thrust_available_n
@@ -66,7 +71,8 @@ def _shorten(text, limit=40):
 
 
 def validate_request(request, aircraft, max_samples):
-    """Check every field of a RouteRequest; raise PlanningError naming the first bad one.
+    """
+    Check every field of a RouteRequest; raise PlanningError naming the first bad one.
 
     ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
     unknown name); ``max_samples`` the cap on samples per trajectory.

@@ -2,7 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Result types of a plan: time series per model, a summary, and the models' comparison."""
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict
+from dataclasses import dataclass
+from dataclasses import fields
 import math
 
 import numpy as np
@@ -46,11 +48,11 @@ class Trajectory:
     distance_to_go_m: np.ndarray
 
     def __len__(self):
-        """Number of samples."""
+        """Return the number of samples."""
         return int(self.time_s.size)
 
     def as_dict(self):
-        """Mapping of series name to list of floats (JSON-ready)."""
+        """Return a mapping of series name to list of floats (JSON-ready)."""
         return {name: getattr(self, name).tolist() for name in TRAJECTORY_FIELDS}
 
     @classmethod
@@ -137,7 +139,7 @@ class RoutePlan:
     comparisons: list
 
     def model(self, name):
-        """The ModelResult of an Earth model by name."""
+        """Return the ModelResult of an Earth model by name."""
         for result in self.models:
             if result.earth_model == name:
                 return result

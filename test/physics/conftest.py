@@ -1,0 +1,23 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Shared fixtures of the physics tests: the B747, the Zagreb-London request."""
+
+from cruise_planner.config import load_aircraft
+from cruise_planner.config import load_routes
+from cruise_planner.physics import RouteRequest
+import pytest
+
+
+@pytest.fixture(scope='session')
+def b747():
+    """Load the B747 of config/aircraft/b747.yaml."""
+    return load_aircraft('b747')
+
+
+@pytest.fixture(scope='session')
+def zagreb_london(b747):
+    """Return the seed's case: Zagreb-London, 11000 m, Mach 0.9, 283175.7 kg, flat + rotating."""
+    routes, default = load_routes()
+    (lat1, lon1), (lat2, lon2) = routes[default]
+    return RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, b747.reference_mass_kg, 'b747',
+                        ('flat', 'rotating_sphere'), route_id='zagreb_london')

@@ -1,0 +1,78 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The fast path (compiled RK4) against the reference path: speed never changes results.
+
+Reference: scipy's DOP853 at rtol 1e-12 on the same equations; and the same kernel run by
+the Python interpreter (NUMBA_DISABLE_JIT=1 in a subprocess) against the compiled one.
+Stated tolerance of the fast path at its defaults (15 s steps): 1 m in position, 1 ms in
+time, 0.01 kg in fuel, 1e-5 rad (0.0006 deg) in angles along the whole trajectory.
+"""
+
+import dataclasses
+import json
+import os
+import subprocess
+import sys
+
+from cruise_planner.physics import plan
+from cruise_planner.physics import PlannerSettings
+import numpy as np
+import pytest
+
+
+@pytest.mark.parametrize('wind', [(0.0, 0.0), (35.0, -15.0)])
+def test_rk4_equals_dop853(zagreb_london, b747, wind):
+    request = dataclasses.replace(
+        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'),
+        wind_east_mps=wind[0], wind_north_mps=wind[1])
+    fast = plan(request, b747)
+    reference = plan(dataclasses.replace(request, integrator='adaptive'), b747,
+                     PlannerSettings(adaptive_rtol=1e-12))
+    for f, r in zip(fast.models, reference.models):
+        ft, rt = f.trajectory, r.trajectory
+        assert len(ft) == len(rt)
+        assert ft.time_s[-1] == pytest.approx(rt.time_s[-1], abs=1e-3)
+        position_error = 6371e3 * np.radians(np.hypot(
+            ft.latitude_deg - rt.latitude_deg,
+            (ft.longitude_deg - rt.longitude_deg) * np.cos(np.radians(rt.latitude_deg))))
+        assert np.max(position_error) < 1.0, f.earth_model
+        assert np.max(np.abs(ft.mass_kg - rt.mass_kg)) < 0.01
+        for name in ('bank_angle_rad', 'course_rad', 'heading_rad', 'flight_path_angle_rad'):
+            assert np.max(np.abs(getattr(ft, name) - getattr(rt, name))) < 1e-5, name
+
+
+_INTERPRETED = r"""
+import json, sys
+import numpy as np
+from cruise_planner.config import load_aircraft
+from cruise_planner.physics import RouteRequest, PlannerSettings
+from cruise_planner.physics.planner import kernel_parameters, initial_state
+from cruise_planner.physics import layout as L
+from cruise_planner.physics.guidance import evaluate
+request = RouteRequest(**json.loads(sys.argv[1]))
+out = []
+for model in request.earth_models:
+    p = kernel_parameters(request, load_aircraft('b747'), model, PlannerSettings())
+    y = initial_state(request, p)
+    y[L.LATITUDE] += 0.01; y[L.COURSE] += 0.02; y[L.GAMMA] = 0.001; y[L.ALTITUDE] += 30
+    dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)
+    evaluate(y, p, dydt, aux)
+    out.append(np.concatenate([dydt, aux]).tolist())
+print(json.dumps(out))
+"""
+
+
+def test_compiled_kernel_equals_interpreted_python(zagreb_london):
+    request = dataclasses.replace(
+        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'), wind_east_mps=20.0)
+    argument = json.dumps(dataclasses.asdict(request))
+    results = []
+    for disable in ('0', '1'):
+        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
+        output = subprocess.run([sys.executable, '-c', _INTERPRETED, argument], env=env,
+                                check=True, capture_output=True, text=True).stdout
+        results.append(np.array(json.loads(output)))
+    compiled, interpreted = results
+    assert np.isfinite(compiled).all()
+    assert compiled == pytest.approx(interpreted, rel=1e-12, abs=1e-15)

@@ -1,0 +1,74 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""The `cruise-planner plan` command line contract, run as a real process."""
+
+import json
+import os
+import subprocess
+import sys
+
+from geographiclib.geodesic import Geodesic
+import pytest
+
+SUMMARY_KEYS = {'flight_time_s', 'fuel_burned_kg', 'ground_distance_m', 'great_circle_distance_m',
+                'arrival_latitude_deg', 'arrival_longitude_deg', 'arrival_miss_m',
+                'max_abs_cross_track_m', 'mean_bank_deg', 'max_abs_bank_deg',
+                'mean_lift_coefficient', 'mean_drag_coefficient'}
+
+
+def run_cli(*arguments):
+    """Run cruise-planner in a subprocess; (exit code, stdout, stderr)."""
+    done = subprocess.run([sys.executable, '-m', 'cruise_planner.cli', *arguments],
+                          capture_output=True, text=True, timeout=120, env=dict(os.environ))
+    return done.returncode, done.stdout, done.stderr
+
+
+def test_plan_defaults_to_the_seed_case_as_json():
+    code, out, err = run_cli('plan', '--json')
+    assert code == 0, err
+    data = json.loads(out)
+    assert set(data) == {'route', 'models', 'comparison'}
+    assert list(data['models']) == ['flat', 'rotating_sphere']
+    assert data['route']['mach'] == 0.9 and data['route']['cruise_altitude_m'] == 11000.0
+    assert data['route']['mass_kg'] == 283175.7
+    for model in data['models'].values():
+        assert SUMMARY_KEYS <= set(model['summary'])
+        lengths = {len(series) for series in model['trajectory'].values()}
+        assert len(lengths) == 1
+    rotating = data['models']['rotating_sphere']['summary']
+    miss = Geodesic(6371e3, 0).Inverse(rotating['arrival_latitude_deg'],
+                                       rotating['arrival_longitude_deg'],
+                                       51.50972222222222, -0.11805555555555555)['s12']
+    assert miss < 1000.0
+    assert 'rotating_sphere_vs_flat' in data['comparison']
+
+
+def test_negative_coordinates_as_people_type_them():
+    code, out, err = run_cli('plan', '--origin', '-33.94,151.17', '--destination',
+                             '-37.67,144.84', '--models', 'sphere', '--json')
+    assert code == 0, err
+    route = json.loads(out)['route']
+    assert (route['origin_latitude_deg'], route['origin_longitude_deg']) == (-33.94, 151.17)
+
+
+def test_readable_table_without_json():
+    code, out, _ = run_cli('plan', '--models', 'flat,rotating_sphere')
+    assert code == 0
+    assert 'rotating_sphere - flat' in out and 'mean bank [deg]' in out
+
+
+@pytest.mark.parametrize('arguments, field', [
+    (('--origin', '91,0'), 'origin.latitude'),
+    (('--mach', '0'), 'mach'),
+    (('--mass-kg', 'nan'), 'mass_kg'),
+    (('--models', 'flat,moon'), 'earth_models'),
+    (('--aircraft', 'a380'), 'aircraft'),
+    (('--sample-interval-s', '0.000001'), 'sample_interval_s'),
+    (('--origin', 'north'), '--origin'),
+])
+def test_bad_input_exits_2_with_one_line(arguments, field):
+    code, out, err = run_cli('plan', *arguments)
+    assert code == 2
+    assert out == ''
+    assert len(err.strip().splitlines()) == 1
+    assert field in err
