@@ -1,0 +1,195 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""The demo (scripts/demo.py) end to end: real nodes, service calls, bag, figures, summary."""
+
+import json
+import os
+from pathlib import Path
+import subprocess
+import sys
+import time
+
+from cruise_planner import plots
+from cruise_planner.bag_reading import read_plan_messages
+from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DEMO = ROOT / 'scripts' / 'demo.py'
+SAMPLE_INTERVAL_S = 120.0
+CASES = {'zagreb_london': ('', 0.0), 'zagreb_london_wind': ('wind_', 40.0)}
+MODELS = ('flat', 'rotating_sphere')
+#: Summary fields that depend on the run, not on the request.
+RUN_DEPENDENT = ('compute_time_s', 'header')
+
+
+def _domain_id(offset):
+    """Return a ROS_DOMAIN_ID (1-101) for this test process, apart from the demo default."""
+    return 1 + (os.getpid() + offset) % 101
+
+
+def _run_demo(out_dir, *extra, timeout_s=90):
+    command = [sys.executable, str(DEMO), '--out', str(out_dir), *extra]
+    begin = time.monotonic()
+    completed = subprocess.run(command, capture_output=True, text=True, timeout=timeout_s,
+                               cwd=str(ROOT))
+    return completed, time.monotonic() - begin
+
+
+@pytest.fixture(scope='module')
+def demo_run(tmp_path_factory):
+    """Run the demo once with a coarse sample interval; (out_dir, completed, seconds)."""
+    out_dir = tmp_path_factory.mktemp('demo') / 'out'
+    completed, seconds = _run_demo(out_dir, '--sample-interval-s', str(SAMPLE_INTERVAL_S),
+                                   '--domain-id', str(_domain_id(0)))
+    assert completed.returncode == 0, completed.stdout + completed.stderr
+    return out_dir, completed, seconds
+
+
+@pytest.mark.timeout(120)
+def test_demo_runs_and_prints_the_summary(demo_run):
+    _, completed, seconds = demo_run
+    assert seconds < 90
+    out = completed.stdout
+    for text in ('flight time [s]', 'fuel [kg]', 'ground distance [km]', 'great circle [km]',
+                 'arrival miss [m]', 'max cross-track [m]', 'mean bank [deg]',
+                 'Differences between the models', 'rotating_sphere - flat',
+                 'Effect of the wind', 'planner_node exit 0, logger_node exit 0'):
+        assert text in out, text
+    stage_lines = [line for line in out.splitlines() if line.startswith('[')]
+    assert len(stage_lines) >= 7 and all(' s] ' in line for line in stage_lines)
+
+
+@pytest.mark.timeout(120)
+def test_every_figure_file(demo_run):
+    out_dir, _, _ = demo_run
+    expected = sorted(prefix + name for prefix, _ in CASES.values()
+                      for name in plots.FIGURE_NAMES)
+    assert sorted(p.name for p in (out_dir / 'figures').iterdir()) == expected
+    for name in expected:
+        data = (out_dir / 'figures' / name).read_bytes()
+        assert data[:8] == b'\x89PNG\r\n\x1a\n' and len(data) > 20000, name
+    summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
+    assert sorted(Path(p).name for p in summary['files']['figures']) == expected
+    assert (out_dir / 'summary.md').read_text(encoding='utf-8').startswith('# cruise_planner')
+
+
+@pytest.mark.timeout(120)
+def test_summary_equals_the_service_response(demo_run):
+    out_dir, _, _ = demo_run
+    summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
+    responses = json.loads((out_dir / 'responses.json').read_text(encoding='utf-8'))
+    assert set(summary['cases']) == set(CASES) == set(responses)
+    for route_id, response in responses.items():
+        assert response['success'] is True
+        case = summary['cases'][route_id]
+        assert [s['earth_model'] for s in response['summaries']] == list(MODELS)
+        for message in response['summaries']:
+            entry = case['models'][message['earth_model']]
+            for key, value in message.items():
+                if key != 'header':
+                    assert entry[key] == value, (route_id, key)
+            assert entry['route_id'] == route_id
+        assert len(case['comparisons']) == len(response['comparisons']) == 1
+        for key, value in response['comparisons'][0].items():
+            assert case['comparisons'][0][key] == value, key
+        for trajectory in response['trajectories']:
+            assert len(trajectory['time_s']) < 100  # the coarse sample interval was used
+    for model in MODELS:
+        calm = summary['cases']['zagreb_london']['models'][model]
+        windy = summary['cases']['zagreb_london_wind']['models'][model]
+        assert summary['wind_effect'][model]['flight_time_difference_s'] == (
+            windy['flight_time_s'] - calm['flight_time_s'])
+        assert windy['flight_time_s'] > calm['flight_time_s']  # mostly a headwind
+
+
+def _independent_plan(wind_east_mps, route_id):
+    """physics.plan of the request the node resolves from zero fields, from config/."""
+    defaults = load_planner_defaults()
+    routes, _ = load_routes()
+    (lat1, lon1), (lat2, lon2) = routes[defaults['default_route']]
+    aircraft = load_aircraft(defaults['default_aircraft'])
+    request = RouteRequest(
+        lat1, lon1, lat2, lon2, defaults['default_cruise_altitude_m'], defaults['default_mach'],
+        aircraft.reference_mass_kg, aircraft.name, tuple(defaults['default_earth_models']),
+        wind_east_mps=wind_east_mps, sample_interval_s=SAMPLE_INTERVAL_S,
+        integrator=defaults['default_integrator'], route_id=route_id)
+    settings = PlannerSettings(max_samples=defaults['max_samples'],
+                               rk4_max_step_s=defaults['rk4_max_step_s'],
+                               bank_limit_deg=defaults['bank_limit_deg'])
+    return plan(request, aircraft, settings)
+
+
+@pytest.mark.timeout(120)
+def test_summary_equals_an_independent_physics_plan(demo_run):
+    out_dir, _, _ = demo_run
+    summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
+    for route_id, (_, wind) in CASES.items():
+        expected = _independent_plan(wind, route_id)
+        case = summary['cases'][route_id]
+        for result in expected.models:
+            entry = case['models'][result.earth_model]
+            mine = result.summary.as_dict()
+            entry_flat = dict(entry, arrival_latitude_deg=entry['arrival']['latitude'],
+                              arrival_longitude_deg=entry['arrival']['longitude'],
+                              arrival_altitude_m=entry['arrival']['altitude'])
+            for key, value in mine.items():
+                if key in RUN_DEPENDENT:
+                    continue
+                if isinstance(value, str):
+                    assert entry_flat[key] == value, key
+                else:
+                    assert entry_flat[key] == pytest.approx(value, rel=1e-12, abs=1e-9), key
+        comparison = expected.comparisons[0].as_dict()
+        for key, value in comparison.items():
+            got = case['comparisons'][0][key]
+            assert got == (value if isinstance(value, str) else pytest.approx(value, rel=1e-12,
+                                                                              abs=1e-9)), key
+
+
+@pytest.mark.timeout(120)
+def test_the_bag_is_readable_and_plots(demo_run, tmp_path):
+    out_dir, _, _ = demo_run
+    messages = read_plan_messages(out_dir / 'bag')
+    topics = {topic for topic, _, _ in messages}
+    assert {'/cruise_planner/trajectory', '/cruise_planner/summary'} <= topics
+    responses = json.loads((out_dir / 'responses.json').read_text(encoding='utf-8'))
+    recorded = {(m.route_id, m.earth_model): m for topic, _, m in messages
+                if topic == '/cruise_planner/trajectory'}
+    assert set(recorded) == {(r, m) for r in CASES for m in MODELS}
+    for route_id, response in responses.items():
+        for trajectory in response['trajectories']:
+            message = recorded[(route_id, trajectory['earth_model'])]
+            for name in TRAJECTORY_FIELDS:
+                np.testing.assert_array_equal(getattr(message, name), trajectory[name])
+    csvs = sorted(p.name for p in (out_dir / 'bag' / 'csv').glob('*.csv'))
+    assert csvs == sorted(f'{r}_{m}.csv' for r in CASES for m in MODELS)
+    files = plots.plot_command(str(out_dir / 'bag'), str(tmp_path))
+    assert sorted(Path(p).name for p in files) == sorted(
+        f'{r}_{n}' for r in CASES for n in plots.FIGURE_NAMES)
+
+
+@pytest.mark.timeout(60)
+def test_a_failing_node_stops_the_demo_cleanly(tmp_path):
+    params = tmp_path / 'planner.yaml'
+    text = (ROOT / 'config' / 'planner.yaml').read_text(encoding='utf-8')
+    params.write_text(text.replace('default_aircraft: b747', 'default_aircraft: no_such_jet'),
+                      encoding='utf-8')
+    out_dir = tmp_path / 'out'
+    completed, seconds = _run_demo(out_dir, '--params-file', str(params),
+                                   '--domain-id', str(_domain_id(50)), timeout_s=50)
+    assert completed.returncode == 1
+    assert 'demo: error: planner_node exited early' in completed.stderr
+    assert 'no_such_jet' in completed.stderr
+    assert 'logger_node exit 0' in completed.stdout  # the other node was stopped with SIGINT
+    assert not (out_dir / 'summary.json').exists()
+
+
+def test_bad_options_are_refused(tmp_path):
+    completed, _ = _run_demo(tmp_path, '--domain-id', '150', timeout_s=30)
+    assert completed.returncode == 2 and '--domain-id' in completed.stderr
+    completed, _ = _run_demo(tmp_path, '--params-file', str(tmp_path / 'none.yaml'),
+                             timeout_s=30)
+    assert completed.returncode == 1 and 'not found' in completed.stderr
