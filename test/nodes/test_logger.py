@@ -1,0 +1,249 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Logger node tests: the planner and the logger as separate processes on ROS_DOMAIN_ID 71.
+
+The bag is read back in a ``python -I`` child process with rosbags and only the definitions
+stored in the bag (no import of cruise_planner, cruise_planner_msgs or rclpy there), and
+compared field by field with what a test subscriber received.
+"""
+
+import csv
+import importlib.util
+import json
+from pathlib import Path
+import signal
+import sys
+import time
+
+import pytest
+
+DOMAIN_ID = 71
+
+
+def _helpers():
+    name = 'logger_fixtures'
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(
+            name, Path(__file__).with_name('logger_fixtures.py'))
+        sys.modules[name] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules[name])
+    return sys.modules[name]
+
+
+lf = _helpers()
+TRAJECTORY, HEADING, SUMMARY = lf.TOPICS
+
+
+@pytest.fixture
+def procs(tmp_path):
+    """Start processes for one test; end every one of them afterwards."""
+    processes = lf.Processes(DOMAIN_ID, tmp_path)
+    yield processes
+    processes.end_all()
+
+
+@pytest.fixture
+def client():
+    """Run the in-process test subscriber and plan_route client."""
+    plan_client = lf.PlanClient(DOMAIN_ID)
+    yield plan_client
+    plan_client.close()
+
+
+def _wait_logger_ready(logger):
+    lf.wait_for(lambda: 'recording' in logger.output() or not logger.alive(), 30.0,
+                message='the logger to start')
+    assert logger.alive(), logger.output()
+
+
+def _csv_rows(path):
+    with open(path, newline='') as stream:
+        return list(csv.reader(stream))
+
+
+@pytest.mark.timeout(150)
+def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
+    """One plan before the logger starts, three after, SIGTERM: the bag equals what was sent."""
+    output_dir = tmp_path / 'rec'
+    procs.planner()
+    client.plan()                                  # before the logger exists
+    logger = procs.logger(output_dir)
+    _wait_logger_ready(logger)
+    # The late-joining logger records the earlier plan (transient local).
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0,
+                message='the plan published before the logger started, on disk')
+    for _ in range(3):
+        client.plan()
+    time.sleep(0.5)                                # let the logger receive the last messages
+    assert logger.stop(signal.SIGTERM) == 0, logger.output()
+    assert 'Traceback' not in logger.output()
+
+    bag = lf.read_bag_isolated(output_dir)
+    assert bag['parts'], 'no bag part written'
+    for topic, msgtype, fmt, digest in bag['storage']:
+        assert fmt == 'MSG' and digest.startswith('RIHS01_'), (topic, fmt, digest)
+    for topic in lf.TOPICS:
+        expected = client.plain(topic)
+        recorded = [m for t, _, m in bag['messages'] if t == topic]
+        assert len(expected) == 8, (topic, len(expected))
+        assert len(recorded) == len(expected), (topic, len(recorded), len(expected))
+        for i, (sent, got) in enumerate(zip(expected, recorded)):
+            differences = lf.field_differences(sent, got)
+            assert not differences, f'{topic} message {i}: {differences}'
+    stamps = [t for _, t, _ in bag['messages']]
+    assert stamps == sorted(stamps)
+
+    # One CSV per trajectory, in the order received: row count and columns equal the message.
+    trajectories = client.plain(TRAJECTORY)
+    seen = {}
+    for msg in trajectories:
+        stem = f'{msg["route_id"]}_{msg["earth_model"]}'
+        seen[stem] = seen.get(stem, 0) + 1
+        name = f'{stem}.csv' if seen[stem] == 1 else f'{stem}_{seen[stem]}.csv'
+        rows = _csv_rows(output_dir / 'csv' / name)
+        arrays = [k for k, v in msg.items() if isinstance(v, list)]
+        assert rows[0] == arrays
+        assert len(rows) - 1 == len(msg['time_s'])
+        for column, name_ in enumerate(arrays):
+            assert [float(r[column]) for r in rows[1:]] == msg[name_], name_
+    assert len(list((output_dir / 'csv').glob('*.csv'))) == len(trajectories)
+
+
+@pytest.mark.timeout(60)
+def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, tmp_path):
+    """Each part is a rosbag2 v9 MCAP bag; its type hashes equal rosidl's (ros2 bag play)."""
+    import yaml
+    output_dir = tmp_path / 'rec'
+    procs.planner()
+    client.plan()
+    logger = procs.logger(output_dir)
+    _wait_logger_ready(logger)
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
+    share = lf.ROOT / '.venv' / 'share' / 'cruise_planner_msgs' / 'msg'
+    for part in sorted(output_dir.glob('part_*')):
+        info = yaml.safe_load((part / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+        assert info['version'] == 9 and info['storage_identifier'] == 'mcap'
+        for path in info['relative_file_paths']:
+            assert (part / path).read_bytes()[:8] == b'\x89MCAP0\r\n'
+        for entry in info['topics_with_message_count']:
+            meta = entry['topic_metadata']
+            assert meta['serialization_format'] == 'cdr'
+            assert meta['offered_qos_profiles'][0]['durability'] == 'transient_local'
+            name = meta['type'].rsplit('/', 1)[1]
+            description = json.loads((share / f'{name}.json').read_text())
+            hashes = {h['type_name']: h['hash_string'] for h in description['type_hashes']}
+            assert meta['type_description_hash'] == hashes[meta['type']]
+    assert logger.stop(signal.SIGINT) == 0
+
+
+@pytest.mark.timeout(60)
+def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, client, tmp_path):
+    """ENOTDIR output_dir: a clear error, no crash; after output_dir is fixed nothing is lost."""
+    blocker = tmp_path / 'blocker'
+    blocker.write_text('a file, not a directory')
+    bad_dir = blocker / 'rec'
+    procs.planner()
+    client.plan()
+    logger = procs.logger(bad_dir)
+    _wait_logger_ready(logger)
+    lf.wait_for(lambda: 'cannot write bag part' in logger.output(), 20.0,
+                message='the write error in the log')
+    text = logger.output()
+    assert str(blocker) in text and 'ENOTDIR' in text, text
+    assert 'Traceback' not in text
+    time.sleep(1.5)                                # retries fail quietly; the node stays up
+    assert logger.alive()
+
+    good_dir = tmp_path / 'good'
+    result = _set_parameter(client, 'output_dir', str(good_dir))
+    assert result.successful, result.reason
+    lf.wait_for(lambda: lf.recorded_count(good_dir) >= 6, 20.0,
+                message='the kept messages written to the new output_dir')
+    assert 'works again' in logger.output()
+    assert logger.stop(signal.SIGTERM) == 0
+    assert lf.recorded_count(good_dir) == 6
+
+
+@pytest.mark.timeout(60)
+def test_csv_error_does_not_stop_the_bag(procs, client, tmp_path):
+    """A CSV that cannot be written is logged (path, errno); the bag still gets everything."""
+    output_dir = tmp_path / 'rec'
+    output_dir.mkdir()
+    (output_dir / 'csv').write_text('a file where the csv folder would go')
+    procs.planner()
+    client.plan()
+    logger = procs.logger(output_dir)
+    _wait_logger_ready(logger)
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
+    lf.wait_for(lambda: 'cannot write CSV' in logger.output(), 10.0, message='the CSV error')
+    assert 'EEXIST' in logger.output() or 'ENOTDIR' in logger.output(), logger.output()
+    client.plan()
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 12, 20.0, message='the next plan')
+    assert logger.alive()
+    assert logger.stop(signal.SIGTERM) == 0
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize('argument, words', [
+    ('topics:=[trajectory, bogus]', ['topics', 'bogus', 'allowed']),
+    ('topics:=[heading, /cruise_planner/heading]', ['topics', 'twice']),
+    ("output_dir:=' padded '", ['output_dir', 'white space']),
+    ('write_csv:=maybe', ['write_csv', 'BOOL']),
+    ('output_dir:=7', ['output_dir', 'STRING']),
+])
+def test_bad_parameters_at_start_exit_2(procs, tmp_path, argument, words):
+    """A bad parameter value at start: exit code 2 and one clear error line."""
+    logger = procs.start('logger', [lf.VENV_BIN / 'logger_node', '--ros-args', '-p', argument])
+    code = logger.popen.wait(30)
+    text = logger.output()
+    assert code == 2, text
+    error_lines = [line for line in text.splitlines() if line.startswith('error:')]
+    assert len(error_lines) == 1, text
+    for word in words:
+        assert word in error_lines[0], error_lines[0]
+    assert 'Traceback' not in text
+
+
+def _set_parameter(client, name, value):
+    from rcl_interfaces.msg import Parameter, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.parameter import Parameter as RclpyParameter
+    setter = client.node.create_client(SetParameters, '/cruise_logger/set_parameters')
+    try:
+        assert setter.wait_for_service(timeout_sec=10.0)
+        parameter_value = RclpyParameter('x', value=value).get_parameter_value()
+        request = SetParameters.Request(parameters=[Parameter(
+            name=name, value=ParameterValue(**{
+                field: getattr(parameter_value, field)
+                for field in ParameterValue.get_fields_and_field_types()}))])
+        future = setter.call_async(request)
+        lf.wait_for(future.done, 10.0, message=f'set_parameters {name}')
+        return future.result().results[0]
+    finally:
+        client.node.destroy_client(setter)
+
+
+@pytest.mark.timeout(60)
+def test_bad_parameters_on_set_are_rejected(procs, client, tmp_path):
+    """Setting unknown topics or a bad output_dir at run time is refused; good values apply."""
+    output_dir = tmp_path / 'rec'
+    logger = procs.logger(output_dir)
+    _wait_logger_ready(logger)
+    result = _set_parameter(client, 'topics', ['trajectory', 'weather'])
+    assert not result.successful and 'weather' in result.reason
+    result = _set_parameter(client, 'output_dir', 'bad\nname')
+    assert not result.successful and 'output_dir' in result.reason
+    result = _set_parameter(client, 'write_csv', 'yes please')
+    assert not result.successful
+    result = _set_parameter(client, 'topics', ['summary'])
+    assert result.successful, result.reason
+    procs.planner()
+    client.plan()
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2, 20.0, message='the summaries')
+    time.sleep(0.5)
+    assert logger.stop(signal.SIGTERM) == 0
+    bag = lf.read_bag_isolated(output_dir)
+    assert {t for t, _, _ in bag['messages']} == {SUMMARY}
+    assert len(bag['messages']) == 2
+    assert not (output_dir / 'csv').exists()
