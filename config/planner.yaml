@@ -14,3 +14,4 @@ cruise_planner:
     bank_limit_deg: 25.0
     history_depth: 10
     path_frame_id: route_enu
+    path_max_poses: 2000              # nav_msgs/Path per model thinned to this many poses; 0 = all

@@ -1,0 +1,297 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Conversion between cruise_planner_msgs messages and the physics core's plain types.
+
+No node and no I/O here: a PlanRoute request (service request or action goal, they have the
+same fields) becomes a :class:`RouteRequest` with the node's defaults resolved, and a
+:class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary / ModelComparison
+messages and one nav_msgs/Path per model.
+
+Defaults (the interface's convention): a zero number or an empty string/list means the node's
+default; origin and destination both at (0, 0) mean the default route; mass 0 means the
+aircraft's reference mass. Anything else, NaN and negative values included, is passed through
+unchanged, so that the physics validation (the one place for range checks) names the field.
+
+float64[] fields are filled with ``array.array('d', ndarray.tobytes())``: rosidl's setter
+accepts an array.array without a per-element check. Measured here for 64 000 samples: 0.06 ms,
+against 3.7 ms for ``array.array('d', ndarray)`` (element-wise iteration); a numpy array
+itself is rejected by the setter (not a Sequence).
+
+nav_msgs/Path is the exception to "build a message object": one PoseStamped object per sample
+cost ~25 us in rclpy (over half the service time of a Zagreb-London plan), so
+:func:`path_cdr` writes the serialised form (CDR, as rclpy.serialization.serialize_message
+gives it) directly for ``Publisher.publish(bytes)``; a test keeps it equal to
+:func:`path_msg`, the readable reference.
+"""
+
+import array
+from dataclasses import dataclass
+import struct
+
+from builtin_interfaces.msg import Time
+from cruise_planner.physics import PlanningError, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.physics.errors import CANCELED, INFEASIBLE, INVALID_REQUEST
+from cruise_planner_msgs.msg import (
+    GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
+from cruise_planner_msgs.srv import PlanRoute
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+import numpy as np
+from std_msgs.msg import Header
+
+#: Error codes of the PlanRoute response / result (the same constants in both).
+NONE = PlanRoute.Response.NONE
+INVALID = PlanRoute.Response.INVALID_REQUEST
+INFEASIBLE_CODE = PlanRoute.Response.INFEASIBLE
+BUSY = PlanRoute.Response.BUSY
+CANCELED_CODE = PlanRoute.Response.CANCELED
+INTERNAL = PlanRoute.Response.INTERNAL
+
+_CODE_OF_KIND = {INVALID_REQUEST: INVALID, INFEASIBLE: INFEASIBLE_CODE, CANCELED: CANCELED_CODE}
+
+#: Names of the codes, for logs.
+CODE_NAMES = {NONE: 'NONE', INVALID: 'INVALID_REQUEST', INFEASIBLE_CODE: 'INFEASIBLE',
+              BUSY: 'BUSY', CANCELED_CODE: 'CANCELED', INTERNAL: 'INTERNAL'}
+
+#: The float64[] series of HeadingProfile.msg.
+HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
+                  'bank_angle_rad')
+
+#: RouteSummary.msg fields not copied one-to-one from physics.Summary.
+_SUMMARY_SPECIAL = ('header', 'route_id', 'arrival')
+
+
+def error_code(error):
+    """Return the PlanRoute error code of a PlanningError (by its kind); INTERNAL if unknown."""
+    return _CODE_OF_KIND.get(getattr(error, 'kind', None), INTERNAL)
+
+
+@dataclass(frozen=True)
+class Defaults:
+    """The node's defaults for a request's zero/empty fields (SI units, degrees)."""
+
+    aircraft: str
+    cruise_altitude_m: float
+    mach: float
+    earth_models: tuple
+    integrator: str
+    sample_interval_s: float
+    route_id: str
+    origin_deg: tuple
+    destination_deg: tuple
+
+
+def float_array(values):
+    """Return a float64[] field value (array.array of type 'd') from an array or sequence."""
+    return array.array('d', np.ascontiguousarray(values, dtype=np.float64).tobytes())
+
+
+def _is_default_route(request):
+    return (request.origin.latitude == 0.0 and request.origin.longitude == 0.0
+            and request.destination.latitude == 0.0 and request.destination.longitude == 0.0)
+
+
+def aircraft_name(request, defaults):
+    """Return the aircraft a request names, or the default one for an empty name."""
+    return request.aircraft if request.aircraft != '' else defaults.aircraft
+
+
+def to_route_request(request, defaults, aircraft):
+    """
+    Convert a PlanRoute request or goal message to a RouteRequest, defaults resolved.
+
+    ``aircraft`` is the Aircraft of :func:`aircraft_name` (its reference mass is the default
+    mass). Values are not range-checked here: physics.validate_request does that.
+    """
+    if _is_default_route(request):
+        (lat1, lon1), (lat2, lon2) = defaults.origin_deg, defaults.destination_deg
+        default_id = defaults.route_id
+    else:
+        lat1, lon1 = request.origin.latitude, request.origin.longitude
+        lat2, lon2 = request.destination.latitude, request.destination.longitude
+        default_id = 'route'
+    models = tuple(request.earth_models) if len(request.earth_models) else tuple(
+        defaults.earth_models)
+
+    def default_if_zero(value, default):
+        return default if value == 0.0 else float(value)
+    return RouteRequest(
+        origin_latitude_deg=float(lat1), origin_longitude_deg=float(lon1),
+        destination_latitude_deg=float(lat2), destination_longitude_deg=float(lon2),
+        cruise_altitude_m=default_if_zero(request.cruise_altitude_m, defaults.cruise_altitude_m),
+        mach=default_if_zero(request.mach, defaults.mach),
+        mass_kg=default_if_zero(request.mass_kg, aircraft.reference_mass_kg),
+        aircraft=aircraft.name, earth_models=models,
+        wind_east_mps=float(request.wind_mps.x), wind_north_mps=float(request.wind_mps.y),
+        sample_interval_s=default_if_zero(request.sample_interval_s,
+                                          defaults.sample_interval_s),
+        integrator=request.integrator if request.integrator != '' else defaults.integrator,
+        route_id=request.route_id if request.route_id != '' else default_id)
+
+
+def make_header(stamp=None, frame_id=''):
+    """Return a std_msgs/Header with the given builtin_interfaces/Time stamp and frame."""
+    return Header(stamp=stamp if stamp is not None else Time(), frame_id=frame_id)
+
+
+def trajectory_msg(trajectory, route_id, earth_model, header):
+    """Return a cruise_planner_msgs/Trajectory of a physics Trajectory."""
+    msg = Trajectory(header=header, route_id=route_id, earth_model=earth_model)
+    for name in TRAJECTORY_FIELDS:
+        setattr(msg, name, float_array(getattr(trajectory, name)))
+    return msg
+
+
+def heading_msg(trajectory, route_id, earth_model, header):
+    """Return a cruise_planner_msgs/HeadingProfile of a physics Trajectory."""
+    msg = HeadingProfile(header=header, route_id=route_id, earth_model=earth_model)
+    for name in HEADING_FIELDS:
+        setattr(msg, name, float_array(getattr(trajectory, name)))
+    return msg
+
+
+def summary_msg(summary, route_id, header):
+    """Return a cruise_planner_msgs/RouteSummary of a physics Summary."""
+    msg = RouteSummary(header=header, route_id=route_id)
+    msg.arrival = GeoPoint(latitude=float(summary.arrival_latitude_deg),
+                           longitude=float(summary.arrival_longitude_deg),
+                           altitude=float(summary.arrival_altitude_m))
+    for name, kind in RouteSummary.get_fields_and_field_types().items():
+        if name in _SUMMARY_SPECIAL:
+            continue
+        value = getattr(summary, name)
+        if kind == 'string':
+            value = str(value)
+        elif kind == 'double':
+            value = float(value)
+        else:
+            value = int(value)
+        setattr(msg, name, value)
+    return msg
+
+
+def comparison_msg(comparison):
+    """Return a cruise_planner_msgs/ModelComparison of a physics Comparison."""
+    msg = ModelComparison()
+    for name, kind in ModelComparison.get_fields_and_field_types().items():
+        value = getattr(comparison, name)
+        setattr(msg, name, str(value) if kind == 'string' else float(value))
+    return msg
+
+
+def enu_yaw_rad(course_rad):
+    """Return the ENU yaw (REP 103: from east, counter-clockwise) of a course (from north)."""
+    return np.pi / 2.0 - np.asarray(course_rad, dtype=float)
+
+
+def _add_seconds(stamp, seconds):
+    total_ns = stamp.sec * 1_000_000_000 + stamp.nanosec + int(round(seconds * 1e9))
+    return Time(sec=int(total_ns // 1_000_000_000), nanosec=int(total_ns % 1_000_000_000))
+
+
+def path_indices(sample_count, max_poses):
+    """Return the indices of the samples kept in a Path: evenly spread, both ends kept."""
+    if max_poses <= 0 or sample_count <= max_poses:
+        return np.arange(sample_count)
+    return np.unique(np.linspace(0, sample_count - 1, max(2, max_poses)).round().astype(int))
+
+
+def path_msg(trajectory, header, max_poses=0):
+    """
+    Return the nav_msgs/Path of a trajectory in the local ENU frame of the route's origin.
+
+    Position x = east_m, y = north_m, z = altitude_m; orientation a yaw of pi/2 - course
+    about z (REP 103). Each pose is stamped departure (header.stamp) + time_s. With
+    ``max_poses`` > 0 the path is thinned to at most that many poses (first and last kept),
+    which is plenty for a display.
+    """
+    keep = path_indices(len(trajectory), int(max_poses))
+    half_yaw = enu_yaw_rad(trajectory.course_rad[keep]) / 2.0
+    qz, qw = np.sin(half_yaw).tolist(), np.cos(half_yaw).tolist()
+    east = trajectory.east_m[keep].tolist()
+    north = trajectory.north_m[keep].tolist()
+    up = trajectory.altitude_m[keep].tolist()
+    times = trajectory.time_s[keep].tolist()
+    poses = []
+    for i in range(len(keep)):
+        pose = PoseStamped()
+        pose.header.stamp = _add_seconds(header.stamp, times[i])
+        pose.header.frame_id = header.frame_id
+        position = pose.pose.position
+        position.x, position.y, position.z = east[i], north[i], up[i]
+        orientation = pose.pose.orientation
+        orientation.z, orientation.w = qz[i], qw[i]
+        poses.append(pose)
+    return Path(header=header, poses=poses)
+
+
+def _cdr_string(buffer, text):
+    """Append a CDR string (4-aligned uint32 length with the NUL, bytes, NUL)."""
+    data = text.encode('utf-8') + b'\0'
+    _pad(buffer, 4)
+    buffer += struct.pack('<I', len(data))
+    buffer += data
+
+
+def _pad(buffer, alignment):
+    """Pad a CDR body (after the 4-byte encapsulation header) to the alignment."""
+    buffer += b'\0' * (-(len(buffer) - 4) % alignment)
+
+
+def path_cdr(trajectory, header, max_poses=0):
+    """Return the serialised (CDR, little endian) nav_msgs/Path of :func:`path_msg`."""
+    keep = path_indices(len(trajectory), int(max_poses))
+    half_yaw = enu_yaw_rad(trajectory.course_rad[keep]) / 2.0
+    times_ns = (header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
+                + np.round(trajectory.time_s[keep] * 1e9).astype(np.int64))
+    buffer = bytearray(b'\0\x01\0\0')
+    buffer += struct.pack('<iI', header.stamp.sec, header.stamp.nanosec)
+    _cdr_string(buffer, header.frame_id)
+    _pad(buffer, 4)
+    buffer += struct.pack('<I', len(keep))
+    frame = header.frame_id.encode('utf-8') + b'\0'
+    frame_part = struct.pack('<I', len(frame)) + frame
+    values = np.column_stack([
+        trajectory.east_m[keep], trajectory.north_m[keep], trajectory.altitude_m[keep],
+        np.zeros(len(keep)), np.zeros(len(keep)), np.sin(half_yaw), np.cos(half_yaw)])
+    values = np.ascontiguousarray(values, dtype='<f8')
+    seconds, nanoseconds = np.divmod(times_ns, 1_000_000_000)
+    for i in range(len(keep)):
+        _pad(buffer, 4)
+        buffer += struct.pack('<iI', int(seconds[i]), int(nanoseconds[i]))
+        buffer += frame_part
+        _pad(buffer, 8)
+        buffer += values[i].tobytes()
+    return bytes(buffer)
+
+
+def fill_result(result, route_plan, header):
+    """Fill a PlanRoute response or action result with a successful plan; returns it."""
+    route_id = route_plan.request.route_id
+    result.success = True
+    result.error_code = NONE
+    result.message = ''
+    result.trajectories = [trajectory_msg(m.trajectory, route_id, m.earth_model, header)
+                           for m in route_plan.models]
+    result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
+    result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
+    return result
+
+
+def fill_error(result, code, message):
+    """Fill a PlanRoute response or action result with an error; returns it."""
+    result.success = False
+    result.error_code = int(code)
+    result.message = str(message)
+    result.trajectories = []
+    result.summaries = []
+    result.comparisons = []
+    return result
+
+
+def error_message(error):
+    """Return the client-facing message of an error ('field: reason' for a PlanningError)."""
+    if isinstance(error, PlanningError):
+        return str(error)
+    return f'internal error: {type(error).__name__}: {error}'

@@ -1,0 +1,428 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The planner node (``cruise_planner``): route planning as a ROS 2 service and action.
+
+Interfaces (``~`` is ``/cruise_planner``):
+
+- service ``~/plan_route`` (cruise_planner_msgs/srv/PlanRoute);
+- action ``~/plan_route_action`` (cruise_planner_msgs/action/PlanRoute): feedback with the
+  model being planned and the fraction of the whole goal, from the physics progress callback;
+  cancelling stops the integration at the next chunk of samples;
+- topics ``~/trajectory``, ``~/heading``, ``~/summary`` (one message per requested model per
+  plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
+  (qos.plan_topic_qos) so that late subscribers get the latest plans.
+
+Concurrency: the service and the action share one reentrant callback group, so under the
+MultiThreadedExecutor of spin.run_node a long plan does not block a short one (the compiled
+kernels release the GIL). At most ``max_concurrent_requests`` plans run at once; past that a
+request is answered at once with BUSY. The executor has more threads than the largest allowed
+cap, so a BUSY answer (and parameter services, cancel requests) never waits for a plan.
+
+Robustness: every exception inside a callback becomes success=false with INTERNAL and is
+logged; nothing propagates into the executor. Parameters are range-checked by their
+descriptors and checked for meaning (known aircraft, route, models, integrator) by an on-set
+callback, at start (bad values: exit code 2) and when set at run time (rejected with a reason,
+the old value kept).
+"""
+
+import threading
+import time
+import traceback
+
+from cruise_planner import config
+from cruise_planner.nodes import convert
+from cruise_planner.nodes.qos import plan_topic_qos
+from cruise_planner.nodes.spin import run_node
+from cruise_planner.physics import (
+    MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
+from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
+from cruise_planner.physics.request import (
+    INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S)
+from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
+from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+from cruise_planner_msgs.srv import PlanRoute
+from nav_msgs.msg import Path
+import numpy as np
+from rcl_interfaces.msg import (
+    FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult)
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.exceptions import ParameterException
+from rclpy.node import Node
+
+NODE_NAME = 'cruise_planner'
+#: Upper end of max_concurrent_requests; the executor gets this many threads plus spares.
+MAX_CONCURRENT_LIMIT = 16
+SPARE_THREADS = 4
+#: Shortest interval between two action feedback messages (first and last always sent) [s].
+FEEDBACK_PERIOD_S = 0.005
+#: How long a finished goal's result is kept for a late get_result call [s].
+RESULT_TIMEOUT_S = 60
+LOG_ID_LENGTH = 40
+
+
+def _float(description, low, high, read_only=False):
+    return ParameterDescriptor(description=description, read_only=read_only,
+                               floating_point_range=[FloatingPointRange(
+                                   from_value=float(low), to_value=float(high), step=0.0)])
+
+
+def _int(description, low, high, read_only=False):
+    return ParameterDescriptor(description=description, read_only=read_only,
+                               integer_range=[IntegerRange(from_value=int(low),
+                                                           to_value=int(high), step=1)])
+
+
+def _text(description, read_only=False):
+    return ParameterDescriptor(description=description, read_only=read_only)
+
+
+#: (name, default value, descriptor). The defaults equal config/planner.yaml (a test checks).
+PARAMETERS = (
+    ('default_aircraft', 'b747', _text(
+        'Aircraft for requests with an empty aircraft: a name in config/aircraft/')),
+    ('default_cruise_altitude_m', 11000.0, _float(
+        'Cruise altitude for requests with cruise_altitude_m = 0 [m]', 1.0, MAX_ALTITUDE_M)),
+    ('default_mach', 0.9, _float('Cruise Mach number for requests with mach = 0 [-]', 0.1, 1.0)),
+    ('default_earth_models', ['flat', 'rotating_sphere'], _text(
+        'Earth models for requests with empty earth_models: each of '
+        f'{", ".join(MODEL_NAMES)} at most once')),
+    ('default_integrator', 'rk4', _text(
+        f'Integrator for requests with an empty integrator: one of {", ".join(INTEGRATORS)}')),
+    ('default_sample_interval_s', 30.0, _float(
+        'Output sample interval for requests with sample_interval_s = 0 [s]',
+        MIN_SAMPLE_INTERVAL_S, MAX_SAMPLE_INTERVAL_S)),
+    ('default_route', 'zagreb_london', _text(
+        'Route (a name in config/routes.yaml) for requests with origin and destination '
+        'both at (0, 0)')),
+    ('max_samples', 100000, _int(
+        'Cap on samples per trajectory; requests that would exceed it are INVALID_REQUEST',
+        100, 1000000)),
+    ('max_concurrent_requests', 4, _int(
+        'Plans computed at once (service and action together); more are answered BUSY',
+        1, MAX_CONCURRENT_LIMIT)),
+    ('rk4_max_step_s', 15.0, _float('Largest RK4 step [s] (the step divides the sample '
+                                    'interval)', 0.01, 600.0)),
+    ('bank_limit_deg', 25.0, _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
+    ('history_depth', 10, _int(
+        'Plans kept per topic for late subscribers (transient local keep-last depth)',
+        1, 1000, read_only=True)),
+    ('path_frame_id', 'route_enu', _text(
+        'frame_id of the published headers: the local ENU frame at the route origin')),
+    ('path_max_poses', 2000, _int(
+        'Most poses per published nav_msgs/Path (evenly thinned, ends kept); 0 = every '
+        'sample', 0, 1000000)),
+)
+
+
+def _shorten(text, limit=LOG_ID_LENGTH):
+    return text if len(text) <= limit else f'{text[:limit]}...({len(text)} chars)'
+
+
+class PlannerNode(Node):
+    """The ``cruise_planner`` node: PlanRoute service and action, plan topics."""
+
+    def __init__(self, **kwargs):
+        """
+        Declare and check the parameters, warm up the planner, create the interfaces.
+
+        Raises ValueError with a readable message for invalid parameters (spin.run_node then
+        exits with code 2). Keyword arguments go to rclpy.node.Node (context, cli_args, ...).
+        """
+        super().__init__(NODE_NAME, **kwargs)
+        try:
+            self._setup()
+        except Exception:
+            self.destroy_node()
+            raise
+
+    # --- set-up ---------------------------------------------------------------------------
+
+    def _setup(self):
+        self._routes, _ = config.load_routes()
+        self._known_aircraft = config.available_aircraft()
+        self._aircraft_cache = {}
+        self._aircraft_lock = threading.Lock()
+        self._slots_lock = threading.Lock()
+        self._active = 0
+        self._publish_lock = threading.Lock()
+        self._closing = threading.Event()
+        self.add_on_set_parameters_callback(self._check_parameters)
+        for name, value, descriptor in PARAMETERS:
+            try:
+                self.declare_parameter(name, value, descriptor)
+            except ParameterException as error:
+                raise ValueError(f'invalid parameter {name!r}: {error}') from None
+            except TypeError as error:
+                raise ValueError(f'invalid parameter {name!r}: {error}') from None
+        self._warm_up()
+
+        depth = self.get_parameter('history_depth').value
+        qos = plan_topic_qos(depth)
+        self._trajectory_pub = self.create_publisher(Trajectory, '~/trajectory', qos)
+        self._heading_pub = self.create_publisher(HeadingProfile, '~/heading', qos)
+        self._summary_pub = self.create_publisher(RouteSummary, '~/summary', qos)
+        self._path_pubs = {model: self.create_publisher(Path, f'~/path/{model}', qos)
+                           for model in MODEL_NAMES}
+        group = ReentrantCallbackGroup()
+        self._service = self.create_service(PlanRoute, '~/plan_route', self._on_service,
+                                            callback_group=group)
+        self._action = ActionServer(
+            self, PlanRouteAction, '~/plan_route_action', execute_callback=self._on_goal,
+            goal_callback=lambda goal: GoalResponse.ACCEPT,
+            cancel_callback=lambda goal_handle: CancelResponse.ACCEPT,
+            callback_group=group, result_timeout=RESULT_TIMEOUT_S)
+        self.get_logger().info(
+            f'ready: {self._service.srv_name} and {self.get_fully_qualified_name()}'
+            f'/plan_route_action; at most {self.get_parameter("max_concurrent_requests").value}'
+            ' concurrent plans')
+
+    def _warm_up(self):
+        """Plan the default route once: loads the compiled kernels, checks the defaults."""
+        started = time.perf_counter()
+        defaults, settings = self._snapshot()
+        try:
+            aircraft = self._aircraft(defaults.aircraft)
+            request = convert.to_route_request(PlanRoute.Request(), defaults, aircraft)
+            plan(request, aircraft, settings)
+        except PlanningError as error:
+            raise ValueError(f'the default parameters do not give a valid plan: {error}') \
+                from None
+        self.get_logger().debug(f'warm-up plan in {time.perf_counter() - started:.2f} s')
+
+    def _check_parameters(self, parameters):
+        """Check the meaning of new values (ranges are the descriptors' job)."""
+        for parameter in parameters:
+            reason = self._parameter_problem(parameter.name, parameter.value)
+            if reason is not None:
+                return SetParametersResult(successful=False,
+                                           reason=f'{parameter.name}: {reason}')
+        return SetParametersResult(successful=True)
+
+    def _parameter_problem(self, name, value):
+        if name == 'default_aircraft' and value not in self._known_aircraft:
+            return (f'unknown aircraft {_shorten(str(value))!r}; known: '
+                    f'{", ".join(self._known_aircraft)}')
+        if name == 'default_route' and value not in self._routes:
+            return (f'unknown route {_shorten(str(value))!r}; known: '
+                    f'{", ".join(sorted(self._routes))}')
+        if name == 'default_integrator' and value not in INTEGRATORS:
+            return f'must be one of {", ".join(INTEGRATORS)}, got {_shorten(str(value))!r}'
+        if name == 'default_earth_models':
+            models = list(value)
+            if not models or any(m not in MODEL_NAMES for m in models) or len(set(models)) != len(
+                    models):
+                return (f'must name each of {", ".join(MODEL_NAMES)} at most once (at least '
+                        f'one), got {models}')
+        if name == 'path_frame_id' and (not value or not str(value).isprintable()):
+            return 'must be a non-empty printable frame name'
+        return None
+
+    # --- per-request state ----------------------------------------------------------------
+
+    def _snapshot(self):
+        """Return the defaults and planner settings of the current parameter values."""
+        p = {name: self.get_parameter(name).value for name, _, _ in PARAMETERS}
+        origin, destination = self._routes[p['default_route']]
+        defaults = convert.Defaults(
+            aircraft=p['default_aircraft'], cruise_altitude_m=p['default_cruise_altitude_m'],
+            mach=p['default_mach'], earth_models=tuple(p['default_earth_models']),
+            integrator=p['default_integrator'],
+            sample_interval_s=p['default_sample_interval_s'], route_id=p['default_route'],
+            origin_deg=origin, destination_deg=destination)
+        settings = PlannerSettings(max_samples=p['max_samples'],
+                                   rk4_max_step_s=p['rk4_max_step_s'],
+                                   bank_limit_deg=p['bank_limit_deg'])
+        return defaults, settings
+
+    def _aircraft(self, name):
+        with self._aircraft_lock:
+            if name not in self._aircraft_cache:
+                self._aircraft_cache[name] = config.load_aircraft(name)
+            return self._aircraft_cache[name]
+
+    def _acquire_slot(self):
+        cap = self.get_parameter('max_concurrent_requests').value
+        with self._slots_lock:
+            if self._active >= cap:
+                return False
+            self._active += 1
+            return True
+
+    def _release_slot(self):
+        with self._slots_lock:
+            self._active -= 1
+
+    # --- the one planning path of service and action --------------------------------------
+
+    def _serve(self, kind, request, result, progress_factory=None):
+        """Plan ``request`` into ``result`` (response or action result); never raise."""
+        started = time.perf_counter()
+        route_id = _shorten(request.route_id)
+        models = ','.join(_shorten(m, 20) for m in request.earth_models[:4]) or 'default'
+        try:
+            if not self._acquire_slot():
+                convert.fill_error(result, convert.BUSY, 'busy: already computing the maximum '
+                                   f'of {self.get_parameter("max_concurrent_requests").value} '
+                                   'concurrent plans (max_concurrent_requests); retry later')
+            else:
+                try:
+                    self._plan_into(request, result, progress_factory)
+                finally:
+                    self._release_slot()
+            if result.success:
+                route_id = _shorten(result.summaries[0].route_id)
+                models = ','.join(s.earth_model for s in result.summaries)
+        except Exception as error:  # noqa: B902 - the node must never die of a request
+            self.get_logger().error(f'{kind}: internal error: {error!r}')
+            self.get_logger().error(_traceback())
+            try:
+                convert.fill_error(result, convert.INTERNAL,
+                                   f'internal error: {type(error).__name__}: {error}')
+            except Exception:  # noqa: B902
+                pass
+        outcome = 'OK' if result.success else (
+            f'{convert.CODE_NAMES.get(result.error_code, result.error_code)} '
+            f'({_shorten(result.message, 120)})')
+        self.get_logger().info(
+            f'{kind} route_id={route_id!r} models={models}: {outcome} in '
+            f'{(time.perf_counter() - started) * 1e3:.1f} ms')
+        return result
+
+    def _plan_into(self, request, result, progress_factory):
+        defaults, settings = self._snapshot()
+        try:
+            aircraft = self._aircraft(convert.aircraft_name(request, defaults))
+            route = convert.to_route_request(request, defaults, aircraft)
+            progress = (progress_factory or self._service_progress)(route)
+            route_plan = plan(route, aircraft, settings, progress=progress)
+        except PlanningError as error:
+            convert.fill_error(result, convert.error_code(error), str(error))
+            return
+        problem = _non_finite(route_plan)
+        if problem is not None:
+            convert.fill_error(result, convert.INTERNAL, f'internal error: {problem}')
+            return
+        header = convert.make_header(self.get_clock().now().to_msg(),
+                                     self.get_parameter('path_frame_id').value)
+        convert.fill_result(result, route_plan, header)
+        self._publish(route_plan, result, header)
+
+    def _service_progress(self, route):
+        """Return the progress callback of a service request: it stops only on close."""
+        return lambda model, fraction, sim_time_s, to_go_m: not self._closing.is_set()
+
+    def _publish(self, route_plan, result, header):
+        max_poses = self.get_parameter('path_max_poses').value
+        paths = [convert.path_cdr(m.trajectory, header, max_poses) for m in route_plan.models]
+        with self._publish_lock:
+            for trajectory, summary, model, path in zip(
+                    result.trajectories, result.summaries, route_plan.models, paths):
+                self._trajectory_pub.publish(trajectory)
+                self._heading_pub.publish(convert.heading_msg(
+                    model.trajectory, trajectory.route_id, model.earth_model, header))
+                self._summary_pub.publish(summary)
+                self._path_pubs[model.earth_model].publish(path)
+
+    # --- callbacks ------------------------------------------------------------------------
+
+    def _on_service(self, request, response):
+        """Answer a PlanRoute service request."""
+        return self._serve('service', request, response)
+
+    def _on_goal(self, goal_handle):
+        """Execute a PlanRoute action goal: plan with feedback; honour cancel requests."""
+        result = PlanRouteAction.Result()
+        try:
+            if goal_handle.is_cancel_requested:
+                convert.fill_error(result, convert.CANCELED_CODE, 'goal: canceled before start')
+            else:
+                reporter = _FeedbackReporter(goal_handle, self._closing)
+                self._serve('action', goal_handle.request, result, reporter.progress_for)
+                if result.success:
+                    reporter.finish(result)
+            if result.success:
+                goal_handle.succeed()
+            elif result.error_code == convert.CANCELED_CODE and goal_handle.is_cancel_requested:
+                goal_handle.canceled()
+            else:
+                goal_handle.abort()
+        except Exception as error:  # noqa: B902 - the node must never die of a goal
+            self.get_logger().error(f'action: internal error: {error!r}')
+            self.get_logger().error(_traceback())
+            convert.fill_error(result, convert.INTERNAL,
+                               f'internal error: {type(error).__name__}: {error}')
+            try:
+                if goal_handle.is_active:
+                    goal_handle.abort()
+            except Exception:  # noqa: B902
+                pass
+        return result
+
+    def close(self):
+        """Stop running integrations (spin.run_node calls this before destruction)."""
+        self._closing.set()
+
+
+class _FeedbackReporter:
+    """Turns the physics progress callback into action feedback over the whole goal."""
+
+    def __init__(self, goal_handle, closing):
+        self._goal = goal_handle
+        self._closing = closing
+        self._models = ()
+        self._last_fraction = 0.0
+        self._last_sent = 0.0
+
+    def progress_for(self, route):
+        """Return the physics progress callback for a resolved RouteRequest."""
+        self._models = tuple(route.earth_models)
+        return self.progress
+
+    def progress(self, model, fraction, sim_time_s, distance_to_go_m):
+        """Send (throttled) feedback; return False to cancel the integration."""
+        if self._goal.is_cancel_requested or self._closing.is_set():
+            return False
+        overall = (self._models.index(model) + fraction) / len(self._models)
+        self._send(model, overall, sim_time_s, distance_to_go_m, force=self._last_sent == 0.0)
+        return True
+
+    def finish(self, result):
+        """Send the final feedback (fraction 1) from the last model's summary."""
+        last = result.summaries[-1]
+        self._send(last.earth_model, 1.0, last.flight_time_s, last.arrival_miss_m, force=True)
+
+    def _send(self, model, fraction, sim_time_s, distance_to_go_m, force=False):
+        now = time.monotonic()
+        if not force and now - self._last_sent < FEEDBACK_PERIOD_S:
+            return
+        fraction = min(1.0, max(fraction, self._last_fraction))
+        self._last_fraction = fraction
+        self._last_sent = now
+        feedback = PlanRouteAction.Feedback(
+            earth_model=model, fraction_complete=float(fraction),
+            sim_time_s=float(sim_time_s), distance_to_go_m=float(distance_to_go_m))
+        self._goal.publish_feedback(feedback)
+
+
+def _non_finite(route_plan):
+    """Describe the first non-finite value in a plan; None if there is none."""
+    for model in route_plan.models:
+        for name in TRAJECTORY_FIELDS:
+            if not np.all(np.isfinite(getattr(model.trajectory, name))):
+                return f'non-finite values in {model.earth_model} {name}'
+    return None
+
+
+def _traceback():
+    return traceback.format_exc()
+
+
+def main(args=None):
+    """Entry point ``planner_node``: spin until SIGINT/SIGTERM; returns the exit code."""
+    return run_node(PlannerNode, args=args, threads=MAX_CONCURRENT_LIMIT + SPARE_THREADS)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

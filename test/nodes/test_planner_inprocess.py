@@ -1,0 +1,134 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The planner node inside the test process (its own executor thread), called over ROS.
+
+Results are compared with the physics core called directly on a RouteRequest built here from
+config/ (not through convert), and positions with an independent haversine / geographiclib.
+"""
+
+import threading
+import uuid
+
+from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.nodes.planner_node import PARAMETERS, PlannerNode
+from cruise_planner.nodes.qos import plan_topic_qos
+from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner_msgs.msg import RouteSummary, Trajectory
+from cruise_planner_msgs.srv import PlanRoute
+from geographiclib.geodesic import Geodesic
+from nav_msgs.msg import Path
+import numpy as np
+import pytest
+from rclpy.executors import MultiThreadedExecutor
+
+pytestmark = pytest.mark.timeout(60)
+
+
+@pytest.fixture(scope='module')
+def planner(ros_context, tools):
+    """Run PlannerNode with config/planner.yaml in this process."""
+    node = PlannerNode(context=ros_context,
+                       cli_args=['--ros-args', '--params-file', str(tools.PARAMS_FILE)])
+    executor = MultiThreadedExecutor(num_threads=8, context=ros_context)
+    executor.add_node(node)
+    thread = threading.Thread(target=executor.spin, daemon=True)
+    thread.start()
+    yield node
+    node.close()
+    executor.shutdown(timeout_sec=2.0)
+    thread.join(timeout=5.0)
+    node.destroy_node()
+
+
+@pytest.fixture(scope='module')
+def client(planner, make_client):
+    client = make_client('inprocess_client')
+    client.wait_ready(20.0)
+    return client
+
+
+@pytest.fixture(scope='module')
+def reference():
+    """Plan Zagreb-London with the physics core directly, as the node's defaults say."""
+    defaults = load_planner_defaults()
+    aircraft = load_aircraft(defaults['default_aircraft'])
+    (lat1, lon1), (lat2, lon2) = load_routes()[0]['zagreb_london']
+    request = RouteRequest(lat1, lon1, lat2, lon2, defaults['default_cruise_altitude_m'],
+                           defaults['default_mach'], aircraft.reference_mass_kg,
+                           aircraft.name, ('flat', 'rotating_sphere'),
+                           sample_interval_s=defaults['default_sample_interval_s'],
+                           integrator=defaults['default_integrator'], route_id='zagreb_london')
+    settings = PlannerSettings(max_samples=defaults['max_samples'],
+                               rk4_max_step_s=defaults['rk4_max_step_s'],
+                               bank_limit_deg=defaults['bank_limit_deg'])
+    return plan(request, aircraft, settings)
+
+
+def assert_summary_equal(msg, summary):
+    """All figures equal (compute time aside); arrival from the summary's arrival fields."""
+    for name in RouteSummary.get_fields_and_field_types():
+        if name in ('header', 'route_id', 'arrival', 'compute_time_s'):
+            continue
+        assert getattr(msg, name) == getattr(summary, name), name
+    assert (msg.arrival.latitude, msg.arrival.longitude, msg.arrival.altitude) == (
+        summary.arrival_latitude_deg, summary.arrival_longitude_deg, summary.arrival_altitude_m)
+
+
+def test_declared_defaults_equal_config_planner_yaml():
+    declared = {name: value for name, value, _ in PARAMETERS}
+    assert declared == load_planner_defaults()
+
+
+def test_default_request_is_zagreb_london(client, reference, tools):
+    response = client.call(PlanRoute.Request())
+    assert response.success, response.message
+    assert response.error_code == PlanRoute.Response.NONE
+    assert [t.earth_model for t in response.trajectories] == ['flat', 'rotating_sphere']
+    assert [s.earth_model for s in response.summaries] == ['flat', 'rotating_sphere']
+    for trajectory, expected in zip(response.trajectories, reference.models):
+        lengths = {len(getattr(trajectory, name)) for name in TRAJECTORY_FIELDS}
+        assert lengths == {len(expected.trajectory)}, lengths
+        assert trajectory.route_id == 'zagreb_london'
+        for name in TRAJECTORY_FIELDS:
+            np.testing.assert_array_equal(np.asarray(getattr(trajectory, name)),
+                                          getattr(expected.trajectory, name), err_msg=name)
+    for msg, expected in zip(response.summaries, reference.models):
+        assert_summary_equal(msg, expected.summary)
+    last = response.trajectories[1]
+    lat, lon = last.latitude_deg[-1], last.longitude_deg[-1]
+    assert tools.haversine_m(lat, lon, *tools.LONDON_DEG) < 1000.0
+    assert Geodesic.WGS84.Inverse(lat, lon, *tools.LONDON_DEG)['s12'] < 1000.0
+    assert len(response.comparisons) == 1
+    assert response.comparisons[0].arrival_separation_m == \
+        reference.comparisons[0].arrival_separation_m
+
+
+def test_late_subscriber_receives_the_plan(client, make_client, tools):
+    route_id = f'late-{uuid.uuid4().hex[:8]}'
+    response = client.call(PlanRoute.Request(route_id=route_id, earth_models=['sphere']))
+    assert response.success, response.message
+    late = make_client('late_subscriber')
+    received = {'summary': [], 'trajectory': [], 'path': []}
+    qos = plan_topic_qos()
+    late.node.create_subscription(RouteSummary, '/cruise_planner/summary',
+                                  received['summary'].append, qos)
+    late.node.create_subscription(Trajectory, '/cruise_planner/trajectory',
+                                  received['trajectory'].append, qos)
+    late.node.create_subscription(Path, '/cruise_planner/path/sphere',
+                                  received['path'].append, qos)
+
+    def arrived():
+        return (any(m.route_id == route_id for m in received['summary'])
+                and any(m.route_id == route_id for m in received['trajectory'])
+                and received['path'])
+    assert tools.wait_until(arrived, 10.0), {k: len(v) for k, v in received.items()}
+    summary = [m for m in received['summary'] if m.route_id == route_id][0]
+    assert summary.flight_time_s == response.summaries[0].flight_time_s
+    trajectory = [m for m in received['trajectory'] if m.route_id == route_id][0]
+    np.testing.assert_array_equal(trajectory.east_m, response.trajectories[0].east_m)
+    # The last Path on the sphere topic is this plan's: ENU x/y are its east/north.
+    path = received['path'][-1]
+    assert path.header.frame_id == 'route_enu'
+    assert path.poses[-1].pose.position.x == response.trajectories[0].east_m[-1]
+    assert path.poses[-1].pose.position.y == response.trajectories[0].north_m[-1]
