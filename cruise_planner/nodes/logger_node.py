@@ -22,15 +22,18 @@ Layout of ``output_dir`` (parameter, default ``out/bags/<UTC timestamp>``)::
 Design for SIGKILL. rosbags' MCAP writer keeps everything in memory until a 1 MiB chunk fills
 or the file is closed, and writes metadata.yaml only at close, so a bag left open is lost when
 the process is killed. Here no bag stays open: callbacks only queue the bytes; one writer
-thread waits ``GROUP_LINGER_S`` after the first queued message (so a plan's burst of messages
-lands in one part), writes every queued message into a new bag in
-``output_dir/.incomplete-<pid>/``,
-closes it and renames the finished directory into ``output_dir`` (an atomic rename: a part is
-either complete or absent). Bound: a SIGKILL loses only the messages received in the last
-``GROUP_LINGER_S`` + one part-write time before the kill (about 0.05 s + a few ms, measured),
-i.e. at most the plan being received at that moment; every part written before stays readable.
-A kill between plans loses nothing. (A SIGKILL does not lose data already handed to the kernel;
-no fsync is done, so a power loss may.)
+thread takes the queued messages of one plan (same header stamp: the planner stamps a plan
+once), writes them into a new bag in ``output_dir/.incomplete-<pid>/``, closes it and renames
+the finished directory into ``output_dir`` (an atomic rename: a part is complete or absent).
+A plan's group is written as soon as a message of another plan arrives, else
+``GROUP_LINGER_S`` (0.05 s) after its first message, so the plan's burst (every model, three
+topics) lands in one part.
+
+Bound: a SIGKILL loses at most the plan being received at that moment (the messages of the
+newest stamp not yet written: at most ``GROUP_LINGER_S`` plus one part-write time, a few ms,
+after its last message), plus the part being written at that instant if the kill hits those
+few ms. Every part closed before stays readable; a kill between plans loses nothing. (Data
+handed to the kernel survives a SIGKILL; there is no fsync, so a power loss may lose more.)
 
 SIGINT/SIGTERM: spinning stops, ``close()`` lets the writer thread write everything queued and
 joins it: every received message is in a bag.
@@ -51,8 +54,10 @@ import os
 from pathlib import Path
 import re
 import shutil
+import struct
 import sys
 import threading
+import time
 
 from ament_index_python.packages import get_package_share_directory, PackageNotFoundError
 from cruise_planner.nodes.qos import plan_topic_qos
@@ -112,6 +117,19 @@ def safe_file_stem(text):
     """Make a route id or model name safe as a file name (letters, digits, ``._-``)."""
     stem = re.sub(r'[^A-Za-z0-9._-]', '_', text)[:MAX_NAME_CHARS].strip('.')
     return stem or 'unnamed'
+
+
+def header_stamp(data):
+    """
+    Return (sec, nanosec) of the std_msgs/Header that starts a serialized plan message.
+
+    All messages of one plan carry the same stamp (the planner stamps a plan once); None if
+    data is too short. CDR: a 4-byte encapsulation header (byte 1 odd: little endian), then
+    int32 sec and uint32 nanosec.
+    """
+    if len(data) < 12:
+        return None
+    return struct.unpack_from('<iI' if data[1] & 1 else '>iI', data, 4)
 
 
 def validate_output_dir(value):
@@ -276,7 +294,8 @@ class CruiseLogger(Node):
         """Declare and validate parameters, subscribe, start the writer thread."""
         super().__init__(NODE_NAME)
         self._lock = threading.Condition()
-        self._queue = []          # [(topic, msgtype, timestamp_ns, bytes)] not yet in a bag
+        # Not yet in a bag: [(topic, msgtype, timestamp_ns, bytes, plan stamp, monotonic s)].
+        self._queue = []
         self._queued_bytes = 0
         self._stopping = False
         self._subs = {}
@@ -378,40 +397,59 @@ class CruiseLogger(Node):
     # Receiving and writing ------------------------------------------------------------
 
     def _on_message(self, topic, msgtype, data):
-        """Queue the serialized message with its receive time (ns)."""
+        """Queue the serialized message with its receive time (ns) and its plan's stamp."""
         stamp = self.get_clock().now().nanoseconds
+        data = bytes(data)
         with self._lock:
             if self._stopping:
                 return
-            self._queue.append((topic, msgtype, stamp, bytes(data)))
+            self._queue.append((topic, msgtype, stamp, data, header_stamp(data),
+                                time.monotonic()))
             self._queued_bytes += len(data)
             self._lock.notify()
 
+    def _next_group(self):
+        """
+        Wait for the next group of queued messages (lock held); None once closed and empty.
+
+        A group is the queued messages of one plan (same header stamp). It is ready when a
+        message of another plan has arrived, when its first message is GROUP_LINGER_S old,
+        or when the node is closing.
+        """
+        while True:
+            if not self._queue:
+                if self._stopping:
+                    return None
+                self._lock.wait()
+                continue
+            key = self._queue[0][4]
+            age_s = time.monotonic() - self._queue[0][5]
+            if (self._stopping or age_s >= GROUP_LINGER_S
+                    or any(m[4] != key for m in self._queue)):
+                group = [m for m in self._queue if m[4] == key]
+                self._queue = [m for m in self._queue if m[4] != key]
+                self._queued_bytes -= sum(len(m[3]) for m in group)
+                return group
+            self._lock.wait(GROUP_LINGER_S - age_s)
+
     def _writer_loop(self):
-        """Writer thread: write queued messages as parts until close() and the queue is empty."""
+        """Writer thread: write queued groups as parts until close() and the queue is empty."""
         failing = False
         while True:
             with self._lock:
-                while not self._queue and not self._stopping:
-                    self._lock.wait()
-                if not self._queue:
+                group = self._next_group()
+                if group is None:
                     return
-                if not self._stopping:
-                    # Let the rest of a plan's burst arrive, so it lands in the same part.
-                    self._lock.wait(GROUP_LINGER_S)
-                batch = self._queue
-                self._queue = []
-                self._queued_bytes -= sum(len(m[3]) for m in batch)
                 output_dir = self._output_dir
                 stopping = self._stopping
-            if self._write_batch(output_dir, batch, report=not failing):
+            if self._write_batch(output_dir, group, report=not failing):
                 if failing:
                     self.get_logger().info(f'writing to {output_dir} works again')
                 failing = False
                 continue
             failing = True
             with self._lock:
-                self._requeue(batch)
+                self._requeue(group)
                 if stopping:
                     self._report_lost()
                     return
@@ -420,7 +458,7 @@ class CruiseLogger(Node):
     def _write_batch(self, output_dir, batch, report=True):
         """Write one part and the CSVs of its trajectories; False if the part failed."""
         try:
-            self._parts.write(output_dir, batch)
+            self._parts.write(output_dir, [m[:4] for m in batch])
         except (OSError, WriterError) as error:
             if report:
                 self.get_logger().error(
@@ -429,7 +467,7 @@ class CruiseLogger(Node):
             return False
         self.recorded += len(batch)
         if self._write_csv:
-            for topic, _, _, data in batch:
+            for topic, _, _, data, *_ in batch:
                 if topic == TOPICS['trajectory'][0]:
                     self._write_trajectory_csv(output_dir, data)
         return True
@@ -439,7 +477,7 @@ class CruiseLogger(Node):
         self._queue[:0] = batch
         self._queued_bytes += sum(len(m[3]) for m in batch)
         while self._queued_bytes > MAX_PENDING_BYTES and len(self._queue) > 1:
-            topic, _, _, data = self._queue.pop(0)
+            topic, _, _, data, *_ = self._queue.pop(0)
             self._queued_bytes -= len(data)
             self.dropped += 1
             self.get_logger().error(
