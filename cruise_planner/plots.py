@@ -29,7 +29,8 @@ import numpy as np
 
 DPI = 130
 #: File names of one figure set (before the prefix), in drawing order.
-FIGURE_NAMES = ('coefficients.png', 'angles.png', 'ground_track.png', 'cross_track.png')
+FIGURE_NAMES = ('coefficients.png', 'angles.png', 'ground_track.png', 'cross_track.png',
+                'overview.png')
 
 _STYLE = {
     'flat': {'color': '#d95f02', 'label': 'flat Earth', 'linestyle': '-'},
@@ -42,13 +43,15 @@ _GREAT_CIRCLE_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
 
 @dataclass(frozen=True)
 class RouteEnds:
-    """Origin and destination of a route (degrees), and an optional display name."""
+    """Origin and destination of a route (degrees); optional names of the route and ends."""
 
     origin_latitude_deg: float
     origin_longitude_deg: float
     destination_latitude_deg: float
     destination_longitude_deg: float
     name: str = ''
+    origin_name: str = ''
+    destination_name: str = ''
 
 
 # --- inputs ---------------------------------------------------------------------------------
@@ -180,7 +183,7 @@ def _plain_numbers(ax):
 
 
 def _title(kind, title):
-    return f'{kind}: {title}' if title else kind
+    return f'{kind}\n{title}' if title else kind
 
 
 def _save(fig, out_dir, prefix, name):
@@ -243,11 +246,12 @@ def angles_figure(models, title=''):
     _min_span(ax_course, 0.5)
     _min_span(ax_bank, 0.02)
     ax_gamma.set_ylabel(r'flight-path angle $\gamma$ [deg]')
-    ax_course.set_ylabel(r'course $\chi$ [deg from north]')
+    ax_course.set_ylabel(r'course $\chi$, heading $\psi$' '\n[deg from north]')
     ax_bank.set_ylabel(r'bank angle $\mu$ [deg]' '\n(+ right wing down)')
     ax_bank.set_xlabel('distance flown [km]')
     ax_gamma.set_title('Flight-path angle (level cruise)', fontsize=10)
-    ax_course.set_title('Course over ground', fontsize=10)
+    ax_course.set_title('Course over ground (solid) and heading (dotted, where the wind makes '
+                        'them differ)', fontsize=10)
     ax_bank.set_title('Bank angle', fontsize=10)
     for ax in (ax_gamma, ax_course, ax_bank):
         _plain_numbers(ax)
@@ -256,39 +260,62 @@ def angles_figure(models, title=''):
     return fig
 
 
-def ground_track_figure(models, route, title=''):
-    """Figure of each model's ground track (lon/lat) against the route's great circle."""
-    trajectories, _ = _split(models)
-    fig = Figure(figsize=(9.0, 6.6), layout='constrained')
-    ax = fig.subplots()
+def _end_miss_m(trajectory, summary, route):
+    """Distance from a model's last point to the destination [m] (the summary's if known)."""
+    if summary is not None:
+        return float(summary.arrival_miss_m)
+    return float(geodesy.great_circle_distance_m(
+        trajectory.latitude_deg[-1], trajectory.longitude_deg[-1],
+        route.destination_latitude_deg, route.destination_longitude_deg))
+
+
+def _ground_track_axes(ax, trajectories, summaries, route, legend_size=9):
+    """Draw the ground tracks, the great circle and the route's ends into ax."""
+    destination = route.destination_name or 'destination'
     for index, (name, trajectory) in enumerate(trajectories.items()):
         style = _style(name, index)
         ax.plot(trajectory.longitude_deg, trajectory.latitude_deg, linewidth=3.0, alpha=0.75,
                 zorder=2, **style)
-        ax.plot(trajectory.longitude_deg[-1], trajectory.latitude_deg[-1], marker='o',
-                markersize=6, color=style['color'], linestyle='none', zorder=3)
+        lon, lat = trajectory.longitude_deg[-1], trajectory.latitude_deg[-1]
+        ax.plot(lon, lat, marker='o', markersize=6, color=style['color'], linestyle='none',
+                zorder=3)
+        miss = _end_miss_m(trajectory, summaries.get(name), route)
+        if miss >= 1000.0:
+            ax.annotate(f"{style['label']} ends\n{_format_length(miss)} from {destination}",
+                        (lon, lat), textcoords='offset points', xytext=(10, 4), fontsize=8,
+                        color=style['color'], fontweight='bold')
     gc_lat, gc_lon = great_circle_deg(route)
     ax.plot(gc_lon, gc_lat, label='great circle (shortest route)', gid='great_circle',
             zorder=4, **_GREAT_CIRCLE_STYLE)
-    ax.plot(route.origin_longitude_deg, route.origin_latitude_deg, marker='^', markersize=10,
-            color='black', linestyle='none', label='origin', zorder=5)
-    ax.plot(route.destination_longitude_deg, route.destination_latitude_deg, marker='*',
-            markersize=15, color='black', linestyle='none', label='destination', zorder=5)
-    east_to_west = route.destination_longitude_deg < route.origin_longitude_deg
-    for lon, lat, text, right in (
-            (route.origin_longitude_deg, route.origin_latitude_deg, 'origin', east_to_west),
-            (route.destination_longitude_deg, route.destination_latitude_deg, 'destination',
-             not east_to_west)):
-        ax.annotate(f'{text}\n{_format_position(lat, lon)}', (lon, lat),
-                    textcoords='offset points', xytext=(-10 if right else 10, -26),
-                    ha='right' if right else 'left', fontsize=8)
-    ax.margins(0.08)
+    ends = (
+        (route.origin_longitude_deg, route.origin_latitude_deg, route.origin_name, 'origin',
+         '^', 10),
+        (route.destination_longitude_deg, route.destination_latitude_deg,
+         route.destination_name, 'destination', '*', 15))
+    for lon, lat, place, role, marker, size in ends:
+        label = f'{role} ({place})' if place else role
+        ax.plot(lon, lat, marker=marker, markersize=size, color='black', linestyle='none',
+                label=label, zorder=5)
+        # Below the origin, above the destination: clear of the tracks between them.
+        ax.annotate(f'{place or role}\n{_format_position(lat, lon)}', (lon, lat),
+                    textcoords='offset points', xytext=(0, -14 if role == 'origin' else 12),
+                    ha='center', va='top' if role == 'origin' else 'bottom', fontsize=8,
+                    zorder=6)
+    ax.margins(0.1)
     mean_lat = 0.5 * (route.origin_latitude_deg + route.destination_latitude_deg)
     ax.set_aspect(1.0 / max(math.cos(math.radians(mean_lat)), 0.05), adjustable='datalim')
     ax.set_xlabel('longitude [deg east]')
     ax.set_ylabel('latitude [deg north]')
     ax.grid(True, alpha=0.35)
-    ax.legend(loc='best', fontsize=9, framealpha=0.9)
+    ax.legend(loc='best', fontsize=legend_size, framealpha=0.9)
+
+
+def ground_track_figure(models, route, title=''):
+    """Figure of each model's ground track (lon/lat) against the route's great circle."""
+    trajectories, summaries = _split(models)
+    fig = Figure(figsize=(9.0, 6.6), layout='constrained')
+    ax = fig.subplots()
+    _ground_track_axes(ax, trajectories, summaries, route)
     ax.set_title('Dots: where each model ends. Lon/lat axes scaled to be locally '
                  'true to shape.', fontsize=9)
     fig.suptitle(_title('Ground track against the great circle', title), fontweight='bold')
@@ -300,6 +327,29 @@ def _format_position(lat, lon):
             f"{abs(lon):.2f}\N{DEGREE SIGN}{'E' if lon >= 0 else 'W'}")
 
 
+def _cross_track_unit(trajectory):
+    """(peak |cross-track| [m], scale, unit): metres below 1 km, else km."""
+    peak = float(np.max(np.abs(trajectory.cross_track_m)))
+    return (peak, 1.0, 'm') if peak < 1000.0 else (peak, 1000.0, 'km')
+
+
+def _cross_track_axes(ax, trajectories, unit, labels_with_peak=False):
+    """Draw the cross-track deviation of the given models into ax, in m or km."""
+    scale = 1.0 if unit == 'm' else 1000.0
+    peaks = []
+    for name, (index, trajectory) in trajectories.items():
+        style = _style(name, index)
+        cross = np.asarray(trajectory.cross_track_m)
+        peak = float(np.max(np.abs(cross)))
+        peaks.append(peak)
+        if labels_with_peak:
+            style['label'] += f' (max |deviation| {_format_length(peak)})'
+        ax.plot(_distance_km(trajectory), cross / scale, linewidth=1.7, **style)
+    ax.axhline(0.0, color='grey', linewidth=0.6)
+    _min_span(ax, 0.02 if unit == 'm' else 1.0, center=0.0 if max(peaks) == 0.0 else None)
+    ax.set_ylabel(f'cross-track [{unit}]')
+
+
 def cross_track_figure(models, title=''):
     """
     Figure of the cross-track deviation from the great circle along the path.
@@ -309,37 +359,58 @@ def cross_track_figure(models, title=''):
     the great circle is readable too.
     """
     trajectories, _ = _split(models)
+    indexed = {name: (i, t) for i, (name, t) in enumerate(trajectories.items())}
     count = len(trajectories)
     fig = Figure(figsize=(9.0, 3.0 + 2.3 * count), layout='constrained')
     axes = fig.subplots(1 + count, 1, sharex=True, squeeze=False)[:, 0]
-    overview = axes[0]
-    for index, (name, trajectory) in enumerate(trajectories.items()):
-        style = _style(name, index)
-        x = _distance_km(trajectory)
-        cross = np.asarray(trajectory.cross_track_m)
-        overview.plot(x, cross / 1000.0, linewidth=1.8, **style)
-        ax = axes[1 + index]
-        peak = float(np.max(np.abs(cross)))
-        if peak < 1000.0:
-            scale, unit = 1.0, 'm'
-        else:
-            scale, unit = 1000.0, 'km'
-        ax.plot(x, cross / scale, linewidth=1.6, **dict(
-            style, label=f"{style['label']} (max |deviation| {_format_length(peak)})"))
-        ax.axhline(0.0, color='grey', linewidth=0.6)
-        _min_span(ax, 0.02 if unit == 'm' else 1.0, center=0.0 if peak == 0.0 else None)
-        ax.set_ylabel(f'cross-track [{unit}]')
-        ax.set_title(f"{style['label']} only, in {'metres' if unit == 'm' else 'km'}",
-                     fontsize=10)
-    overview.axhline(0.0, color='grey', linewidth=0.6)
-    overview.set_ylabel('cross-track [km]')
-    overview.set_title('All models, same scale (+ right of the direction of flight)',
-                       fontsize=10)
+    _cross_track_axes(axes[0], indexed, 'km')
+    axes[0].set_title('All models, same scale (+ right of the direction of flight)',
+                      fontsize=10)
+    for ax, (name, (index, trajectory)) in zip(axes[1:], indexed.items()):
+        _, _, unit = _cross_track_unit(trajectory)
+        _cross_track_axes(ax, {name: (index, trajectory)}, unit, labels_with_peak=True)
+        ax.set_title(f"{_style(name, index)['label']} only, in "
+                     f"{'metres' if unit == 'm' else 'km'}", fontsize=10)
     axes[-1].set_xlabel('distance flown [km]')
     for ax in axes:
         _plain_numbers(ax)
         _finish_axes(ax)
     fig.suptitle(_title('Deviation from the great circle', title), fontweight='bold')
+    return fig
+
+
+def overview_figure(models, route, title=''):
+    """
+    One-look summary: ground tracks (left), cross-track in km and in metres (right).
+
+    The right-hand bottom panel shows the models that stay within 1 km of the great circle,
+    in metres; it is left out when there are none.
+    """
+    trajectories, summaries = _split(models)
+    indexed = {name: (i, t) for i, (name, t) in enumerate(trajectories.items())}
+    close = {name: value for name, value in indexed.items()
+             if _cross_track_unit(value[1])[2] == 'm'}
+    fig = Figure(figsize=(14.0, 6.4), layout='constrained')
+    grid = fig.add_gridspec(2 if close else 1, 2, width_ratios=(1.1, 1.0))
+    _ground_track_axes(fig.add_subplot(grid[:, 0]), trajectories, summaries, route,
+                       legend_size=8)
+    top = fig.add_subplot(grid[0, 1])
+    _cross_track_axes(top, indexed, 'km')
+    top.set_title('Deviation from the great circle, all models [km]', fontsize=10)
+    axes = [top]
+    if close:
+        bottom = fig.add_subplot(grid[1, 1], sharex=top)
+        _cross_track_axes(bottom, close, 'm', labels_with_peak=True)
+        names = ', '.join(_style(name, i)['label'] for name, (i, _) in close.items())
+        bottom.set_title(f'The same for {names}, in metres', fontsize=10)
+        top.tick_params(labelbottom=False)
+        axes.append(bottom)
+    axes[-1].set_xlabel('distance flown [km]')
+    for ax in axes:
+        _plain_numbers(ax)
+        _finish_axes(ax)
+    fig.suptitle(_title('Ground track and deviation from the great circle', title),
+                 fontweight='bold')
     return fig
 
 
@@ -371,6 +442,12 @@ def draw_cross_track(models, out_dir, prefix='', title=''):
     return _save(cross_track_figure(models, title), out_dir, prefix, 'cross_track.png')
 
 
+def draw_overview(models, out_dir, route=None, prefix='', title=''):
+    """Write <prefix>overview.png (ground track and cross-track side by side); its path."""
+    route = route or route_from_trajectories(models)
+    return _save(overview_figure(models, route, title), out_dir, prefix, 'overview.png')
+
+
 def draw_all(models, out_dir, prefix='', route=None, title=''):
     """
     Draw every figure of one plan into out_dir; return the list of files written.
@@ -383,7 +460,8 @@ def draw_all(models, out_dir, prefix='', route=None, title=''):
     return [draw_coefficients(models, out_dir, prefix, title),
             draw_angles(models, out_dir, prefix, title),
             draw_ground_track(models, out_dir, route, prefix, title),
-            draw_cross_track(models, out_dir, prefix, title)]
+            draw_cross_track(models, out_dir, prefix, title),
+            draw_overview(models, out_dir, route, prefix, title)]
 
 
 # --- sources: JSON and bags -----------------------------------------------------------------

@@ -428,15 +428,37 @@ def summary_markdown(data):
     return '\n'.join(lines)
 
 
-def route_ends(response, route_id):
-    """Return the figures' route ends: the configured route, else reconstructed."""
+def route_ends(response, params_file):
+    """
+    Return the figures' route ends: the node's default route from config/, with its names.
+
+    The demo's requests leave origin and destination at zero, so the node plans its
+    ``default_route``. The ends are checked against those reconstructed from the response's
+    trajectories (plots.route_from_trajectories): more than 1 km apart is an error.
+    """
+    import yaml
     from cruise_planner import config, plots
+    from cruise_planner.physics import geodesy
+    with open(params_file, encoding='utf-8') as stream:
+        parameters = yaml.safe_load(stream)['cruise_planner']['ros__parameters']
+    name = parameters.get('default_route', 'zagreb_london')
     routes, _ = config.load_routes()
-    base = route_id[:-len('_wind')] if route_id.endswith('_wind') else route_id
-    if base in routes:
-        (lat1, lon1), (lat2, lon2) = routes[base]
-        return plots.RouteEnds(lat1, lon1, lat2, lon2, base)
-    return plots.route_from_trajectories(plot_models(response), route_id)
+    with open(Path(config.config_dir()) / 'routes.yaml', encoding='utf-8') as stream:
+        entry = yaml.safe_load(stream)['routes'][name]
+    (lat1, lon1), (lat2, lon2) = routes[name]
+    route = plots.RouteEnds(lat1, lon1, lat2, lon2, name,
+                            str(entry['origin'].get('name', '')),
+                            str(entry['destination'].get('name', '')))
+    seen = plots.route_from_trajectories(plot_models(response))
+    for (lat_a, lon_a), (lat_b, lon_b), end in (
+            ((lat1, lon1), (seen.origin_latitude_deg, seen.origin_longitude_deg), 'origin'),
+            ((lat2, lon2), (seen.destination_latitude_deg, seen.destination_longitude_deg),
+             'destination')):
+        apart = float(geodesy.great_circle_distance_m(lat_a, lon_a, lat_b, lon_b))
+        if apart > 1000.0:
+            raise DemoError(f"the planned route's {end} is {apart / 1000:.1f} km from "
+                            f"{name}'s in config/routes.yaml")
+    return route
 
 
 def figure_title(response, route_id):
@@ -545,7 +567,7 @@ def run(arguments):
         for route_id, prefix in CASES:
             response = responses[route_id]
             figures += plots.draw_all(plot_models(response), str(figure_dir), prefix,
-                                      route_ends(response, route_id),
+                                      route_ends(response, params_file),
                                       figure_title(response, route_id))
         stage.note = f': {len(figures)} PNG files'
     timings['total_before_summary'] = progress.elapsed()
