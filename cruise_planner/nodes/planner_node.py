@@ -50,6 +50,7 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
+import yaml
 
 NODE_NAME = 'cruise_planner'
 #: Upper end of max_concurrent_requests; the executor gets this many threads plus spares.
@@ -140,8 +141,12 @@ class PlannerNode(Node):
     # --- set-up ---------------------------------------------------------------------------
 
     def _setup(self):
-        self._routes, _ = config.load_routes()
-        self._known_aircraft = config.available_aircraft()
+        try:
+            self._routes, _ = config.load_routes()
+            self._known_aircraft = config.available_aircraft()
+        except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as error:
+            raise ValueError(f'cannot read the routes and aircraft in {config.config_dir()}: '
+                             f'{type(error).__name__}: {error}') from None
         self._aircraft_cache = {}
         self._aircraft_lock = threading.Lock()
         self._slots_lock = threading.Lock()
@@ -174,9 +179,9 @@ class PlannerNode(Node):
             cancel_callback=lambda goal_handle: CancelResponse.ACCEPT,
             callback_group=group, result_timeout=RESULT_TIMEOUT_S)
         self.get_logger().info(
-            f'ready: {self._service.srv_name} and {self.get_fully_qualified_name()}'
-            f'/plan_route_action; at most {self.get_parameter("max_concurrent_requests").value}'
-            ' concurrent plans')
+            f'ready: {self.get_fully_qualified_name()}/plan_route (service) and '
+            f'{self.get_fully_qualified_name()}/plan_route_action (action); at most '
+            f'{self.get_parameter("max_concurrent_requests").value} concurrent plans')
 
     def _warm_up(self):
         """Plan the default route once: loads the compiled kernels, checks the defaults."""

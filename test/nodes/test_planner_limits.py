@@ -1,0 +1,66 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The cap on concurrent plans: a planner process started with max_concurrent_requests:=1.
+
+Past the cap a request is answered at once with BUSY (not queued, not lost); a cancelled goal
+frees its slot at once.
+"""
+
+import time
+
+from action_msgs.msg import GoalStatus
+from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
+from cruise_planner_msgs.srv import PlanRoute
+import pytest
+
+pytestmark = pytest.mark.timeout(90)
+
+
+@pytest.fixture(scope='module')
+def client(start_planner, make_client):
+    planner = start_planner('-p', 'max_concurrent_requests:=1')
+    client = make_client('limits_client')
+    client.wait_ready(30.0, planner)
+    return client
+
+
+def start_long_goal(client, tools):
+    """Send a long goal and wait until it is integrating (first feedback)."""
+    feedback = []
+    handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
+    assert tools.wait_until(lambda: feedback, 20.0), 'no feedback from the long goal'
+    return handle, feedback
+
+
+def test_second_long_request_past_the_cap_is_busy(client, tools):
+    handle, _ = start_long_goal(client, tools)
+    first = handle.get_result_async()
+    started = time.monotonic()
+    second = client.call(tools.long_request(route_id='second'))
+    busy_after_s = time.monotonic() - started
+    assert not first.done(), 'the first plan ended before the second request was answered'
+    assert not second.success
+    assert second.error_code == PlanRoute.Response.BUSY, second.message
+    assert 'max_concurrent_requests' in second.message
+    # Also an action goal past the cap: aborted with BUSY.
+    status_goal = client.send_goal(tools.long_request(PlanRouteAction.Goal, route_id='third'))
+    third = client.result(status_goal.get_result_async(), 10.0)
+    assert third.status == GoalStatus.STATUS_ABORTED
+    assert third.result.error_code == PlanRoute.Response.BUSY
+    answer = client.result(first, 60.0)
+    assert answer.status == GoalStatus.STATUS_SUCCEEDED, answer.result.message
+    assert busy_after_s < 0.5, busy_after_s
+    # The slot is free again once the plan is done.
+    after = client.call(PlanRoute.Request())
+    assert after.success, after.message
+
+
+def test_cancelled_goal_frees_its_slot_at_once(client, tools):
+    handle, _ = start_long_goal(client, tools)
+    client.result(handle.cancel_goal_async(), 10.0)
+    answer = client.result(handle.get_result_async(), 10.0)
+    assert answer.status == GoalStatus.STATUS_CANCELED
+    # With a cap of 1, BUSY here would mean the cancelled goal still held the planner.
+    response = client.call(PlanRoute.Request())
+    assert response.success, f'{response.error_code}: {response.message}'

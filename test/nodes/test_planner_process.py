@@ -1,0 +1,297 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+``planner_node`` as a separate process (console entry point, config/planner.yaml).
+
+Service and action results, bad requests, cancellation, concurrency and parameters, seen
+from a client in the test process.
+"""
+
+import math
+import time
+
+from action_msgs.msg import GoalStatus
+from cruise_planner.config import load_aircraft, load_routes
+from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
+from cruise_planner_msgs.msg import RouteSummary
+from cruise_planner_msgs.srv import PlanRoute
+import numpy as np
+import pytest
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
+
+pytestmark = pytest.mark.timeout(90)
+
+ZAGREB = (45.814167, 15.977778)
+LONDON = (51.509722, -0.118056)
+CODES = PlanRoute.Response
+
+
+@pytest.fixture(scope='module')
+def planner(start_planner):
+    return start_planner()
+
+
+@pytest.fixture(scope='module')
+def client(planner, make_client):
+    client = make_client('process_client')
+    client.wait_ready(30.0, planner)
+    return client
+
+
+def explicit_request(cls=PlanRoute.Request):
+    """Return Zagreb-London with every position given (not the default route)."""
+    request = cls()
+    request.route_id = 'explicit'
+    request.origin.latitude, request.origin.longitude = ZAGREB
+    request.destination.latitude, request.destination.longitude = LONDON
+    return request
+
+
+def run_goal(client, goal, feedback=None, timeout_s=60.0):
+    """Send a goal and wait for its result: (status, result)."""
+    handle = client.send_goal(goal, feedback)
+    answer = client.result(handle.get_result_async(), timeout_s)
+    return answer.status, answer.result
+
+
+def assert_good_request_served(client):
+    response = client.call(PlanRoute.Request())
+    assert response.success, response.message
+    assert len(response.trajectories) == 2
+
+
+def test_service_against_the_process(client):
+    """Default request answered by the process; figures equal the physics core's."""
+    response = client.call(PlanRoute.Request())
+    assert response.success, response.message
+    aircraft = load_aircraft('b747')
+    (lat1, lon1), (lat2, lon2) = load_routes()[0]['zagreb_london']
+    expected = plan(RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9,
+                                 aircraft.reference_mass_kg, 'b747'),
+                    aircraft, PlannerSettings(rk4_max_step_s=15.0))
+    for msg, model in zip(response.summaries, expected.models):
+        assert msg.earth_model == model.earth_model
+        assert (msg.flight_time_s, msg.fuel_burned_kg, msg.arrival_miss_m) == (
+            model.summary.flight_time_s, model.summary.fuel_burned_kg,
+            model.summary.arrival_miss_m)
+
+
+def set_field(path, value):
+    def mutate(request):
+        target = request
+        *parents, last = path.split('.')
+        for name in parents:
+            target = getattr(target, name)
+        setattr(target, last, value)
+    return mutate
+
+
+def both(*mutations):
+    def mutate(request):
+        for mutation in mutations:
+            mutation(request)
+    return mutate
+
+
+NAN, INF = float('nan'), float('inf')
+BAD_REQUESTS = {
+    'nan_latitude': (set_field('origin.latitude', NAN), CODES.INVALID_REQUEST,
+                     'origin.latitude'),
+    'latitude_91': (set_field('origin.latitude', 91.0), CODES.INVALID_REQUEST,
+                    'origin.latitude'),
+    'longitude_181': (set_field('destination.longitude', 181.0), CODES.INVALID_REQUEST,
+                      'destination.longitude'),
+    'inf_mach': (set_field('mach', INF), CODES.INVALID_REQUEST, 'mach'),
+    'minus_inf_wind': (set_field('wind_mps.x', -INF), CODES.INVALID_REQUEST, 'wind_mps.x'),
+    'nan_mass': (set_field('mass_kg', NAN), CODES.INVALID_REQUEST, 'mass_kg'),
+    'altitude_minus_1': (set_field('cruise_altitude_m', -1.0), CODES.INVALID_REQUEST,
+                         'cruise_altitude_m'),
+    'altitude_above_ceiling': (set_field('cruise_altitude_m', 15000.0),
+                               CODES.INVALID_REQUEST, 'cruise_altitude_m'),
+    'mach_negative': (set_field('mach', -0.8), CODES.INVALID_REQUEST, 'mach'),
+    'mach_too_high': (set_field('mach', 1.5), CODES.INVALID_REQUEST, 'mach'),
+    'mach_too_low_to_fly': (set_field('mach', 0.1), CODES.INFEASIBLE, 'mach'),
+    'mass_negative': (set_field('mass_kg', -1.0), CODES.INVALID_REQUEST, 'mass_kg'),
+    'mass_absurd': (set_field('mass_kg', 1e9), CODES.INVALID_REQUEST, 'mass_kg'),
+    'wind_at_airspeed': (set_field('wind_mps.y', 270.0), CODES.INVALID_REQUEST, 'wind_mps'),
+    'unknown_aircraft': (set_field('aircraft', 'a380'), CODES.INVALID_REQUEST, 'aircraft'),
+    'aircraft_10kB': (set_field('aircraft', 'x' * 10240), CODES.INVALID_REQUEST, 'aircraft'),
+    'unknown_model': (set_field('earth_models', ['flat', 'moon']), CODES.INVALID_REQUEST,
+                      'earth_models'),
+    'duplicated_models': (set_field('earth_models', ['sphere', 'sphere']),
+                          CODES.INVALID_REQUEST, 'earth_models'),
+    'unknown_integrator': (set_field('integrator', 'euler'), CODES.INVALID_REQUEST,
+                           'integrator'),
+    'route_id_10kB': (set_field('route_id', 'r' * 10240), CODES.INVALID_REQUEST, 'route_id'),
+    'route_id_control_chars': (set_field('route_id', 'a\nb'), CODES.INVALID_REQUEST,
+                               'route_id'),
+    'origin_equals_destination': (both(set_field('destination.latitude', ZAGREB[0]),
+                                       set_field('destination.longitude', ZAGREB[1])),
+                                  CODES.INVALID_REQUEST, 'destination'),
+    'antipodal': (both(set_field('origin.latitude', 10.0), set_field('origin.longitude', 20.0),
+                       set_field('destination.latitude', -10.0),
+                       set_field('destination.longitude', -160.0)),
+                  CODES.INVALID_REQUEST, 'destination'),
+    'sample_interval_1e-6': (set_field('sample_interval_s', 1e-6), CODES.INVALID_REQUEST,
+                             'sample_interval_s'),
+    'sample_interval_negative': (set_field('sample_interval_s', -30.0), CODES.INVALID_REQUEST,
+                                 'sample_interval_s'),
+    'above_sample_cap': (both(set_field('sample_interval_s', 0.2),
+                              set_field('origin.latitude', 1.3644),
+                              set_field('origin.longitude', 103.9915),
+                              set_field('destination.latitude', 40.6413),
+                              set_field('destination.longitude', -73.7781)),
+                         CODES.INVALID_REQUEST, 'cap of 100000'),
+}
+
+
+@pytest.mark.parametrize('interface', ['service', 'action'])
+@pytest.mark.parametrize('case', sorted(BAD_REQUESTS))
+def test_bad_request_is_answered_and_the_node_goes_on(client, case, interface):
+    mutate, code, field = BAD_REQUESTS[case]
+    if interface == 'service':
+        request = explicit_request()
+        mutate(request)
+        result = client.call(request)
+    else:
+        goal = explicit_request(PlanRouteAction.Goal)
+        mutate(goal)
+        status, result = run_goal(client, goal)
+        assert status == GoalStatus.STATUS_ABORTED
+    assert not result.success
+    assert result.error_code == code, result.message
+    assert field in result.message, result.message
+    assert len(result.message) < 600
+    assert result.trajectories == [] and result.summaries == []
+    assert_good_request_served(client)
+
+
+def test_mach_zero_means_the_default_mach(client):
+    request = explicit_request()
+    request.mach = 0.0
+    response = client.call(request)
+    assert response.success, response.message
+    assert [s.mach for s in response.summaries] == [0.9, 0.9]
+
+
+def comparable_summary(msg):
+    return {name: getattr(msg, name) for name in RouteSummary.get_fields_and_field_types()
+            if name not in ('header', 'compute_time_s')}
+
+
+def test_action_feedback_grows_and_result_equals_service(client):
+    goal = explicit_request(PlanRouteAction.Goal)
+    goal.earth_models = ['flat', 'sphere', 'rotating_sphere']
+    goal.sample_interval_s = 1.0
+    feedback = []
+    status, result = run_goal(client, goal, feedback)
+    assert status == GoalStatus.STATUS_SUCCEEDED
+    assert result.success, result.message
+    assert len(feedback) >= 3, len(feedback)
+    fractions = [f.fraction_complete for _, f in feedback]
+    assert all(b >= a for a, b in zip(fractions, fractions[1:])), fractions
+    assert 0.0 <= fractions[0] < 1.0 and fractions[-1] == 1.0
+    assert {f.earth_model for _, f in feedback} <= set(goal.earth_models)
+    assert all(math.isfinite(f.sim_time_s) and f.distance_to_go_m >= 0 for _, f in feedback)
+
+    request = explicit_request()
+    request.earth_models = list(goal.earth_models)
+    request.sample_interval_s = 1.0
+    response = client.call(request)
+    assert response.success
+    assert [comparable_summary(s) for s in result.summaries] == [
+        comparable_summary(s) for s in response.summaries]
+    assert result.comparisons == response.comparisons
+    for from_action, from_service in zip(result.trajectories, response.trajectories):
+        for name in TRAJECTORY_FIELDS:
+            np.testing.assert_array_equal(np.asarray(getattr(from_action, name)),
+                                          np.asarray(getattr(from_service, name)))
+
+
+def test_cancel_stops_the_integration(client, tools):
+    feedback = []
+    handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
+    assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
+    canceled_at = time.monotonic()
+    cancel = client.result(handle.cancel_goal_async(), 10.0)
+    assert len(cancel.goals_canceling) == 1
+    answer = client.result(handle.get_result_async(), 20.0)
+    stopped_s = time.monotonic() - canceled_at
+    assert answer.status == GoalStatus.STATUS_CANCELED, answer.result.message
+    assert answer.result.error_code == CODES.CANCELED
+    assert not answer.result.success and answer.result.trajectories == []
+    assert max(f.fraction_complete for _, f in feedback) < 1.0
+    assert stopped_s < 2.0, stopped_s
+    assert_good_request_served(client)
+
+
+def test_short_request_is_answered_while_a_long_plan_runs(client, tools):
+    feedback = []
+    handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
+    long_result = handle.get_result_async()
+    assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
+    short = client.call(PlanRoute.Request(route_id='short'))
+    short_done = time.monotonic()
+    assert short.success, short.message
+    assert not long_result.done(), 'the long plan finished before the short one'
+    answer = client.result(long_result, 60.0)
+    long_done = time.monotonic()
+    assert answer.status == GoalStatus.STATUS_SUCCEEDED, answer.result.message
+    assert short_done < long_done
+    assert len(answer.result.trajectories[0].time_s) > 50000
+
+
+@pytest.fixture(scope='module')
+def parameters(client):
+    remote = AsyncParameterClient(client.node, 'cruise_planner')
+    assert remote.wait_for_services(10.0)
+    return remote
+
+
+def get_value(client, parameters, name):
+    return client.result(parameters.get_parameters([name]), 10.0).values[0]
+
+
+def set_value(client, parameters, name, value):
+    return client.result(parameters.set_parameters([Parameter(name, value=value)]),
+                         10.0).results[0]
+
+
+@pytest.mark.parametrize('name, value, reason', [
+    ('default_mach', 5.0, ''),
+    ('default_mach', -0.9, ''),
+    ('max_concurrent_requests', 0, ''),
+    ('max_samples', 10 ** 9, ''),
+    ('default_sample_interval_s', 1e-6, ''),
+    ('default_aircraft', 'a380', 'unknown aircraft'),
+    ('default_earth_models', ['flat', 'flat'], 'default_earth_models'),
+    ('default_integrator', 'euler', 'default_integrator'),
+    ('default_route', 'nowhere', 'unknown route'),
+    ('history_depth', 20, ''),
+    ('default_mach', 'fast', ''),
+])
+def test_invalid_parameter_is_rejected_and_the_old_value_kept(
+        client, parameters, name, value, reason):
+    before = get_value(client, parameters, name)
+    result = set_value(client, parameters, name, value)
+    assert not result.successful
+    assert reason in result.reason
+    assert get_value(client, parameters, name) == before
+    assert_good_request_served(client)
+
+
+def test_parameters_change_the_defaults_and_the_sample_cap(client, parameters):
+    assert set_value(client, parameters, 'default_mach', 0.8).successful
+    assert set_value(client, parameters, 'max_samples', 1000).successful
+    try:
+        response = client.call(PlanRoute.Request())
+        assert response.success and response.summaries[0].mach == 0.8
+        response = client.call(PlanRoute.Request(sample_interval_s=2.0))
+        assert response.error_code == CODES.INVALID_REQUEST
+        assert 'cap of 1000' in response.message
+    finally:
+        assert set_value(client, parameters, 'default_mach', 0.9).successful
+        assert set_value(client, parameters, 'max_samples', 100000).successful
+    assert client.call(PlanRoute.Request()).summaries[0].mach == 0.9
