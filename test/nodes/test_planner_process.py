@@ -227,20 +227,28 @@ def test_cancel_stops_the_integration(client, tools):
     assert_good_request_served(client)
 
 
-def test_short_request_is_answered_while_a_long_plan_runs(client, tools):
-    feedback = []
-    handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
-    long_result = handle.get_result_async()
-    assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
+@pytest.mark.parametrize('long_via', ['action', 'service'])
+def test_short_request_is_answered_while_a_long_plan_runs(client, tools, long_via):
+    if long_via == 'action':
+        feedback = []
+        handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
+        long_result = handle.get_result_async()
+        assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
+    else:
+        long_result = client.service.call_async(tools.long_request())
+        time.sleep(0.15)    # the long plan takes ~1 s; let it start
     short = client.call(PlanRoute.Request(route_id='short'))
     short_done = time.monotonic()
     assert short.success, short.message
     assert not long_result.done(), 'the long plan finished before the short one'
     answer = client.result(long_result, 60.0)
     long_done = time.monotonic()
-    assert answer.status == GoalStatus.STATUS_SUCCEEDED, answer.result.message
+    if long_via == 'action':
+        assert answer.status == GoalStatus.STATUS_SUCCEEDED, answer.result.message
+        answer = answer.result
+    assert answer.success, answer.message
     assert short_done < long_done
-    assert len(answer.result.trajectories[0].time_s) > 50000
+    assert len(answer.trajectories[0].time_s) > 50000
 
 
 @pytest.fixture(scope='module')
