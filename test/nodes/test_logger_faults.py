@@ -1,0 +1,152 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Logger faults: SIGKILL between and during plans, restart (ROS_DOMAIN_ID 72).
+
+The planner and the loggers run as separate processes; bags are read back in a ``python -I``
+child with rosbags and the definitions stored in the bags only.
+"""
+
+import hashlib
+import importlib.util
+from pathlib import Path
+import signal
+import sys
+import time
+
+import pytest
+
+DOMAIN_ID = 72
+# Plans the planner keeps for late subscribers: history_depth 10 / two models per plan.
+HISTORY_PLANS = 5
+
+
+def _helpers():
+    name = 'logger_fixtures'
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(
+            name, Path(__file__).with_name('logger_fixtures.py'))
+        sys.modules[name] = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(sys.modules[name])
+    return sys.modules[name]
+
+
+lf = _helpers()
+
+
+@pytest.fixture
+def procs(tmp_path):
+    """Start processes for one test; end every one of them afterwards."""
+    processes = lf.Processes(DOMAIN_ID, tmp_path)
+    yield processes
+    processes.end_all()
+
+
+@pytest.fixture
+def client():
+    """Run the in-process test subscriber and plan_route client."""
+    plan_client = lf.PlanClient(DOMAIN_ID)
+    yield plan_client
+    plan_client.close()
+
+
+def _start_logger(procs, output_dir, name):
+    logger = procs.logger(output_dir, name=name)
+    lf.wait_for(lambda: 'recording' in logger.output() or not logger.alive(), 30.0,
+                message=f'{name} to start')
+    assert logger.alive(), logger.output()
+    return logger
+
+
+def _plans(client):
+    """Group what the test subscriber received by plan: {header stamp: {fingerprint}}."""
+    plans = {}
+    for topic in lf.TOPICS:
+        for msg in client.plain(topic):
+            stamp = (msg['header']['stamp']['sec'], msg['header']['stamp']['nanosec'])
+            plans.setdefault(stamp, set()).add(lf.fingerprint(topic, msg))
+    return plans
+
+
+def _recorded(bag):
+    """Return the fingerprints of the messages of a read-back recording, in order."""
+    return [lf.fingerprint(topic, msg) for topic, _, msg in bag['messages']]
+
+
+def _part_digests(output_dir):
+    return {p.relative_to(output_dir).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in Path(output_dir).glob('part_*/*')}
+
+
+@pytest.mark.timeout(120)
+def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
+    """SIGKILL between plans: the earlier bag is intact; the restart records the latest plan."""
+    output_dir = tmp_path / 'rec'
+    procs.planner()
+    first = _start_logger(procs, output_dir, 'logger1')
+    client.plan()
+    client.plan()
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 12, 20.0, message='two plans on disk')
+    first.kill()
+    assert first.popen.returncode == -signal.SIGKILL
+
+    plans = _plans(client)
+    assert len(plans) == 2
+    sent = set().union(*plans.values())
+    before = lf.read_bag_isolated(output_dir)
+    assert sorted(_recorded(before)) == sorted(sent)      # nothing lost, nothing twice
+    digests = _part_digests(output_dir)
+
+    # Restart into the same directory: transient local delivers the kept plans again.
+    second = _start_logger(procs, output_dir, 'logger2')
+    latest = plans[max(plans)]
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 24, 20.0,
+                message='the restarted logger recording the kept plans')
+    client.plan()
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 30, 20.0, message='the third plan')
+    time.sleep(0.3)
+    assert second.stop(signal.SIGTERM) == 0, second.output()
+
+    after_digests = _part_digests(output_dir)
+    assert {k: after_digests[k] for k in digests} == digests   # earlier parts untouched
+    after = lf.read_bag_isolated(output_dir)
+    assert set(before['parts']) < set(after['parts'])
+    recorded = _recorded(after)
+    for fingerprint in latest:
+        assert recorded.count(fingerprint) == 2, 'latest plan not recorded again on restart'
+    assert set(recorded) == set().union(*_plans(client).values())
+
+
+@pytest.mark.timeout(120)
+def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, client, tmp_path):
+    """SIGKILL right after plans: parts on disk stay readable; only the newest plan may be lost."""
+    output_dir = tmp_path / 'rec'
+    procs.planner()
+    client.plan()
+    for round_ in range(2):
+        on_disk = lf.recorded_count(output_dir)
+        kept = 6 * min(len(_plans(client)), HISTORY_PLANS)
+        logger = _start_logger(procs, output_dir, f'logger{round_}')
+        # The kept plans on disk also show that the logger is matched (discovery takes 1-3 s).
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept, 20.0,
+                    message='the kept plans recorded on start')
+        for _ in range(3):
+            client.plan()
+            time.sleep(0.1)        # a gap between plans (longer than GROUP_LINGER_S)
+        client.plan()              # ... and the kill while this plan is being received
+        logger.kill()
+        bag = lf.read_bag_isolated(output_dir)   # every part readable
+        recorded = set(_recorded(bag))
+        plans = _plans(client)
+        newest = max(plans)
+        for stamp, messages in plans.items():
+            if stamp != newest:
+                assert messages <= recorded, (
+                    f'plan {sorted(plans).index(stamp) + 1} of {len(plans)} lost by SIGKILL in '
+                    f'round {round_}: {len(messages - recorded)} of {len(messages)} messages '
+                    f'missing; parts {bag["parts"]}\n{logger.output()}')
+        print(f'round {round_}: {len(plans[newest] & recorded)} of {len(plans[newest])} '
+              'messages of the plan being received at the kill were on disk')
+    # What a kill leaves besides the parts: at most the unfinished part of each killed logger.
+    leftovers = [p for p in output_dir.iterdir() if p.name.startswith('.incomplete-')]
+    assert len(leftovers) <= 2 and all(len(list(p.iterdir())) <= 1 for p in leftovers)
