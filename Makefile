@@ -8,7 +8,7 @@ PYTEST_ARGS ?=
 # Runs a command inside the project's environment (scripts/env.sh is the one place for it).
 IN_ENV := . scripts/env.sh &&
 
-.PHONY: setup test lint clean distclean
+.PHONY: setup test lint bench clean distclean
 
 setup:
 	@scripts/setup_env.sh
@@ -18,6 +18,10 @@ test: setup
 
 lint: setup
 	@$(IN_ENV) $(VENV)/bin/python -m pytest test -m linter $(PYTEST_ARGS)
+
+# Benchmarks (bench/): prints a table, writes out/bench/results.json.
+bench: setup
+	@$(IN_ENV) $(VENV)/bin/python bench/run_all.py
 
 # Build outputs and caches; keeps .venv (use distclean for a fresh set-up).
 clean:

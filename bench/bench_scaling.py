@@ -1,0 +1,91 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Benchmark 5: scaling with route length, about 500, 1 400, 5 000, 10 000 and 15 000 km.
+
+Real airport pairs (benchlib.SCALING_ROUTES: FCO-MXP, Zagreb-London of routes.yaml, LHR-LOS,
+FRA-SIN, SIN-JFK; the highest great-circle latitude is 87.5 deg, SIN-JFK), both models,
+11000 m, Mach 0.9, the maximum take-off mass (396 893 kg, so that the longest flights end
+above the empty mass; thrust required stays below thrust available throughout, which
+``plan`` checks), default sample interval. Per route: time per plan and per 1 000 km of
+route, the samples per model and the size of the output, as float64 arrays and as the
+serialised cruise_planner_msgs/Trajectory message (rclpy.serialization, CDR). The routes
+are interleaved; a least-squares line time = fixed + per_km * length separates the cost that
+does not grow with length.
+"""
+
+import benchlib
+
+REPEATS = 40
+
+
+def run(profile=False):
+    """Measure; return the results dict."""
+    import time
+
+    from cruise_planner.config import load_planner_defaults
+    from cruise_planner.config import planner_settings
+    from cruise_planner.nodes import convert
+    from cruise_planner.physics import plan
+    from cruise_planner.physics import TRAJECTORY_FIELDS
+    import numpy as np
+    from rclpy.serialization import serialize_message
+    aircraft = benchlib.aircraft()
+    settings = planner_settings(load_planner_defaults())
+    routes = benchlib.scaling_routes()
+    requests = {name: benchlib.route_request(o, d, mass_kg=aircraft.maximum_takeoff_mass_kg,
+                                             route_id=name)
+                for name, o, d in routes}
+    lengths_km = {name: benchlib.great_circle_km(o, d) for name, o, d in routes}
+    plans = {}
+    for name, request in requests.items():
+        for _ in range(3):
+            plans[name] = plan(request, aircraft, settings)
+    durations = {name: [] for name in requests}
+    for _ in range(REPEATS):
+        for name, request in requests.items():
+            started = time.perf_counter()
+            plan(request, aircraft, settings)
+            durations[name].append(time.perf_counter() - started)
+
+    header = convert.make_header(frame_id='route_enu')
+    results = {'sample_interval_s': requests[routes[0][0]].sample_interval_s,
+               'mass_kg': aircraft.maximum_takeoff_mass_kg, 'repeats': REPEATS, 'routes': {}}
+    for name, _, _ in routes:
+        route_plan = plans[name]
+        message_bytes = [len(serialize_message(convert.trajectory_msg(
+            m.trajectory, name, m.earth_model, header))) for m in route_plan.models]
+        samples = [len(m.trajectory) for m in route_plan.models]
+        per_plan_ms = benchlib.scaled(benchlib.stats(durations[name]), 1e3)
+        results['routes'][name] = {
+            'length_km': lengths_km[name], 'plan_ms': per_plan_ms,
+            'ms_per_1000_km': benchlib.scaled(per_plan_ms, 1000.0 / lengths_km[name]),
+            'samples_per_model': samples,
+            'array_bytes': sum(n * 8 * len(TRAJECTORY_FIELDS) for n in samples),
+            'message_bytes': sum(message_bytes),
+            'fuel_burned_kg': [m.summary.fuel_burned_kg for m in route_plan.models],
+            'max_thrust_fraction': [m.summary.max_thrust_fraction for m in route_plan.models]}
+    per_km = [r['ms_per_1000_km']['median'] for r in results['routes'].values()]
+    results['per_1000_km_spread_pct'] = (max(per_km) / min(per_km) - 1.0) * 100.0
+    x = np.array([r['length_km'] for r in results['routes'].values()])
+    y = np.array([r['plan_ms']['median'] for r in results['routes'].values()])
+    slope, intercept = np.polyfit(x, y, 1)
+    results['fit'] = {'fixed_ms': float(intercept), 'ms_per_1000_km': float(slope * 1000.0)}
+    met = benchlib.target_met('5', results['per_1000_km_spread_pct'])
+    if profile or not met:
+        shortest, longest = routes[0][0], routes[-1][0]
+        results['profile_shortest'] = benchlib.profile_text(
+            lambda: plan(requests[shortest], aircraft, settings), repeats=300)
+        results['profile_longest'] = benchlib.profile_text(
+            lambda: plan(requests[longest], aircraft, settings), repeats=30)
+    return results
+
+
+def main():
+    """Run as a program: --json PATH writes the results."""
+    args = benchlib.parse_args(__doc__.splitlines()[1])
+    benchlib.write_results(run(args.profile), args.json)
+
+
+if __name__ == '__main__':
+    main()

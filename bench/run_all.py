@@ -1,0 +1,228 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Run every benchmark, write out/bench/results.json and print one table and the targets.
+
+Each bench script runs in its own process, one after the other (so that they do not disturb
+each other, and the ROS ones get a fresh rclpy), and writes out/bench/<script>.json; this
+collects them. Where a target is missed, the script has profiled its workload: the profile
+is printed under the table (and stored in the JSON). ``make bench`` runs this.
+"""
+
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+import benchlib
+
+SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
+           'bench_service', 'bench_memory', 'bench_batch')
+
+
+def machine():
+    """Return what the figures were measured on."""
+    model = 'unknown'
+    try:
+        with open('/proc/cpuinfo', encoding='utf-8') as stream:
+            for line in stream:
+                if line.startswith('model name'):
+                    model = line.split(':', 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    import numba
+    return {'nproc': os.cpu_count(), 'cpu_model': model, 'python': platform.python_version(),
+            'numba': numba.__version__, 'kernel': platform.release(),
+            'load_average_at_start': os.getloadavg()}
+
+
+def run_script(name):
+    """Run bench/<name>.py in its own process; return (its results, seconds)."""
+    path = benchlib.OUT_DIR / f'{name}.json'
+    if path.exists():
+        path.unlink()
+    started = time.monotonic()
+    print(f'running {name} ...', flush=True)
+    subprocess.run([sys.executable, str(benchlib.ROOT / 'bench' / f'{name}.py'),
+                    '--json', str(path)], check=True, cwd=benchlib.ROOT, timeout=600)
+    return json.loads(path.read_text()), time.monotonic() - started
+
+
+def _fmt(value):
+    if isinstance(value, str):
+        return value
+    if value == 0:
+        return '0'
+    magnitude = abs(value)
+    if magnitude >= 1000:
+        return f'{value:,.0f}'
+    if magnitude >= 10:
+        return f'{value:.1f}'
+    if magnitude >= 0.01:
+        return f'{value:.3g}' if magnitude < 1 else f'{value:.2f}'
+    return f'{value:.1e}'
+
+
+def table_rows(r):
+    """Return the rows (id, quantity, median, min, max, unit) of the results r."""
+    rows = []
+
+    def figure(key, label, stats, unit):
+        rows.append((key, label, stats['median'], stats['min'], stats['max'], unit))
+
+    def single(key, label, value, unit):
+        rows.append((key, label, value, '', '', unit))
+
+    names = (('flat', 'flat'), ('rotating_sphere', 'rotating sphere'), ('both', 'both models'))
+    p = r['bench_inprocess']
+    for case, label in names:
+        figure('1', f'in-process plan, {label}', p['plan_ms'][case], 'ms')
+    s = r['bench_service']
+    for case, label in names:
+        figure('2', f'service round trip, {label}', s['round_trip_ms'][case], 'ms')
+    figure('2', '  node callback (its log), both', s['node_callback_ms']['both'], 'ms')
+    figure('2', '  round trip - callback, both', s['outside_callback_ms']['both'], 'ms')
+    figure('2', '  serialize response (client)', s['serialize_ms'], 'ms')
+    figure('2', '  deserialize response (client)', s['deserialize_ms'], 'ms')
+    single('2', '  (de)serialisation share of round trip', s['serialization_share_pct'], '%')
+    single('2', '  response size, both', s['response_bytes'], 'B')
+    d = r['bench_seed']
+    for case, label in names:
+        figure('3', f'seed method (scalar RK4 1 s), {label}', d['seed_ms'][case], 'ms')
+    for case, label in names:
+        figure('3', f'  planner, same run, {label}', d['planner_ms'][case], 'ms')
+    for case, label in names:
+        single('3', f'  speed-up over seed, {label}', d['speedup'][case], 'x')
+    figure('3', 'ctx: package kernels interpreted, both', d['interpreted_kernels_ms']['both'],
+           'ms')
+    single('3', 'ctx:   speed-up over them, both', d['interpreted_speedup']['both'], 'x')
+    for model, diff in d['seed_minus_planner'].items():
+        single('3', f'  seed - planner {model}: arrival', diff['arrival_m'], 'm')
+        single('3', f'  seed - planner {model}: time', diff['flight_time_s'], 's')
+        single('3', f'  seed - planner {model}: fuel', diff['fuel_kg'], 'kg')
+    a = r['bench_accuracy']
+    for model, m in a['models'].items():
+        single('4', f'converged {model}: rtol', m['converged_rtol'], '')
+        for who in ('planner', 'seed_method'):
+            e = m[who]
+            single('4', f'  {who} {model}: arrival error', e['arrival_m'], 'm')
+            single('4', f'  {who} {model}: time error', e['flight_time_s'], 's')
+            single('4', f'  {who} {model}: fuel error', e['fuel_kg'], 'kg')
+    c = r['bench_scaling']
+    for name, route in c['routes'].items():
+        km = route['length_km']
+        figure('5', f'{name} {km:,.0f} km: plan', route['plan_ms'], 'ms')
+        figure('5', '  per 1000 km', route['ms_per_1000_km'], 'ms')
+        single('5', '  samples/model, message bytes',
+               f'{route["samples_per_model"][0]}, {route["message_bytes"]:,}', '')
+    single('5', 'spread of per-1000-km cost (max/min - 1)', c['per_1000_km_spread_pct'], '%')
+    single('5', 'fit: fixed cost per plan', c['fit']['fixed_ms'], 'ms')
+    single('5', 'fit: cost per 1000 km', c['fit']['ms_per_1000_km'], 'ms')
+    b = r['bench_batch']
+    figure('6', f'batch {b["plans"]} pairs, {b["workers"]} workers', b['parallel_plans_per_s'],
+           'plans/s')
+    figure('6', 'batch, single process', b['single_plans_per_s'], 'plans/s')
+    single('6', '  parallel / single', b['parallel_over_single'], 'x')
+    m = r['bench_memory']
+    single('7', 'planner_node idle RSS (after start-up)', m['idle_rss_mb'], 'MB')
+    figure('7', f'planner_node peak RSS, {m["length_km"]:,.0f} km at 1 s', m['peak_rss_mb'],
+           'MB')
+    single('7', '  RSS after each call', ', '.join(f'{v:.0f}' for v in m['rss_after_call_mb']),
+           'MB')
+    if 'import_floor_rss_mb' in m:
+        single('7', '  import floor (fresh interpreter)', m['import_floor_rss_mb'], 'MB')
+        single('7', '  traced Python peak, plan+fill+serialize',
+               m['traced_python_peak_mb']['plan_fill_serialize'], 'MB')
+    return rows
+
+
+def target_values(r):
+    """Return {target key: measured value} for benchlib.TARGETS."""
+    accuracy = r['bench_accuracy']['models'].values()
+    return {
+        '1': r['bench_inprocess']['plan_ms']['both']['median'],
+        '2': r['bench_service']['round_trip_ms']['both']['median'],
+        '3a': min(r['bench_seed']['speedup'].values()),
+        '3b': max(m['planner']['arrival_m'] for m in accuracy),
+        '5': r['bench_scaling']['per_1000_km_spread_pct'],
+        '6': r['bench_batch']['parallel_plans_per_s']['median'],
+        '7': r['bench_memory']['peak_rss_mb']['median'],
+    }
+
+
+def print_table(rows):
+    """Print the rows as one fixed-width table."""
+    header = ('#', 'quantity', 'median', 'min', 'max', 'unit')
+    cells = [header] + [(k, q, _fmt(a), _fmt(b), _fmt(c), u) for k, q, a, b, c, u in rows]
+    widths = [max(len(str(row[i])) for row in cells) for i in range(len(header))]
+    for n, row in enumerate(cells):
+        print('  '.join(str(v).rjust(w) if i in (2, 3, 4) else str(v).ljust(w)
+                        for i, (v, w) in enumerate(zip(row, widths))).rstrip())
+        if n == 0:
+            print('  '.join('-' * w for w in widths))
+
+
+PROFILES = {'1': [('bench_inprocess', 'profile')],
+            '2': [('bench_service', 'profile_node_work_in_process')],
+            '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
+            '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
+            '6': [('bench_batch', 'profile')]}
+
+
+def main():
+    """Run everything, print the table and the targets, write out/bench/results.json."""
+    started = time.monotonic()
+    benchlib.OUT_DIR.mkdir(parents=True, exist_ok=True)
+    info = machine()
+    results, durations = {}, {}
+    for name in SCRIPTS:
+        results[name], durations[name] = run_script(name)
+    info['load_average_at_end'] = os.getloadavg()
+    values = target_values(results)
+    targets = {key: {'target': f'{cmp} {limit:g} {unit}', 'description': text,
+                     'value': values[key], 'met': benchlib.target_met(key, values[key])}
+               for key, (text, cmp, limit, unit) in benchlib.TARGETS.items()}
+    total_s = time.monotonic() - started
+    print()
+    print(f'cruise_planner benchmarks: {info["nproc"]} x {info["cpu_model"]}, Python '
+          f'{info["python"]}, numba {info["numba"]}; load average at start '
+          f'{info["load_average_at_start"][0]:.1f}, at end {info["load_average_at_end"][0]:.1f}'
+          '; median (min, max) of repeated runs after warm-up')
+    print()
+    print_table(table_rows(results))
+    print()
+    print('Targets:')
+    for key, t in targets.items():
+        unit = benchlib.TARGETS[key][3]
+        print(f'  ({key:>2}) {t["description"]}: {_fmt(t["value"])} {unit} (target '
+              f'{t["target"]}): {"met" if t["met"] else "MISSED"}')
+    missed = [key for key, t in targets.items() if not t['met']]
+    for key in missed:
+        for script, field in PROFILES.get(key, []):
+            text = results[script].get(field)
+            if text:
+                print(f'\nWhere the time goes, target ({key}), {script} {field}:')
+                print(text.rstrip())
+    if '7' in missed:
+        m = results['bench_memory']
+        print(f'\nWhat the memory is, target (7): import floor '
+              f'{m.get("import_floor_rss_mb", float("nan")):.0f} MB (numpy, scipy, numba, '
+              f'rclpy, messages), idle node {m["idle_rss_mb"]:.0f} MB, Python-level peak of '
+              f'one plan + response + CDR traced in-process '
+              f'{m.get("traced_python_peak_mb", {}).get("plan_fill_serialize", float("nan")):.0f}'
+              f' MB; RSS after each call {m["rss_after_call_mb"]} MB (kept: transient-local '
+              'topic history).')
+    durations['total'] = time.monotonic() - started
+    print(f'\nTotal benchmark time {total_s:.0f} s ('
+          + ', '.join(f'{k.replace("bench_", "")} {v:.0f} s' for k, v in durations.items()
+                      if k != 'total') + ')')
+    out = {'machine': info, 'targets': targets, 'durations_s': durations, **results}
+    (benchlib.OUT_DIR / 'results.json').write_text(json.dumps(out, indent=2) + '\n')
+    print(f'Results: {benchlib.OUT_DIR / "results.json"}')
+
+
+if __name__ == '__main__':
+    main()
