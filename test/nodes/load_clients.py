@@ -1,0 +1,241 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+Load-test clients of the planner, each in its own process (multiprocessing, spawn).
+
+Not a test module: test_load_and_faults.py and bench/load.py import it by putting this folder
+on sys.path while they start the processes (a spawned child imports the target function by
+module name, and the test modules are not importable under --import-mode=importlib).
+
+Each client has its own rclpy context on the ROS_DOMAIN_ID of its environment, waits for the
+planner's service and for an answer to a cheap handshake request, waits at a barrier shared
+with all clients, then sends its requests one after another (each with a timeout) and checks
+every response itself. It puts one
+``(index, records, error)`` tuple on the queue; a record is
+``(number, status, latency_s, finished_monotonic_s, problem)`` with status ``ok``, ``busy``,
+``timeout`` or ``wrong``. time.monotonic is the system's CLOCK_MONOTONIC, comparable across
+processes.
+"""
+
+import math
+import time
+import traceback
+
+#: Zagreb and London as in config/routes.yaml (45 48 51 N 15 58 40 E; 51 30 35 N 0 07 05 W).
+ZAGREB_DEG = (45.0 + 48.0 / 60.0 + 51.0 / 3600.0, 15.0 + 58.0 / 60.0 + 40.0 / 3600.0)
+LONDON_DEG = (51.0 + 30.0 / 60.0 + 35.0 / 3600.0, -(7.0 / 60.0 + 5.0 / 3600.0))
+ARRIVAL_TOLERANCE_M = 1000.0
+SERVICE = '/cruise_planner/plan_route'
+
+
+def haversine_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=6371000.0):
+    """Return the great-circle distance (m) by the haversine formula."""
+    p1, p2 = math.radians(lat1_deg), math.radians(lat2_deg)
+    dp, dl = p2 - p1, math.radians(lon2_deg - lon1_deg)
+    h = math.sin(dp / 2) ** 2 + math.cos(p1) * math.cos(p2) * math.sin(dl / 2) ** 2
+    return 2 * radius_m * math.asin(math.sqrt(h))
+
+
+def zagreb_london_request(route_id):
+    """Return an explicit Zagreb-London PlanRoute request (flat and rotating_sphere)."""
+    from cruise_planner_msgs.srv import PlanRoute
+    request = PlanRoute.Request(route_id=route_id, earth_models=['flat', 'rotating_sphere'])
+    request.origin.latitude, request.origin.longitude = ZAGREB_DEG
+    request.destination.latitude, request.destination.longitude = LONDON_DEG
+    request.cruise_altitude_m = 11000.0
+    request.mach = 0.9
+    request.sample_interval_s = 30.0
+    return request
+
+
+def response_problem(response, route_id):
+    """Return what is wrong with a Zagreb-London response, or None if it is correct."""
+    import numpy as np
+    if not response.success or response.error_code != 0:
+        return f'success={response.success} code={response.error_code}: {response.message}'
+    models = [t.earth_model for t in response.trajectories]
+    if models != ['flat', 'rotating_sphere']:
+        return f'models {models}'
+    if [s.earth_model for s in response.summaries] != models:
+        return 'summaries do not match the trajectories'
+    for trajectory in response.trajectories:
+        if trajectory.route_id != route_id:
+            return f'route_id {trajectory.route_id!r}, sent {route_id!r}'
+        for name in ('latitude_deg', 'longitude_deg', 'time_s', 'mass_kg', 'altitude_m'):
+            values = np.asarray(getattr(trajectory, name))
+            if values.size < 2 or not np.all(np.isfinite(values)):
+                return f'{trajectory.earth_model} {name}: {values.size} values, not all finite'
+    last = response.trajectories[1]
+    miss_m = haversine_m(last.latitude_deg[-1], last.longitude_deg[-1], *LONDON_DEG)
+    if not miss_m < ARRIVAL_TOLERANCE_M:
+        return f'rotating_sphere ends {miss_m:.0f} m from London'
+    return None
+
+
+def handshake(client, executor, srv_type, timeout_s=60.0, attempt_s=2.0):
+    """
+    Send cheap invalid requests until one is answered: the request/response path is matched.
+
+    wait_for_service only means the server's endpoints were discovered; a response sent before
+    the server has matched this client's response reader is dropped (Fast DDS waits up to
+    100 ms for it: ros2/rmw_fastrtps#390, #467), which 16 processes starting at once on two
+    cores exceed. Returns the number of attempts.
+    """
+    deadline = time.monotonic() + timeout_s
+    attempts = 0
+    while time.monotonic() < deadline:
+        attempts += 1
+        probe = srv_type.Request(route_id=f'handshake-{attempts}', mach=-1.0)
+        future = client.call_async(probe)
+        executor.spin_until_future_complete(future, timeout_sec=attempt_s)
+        if future.done():
+            return attempts
+        client.remove_pending_request(future)
+    raise RuntimeError(f'no answer to a handshake request within {timeout_s} s')
+
+
+def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
+    """Process target: send ``count`` Zagreb-London requests, put the records on the queue."""
+    records = []
+    error = None
+    context = node = executor = None
+    try:
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.signals import SignalHandlerOptions
+        from cruise_planner_msgs.srv import PlanRoute
+
+        context = rclpy.Context()
+        rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
+        node = rclpy.create_node(f'load_client_{index}', context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        client = node.create_client(PlanRoute, service)
+        if not client.wait_for_service(timeout_sec=60.0):
+            raise RuntimeError(f'client {index}: service {service} not available')
+        handshake(client, executor, PlanRoute)
+        barrier.wait(timeout=120.0)
+        for number in range(count):
+            route_id = f'load-{index}-{number}'
+            request = zagreb_london_request(route_id)
+            started = time.monotonic()
+            future = client.call_async(request)
+            executor.spin_until_future_complete(future, timeout_sec=timeout_s)
+            finished = time.monotonic()
+            if not future.done():
+                client.remove_pending_request(future)
+                records.append((number, 'timeout', finished - started, finished, ''))
+                continue
+            response = future.result()
+            if response.error_code == PlanRoute.Response.BUSY:
+                records.append((number, 'busy', finished - started, finished,
+                                response.message))
+                continue
+            problem = response_problem(response, route_id)
+            records.append((number, 'ok' if problem is None else 'wrong',
+                            finished - started, finished, problem or ''))
+    except Exception:  # noqa: B902 - reported to the parent, which fails the test
+        error = traceback.format_exc()
+    finally:
+        try:
+            if executor is not None:
+                executor.shutdown(timeout_sec=2.0)
+            if node is not None:
+                node.destroy_node()
+            if context is not None:
+                context.try_shutdown()
+        except Exception:  # noqa: B902
+            error = error or traceback.format_exc()
+        queue.put((index, records, error))
+
+
+def start_clients(clients, count, timeout_s, service=SERVICE):
+    """
+    Start ``clients`` spawned processes; return (processes, barrier, queue).
+
+    The barrier has one party more than there are clients: the caller passes it when it
+    wants the load to start.
+    """
+    import multiprocessing
+    import os
+    import sys
+    context = multiprocessing.get_context('spawn')
+    barrier = context.Barrier(clients + 1)
+    queue = context.Queue()
+    here = os.path.dirname(os.path.abspath(__file__))
+    added = here not in sys.path
+    if added:
+        sys.path.insert(0, here)
+    try:
+        processes = [context.Process(target=run_client, name=f'load_client_{i}',
+                                     args=(i, count, timeout_s, barrier, queue, service),
+                                     daemon=True)
+                     for i in range(clients)]
+        for process in processes:
+            process.start()
+    finally:
+        if added:
+            sys.path.remove(here)
+    return processes, barrier, queue
+
+
+def collect(processes, queue, timeout_s):
+    """Return {index: (records, error)} from the queue, waiting at most timeout_s in all."""
+    import queue as queue_module
+    results = {}
+    deadline = time.monotonic() + timeout_s
+    while len(results) < len(processes) and time.monotonic() < deadline:
+        try:
+            index, records, error = queue.get(timeout=max(0.1, deadline - time.monotonic()))
+        except queue_module.Empty:
+            break
+        results[index] = (records, error)
+    return results
+
+
+def end_processes(processes, timeout_s=5.0):
+    """Join every process; terminate, then kill, the ones still running."""
+    for process in processes:
+        process.join(timeout=timeout_s)
+        if process.is_alive():
+            process.terminate()
+            process.join(timeout=timeout_s)
+        if process.is_alive():
+            process.kill()
+            process.join(timeout=timeout_s)
+
+
+def percentile(values, fraction):
+    """Return the nearest-rank percentile of values (fraction in 0..1)."""
+    ordered = sorted(values)
+    if not ordered:
+        return math.nan
+    rank = max(1, math.ceil(fraction * len(ordered)))
+    return ordered[rank - 1]
+
+
+def figures(records, started):
+    """Return the load figures of records: counts, span, throughput (answered/s), latencies."""
+    answered = [r for r in records if r[1] != 'timeout']
+    latencies = [r[2] for r in answered]
+    span_s = max(r[3] for r in records) - started if records else math.nan
+    statuses = {}
+    for record in records:
+        statuses[record[1]] = statuses.get(record[1], 0) + 1
+    return {'requests': len(records), 'statuses': statuses, 'span_s': span_s,
+            'throughput_per_s': len(answered) / span_s if records else math.nan,
+            'p50_s': percentile(latencies, 0.5), 'p95_s': percentile(latencies, 0.95),
+            'max_s': max(latencies) if latencies else math.nan}
+
+
+def describe(figures, clients, rss_warm=None, rss_after=None):
+    """Return a one-paragraph text of load figures (and RSS before/after, if given)."""
+    text = (f'{figures["requests"]} requests from {clients} client processes in '
+            f'{figures["span_s"]:.2f} s: {figures["statuses"]}; throughput '
+            f'{figures["throughput_per_s"]:.1f} answered requests/s; latency p50 '
+            f'{figures["p50_s"] * 1e3:.0f} ms, p95 {figures["p95_s"] * 1e3:.0f} ms, max '
+            f'{figures["max_s"] * 1e3:.0f} ms')
+    if rss_warm is not None and rss_after is not None:
+        text += (f'; planner RSS after warm-up {rss_warm / 2 ** 20:.1f} MiB, after the load '
+                 f'{rss_after / 2 ** 20:.1f} MiB ({(rss_after / rss_warm - 1) * 100:+.1f}%)')
+    return text
