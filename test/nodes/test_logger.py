@@ -1,8 +1,9 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Logger node tests: the planner and the logger as separate processes on ROS_DOMAIN_ID 71.
+Logger node tests: the planner and the logger as separate processes.
 
+The module runs on its own ROS_DOMAIN_ID (conftest's ``ros_domain``, localhost discovery).
 The bag is read back in a ``python -I`` child process with rosbags and only the definitions
 stored in the bag (no import of cruise_planner, cruise_planner_msgs or rclpy there), and
 compared field by field with what a test subscriber received.
@@ -17,8 +18,6 @@ import sys
 import time
 
 import pytest
-
-DOMAIN_ID = 71
 
 
 def _helpers():
@@ -36,17 +35,17 @@ TRAJECTORY, HEADING, SUMMARY = lf.TOPICS
 
 
 @pytest.fixture
-def procs(tmp_path):
+def procs(ros_domain, tmp_path):
     """Start processes for one test; end every one of them afterwards."""
-    processes = lf.Processes(DOMAIN_ID, tmp_path)
+    processes = lf.Processes(ros_domain, tmp_path)
     yield processes
     processes.end_all()
 
 
 @pytest.fixture
-def client():
+def client(ros_domain):
     """Run the in-process test subscriber and plan_route client."""
-    plan_client = lf.PlanClient(DOMAIN_ID)
+    plan_client = lf.PlanClient(ros_domain)
     yield plan_client
     plan_client.close()
 
@@ -160,7 +159,7 @@ def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, clien
     assert result.successful, result.reason
     lf.wait_for(lambda: lf.recorded_count(good_dir) >= 6, 20.0,
                 message='the kept messages written to the new output_dir')
-    assert 'works again' in logger.output()
+    lf.wait_for(lambda: 'works again' in logger.output(), 10.0, message='the recovery log line')
     assert logger.stop(signal.SIGTERM) == 0
     assert lf.recorded_count(good_dir) == 6
 

@@ -1,8 +1,9 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Logger faults: SIGKILL between and during plans, restart (ROS_DOMAIN_ID 72).
+Logger faults: SIGKILL between and during plans, restart.
 
+The module runs on its own ROS_DOMAIN_ID (conftest's ``ros_domain``, localhost discovery).
 The planner and the loggers run as separate processes; bags are read back in a ``python -I``
 child with rosbags and the definitions stored in the bags only.
 """
@@ -16,7 +17,6 @@ import time
 
 import pytest
 
-DOMAIN_ID = 72
 # Plans the planner keeps for late subscribers: history_depth 10 / two models per plan.
 HISTORY_PLANS = 5
 
@@ -35,17 +35,17 @@ lf = _helpers()
 
 
 @pytest.fixture
-def procs(tmp_path):
+def procs(ros_domain, tmp_path):
     """Start processes for one test; end every one of them afterwards."""
-    processes = lf.Processes(DOMAIN_ID, tmp_path)
+    processes = lf.Processes(ros_domain, tmp_path)
     yield processes
     processes.end_all()
 
 
 @pytest.fixture
-def client():
+def client(ros_domain):
     """Run the in-process test subscriber and plan_route client."""
-    plan_client = lf.PlanClient(DOMAIN_ID)
+    plan_client = lf.PlanClient(ros_domain)
     yield plan_client
     plan_client.close()
 
