@@ -26,6 +26,9 @@ callback, at start (bad values: exit code 2) and when set at run time (rejected 
 the old value kept).
 """
 
+import gc
+import os
+import sys
 import threading
 import time
 import traceback
@@ -46,6 +49,7 @@ from nav_msgs.msg import Path
 import numpy as np
 from rcl_interfaces.msg import (
     FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult)
+import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
@@ -425,9 +429,25 @@ def _traceback():
 
 
 def main(args=None):
-    """Entry point ``planner_node``: spin until SIGINT/SIGTERM; returns the exit code."""
-    return run_node(PlannerNode, args=args, threads=MAX_CONCURRENT_LIMIT + SPARE_THREADS)
+    """
+    Run the ``planner_node`` entry point: spin until SIGINT/SIGTERM, then end the process.
+
+    Once the node is destroyed and rclpy is shut down (spin.run_node), the process ends with
+    ``os._exit(code)`` after flushing: a normal interpreter exit then spends another 0.5 s
+    (idle machine) to 2 s (loaded) tearing down numba/llvmlite/scipy, enough to miss
+    "stops within a couple of seconds" (measured here). Do not call this from Python code
+    that must go on; use ``run_node(PlannerNode)`` there.
+    """
+    code = run_node(PlannerNode, args=args, threads=MAX_CONCURRENT_LIMIT + SPARE_THREADS)
+    gc.collect()
+    try:
+        rclpy.get_default_context().destroy()    # the DDS participant leaves the graph now
+    except Exception:  # noqa: B902 - exiting anyway
+        pass
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
 
 
 if __name__ == '__main__':
-    raise SystemExit(main())
+    main()
