@@ -53,10 +53,11 @@ LOGGER_NODE = 'cruise_logger'
 WIND_EAST_MPS = 40.0
 WIND_NORTH_MPS = 0.0
 CASES = (('zagreb_london', ''), ('zagreb_london_wind', 'wind_'))
-STARTUP_TIMEOUT_S = 30.0
+STARTUP_TIMEOUT_S = 90.0  # a fresh clone compiles the numba kernels first (~12 s here)
 CALL_TIMEOUT_S = 120.0
 RECORD_TIMEOUT_S = 30.0
 STOP_TIMEOUT_S = 20.0
+STARTING_STOP_TIMEOUT_S = 3.0
 #: Summary fields shown in the table: (key, header, unit conversion, format).
 TABLE_COLUMNS = (
     ('flight_time_s', 'flight time [s]', 1.0, '{:.1f}'),
@@ -74,6 +75,17 @@ COMPARISON_COLUMNS = (
     ('max_track_separation_m', 'max track separation [m]', 1.0, '{:.1f}'),
     ('max_bank_difference_rad', 'max bank difference [deg]', 180.0 / math.pi, '{:+.4f}'),
 )
+
+
+def say(*args, **kwargs):
+    """Print, flushed; a closed stdout (e.g. piped into head) must not stop the clean-up."""
+    try:
+        print(*args, **kwargs, flush=True)
+    except (BrokenPipeError, ValueError):
+        try:
+            sys.stdout = open(os.devnull, 'w', encoding='utf-8')
+        except OSError:
+            pass
 
 
 class DemoError(RuntimeError):
@@ -102,16 +114,23 @@ class _Stage:
 
     def __enter__(self):
         self.begin = time.monotonic()
-        print(f'[{self.progress.elapsed():6.1f} s] {self.text} ...', end='', flush=True)
+        say(f'[{self.progress.elapsed():6.1f} s] {self.text} ...', end='')
         self.note = ''
         return self
+
+    def tick(self, every_s=2.0):
+        """Print a dot if every_s has passed since the last one (shows a long wait moving)."""
+        now = time.monotonic()
+        if now - getattr(self, '_last_tick', self.begin) >= every_s:
+            self._last_tick = now
+            say('.', end='')
 
     def __exit__(self, kind, value, traceback):
         duration = time.monotonic() - self.begin
         if kind is None:
-            print(f' ok ({duration:.2f} s){self.note}', flush=True)
+            say(f' ok ({duration:.2f} s){self.note}')
         else:
-            print(f' FAILED ({duration:.2f} s)', flush=True)
+            say(f' FAILED ({duration:.2f} s)')
         return False
 
 
@@ -128,6 +147,16 @@ def _executable(name):
     return found
 
 
+def _terminate_with_parent():
+    """In the child before exec (Linux): SIGTERM it when the demo dies, even by SIGKILL."""
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 class NodeProcess:
     """One ROS node run as a child process, its output in a log file."""
 
@@ -137,7 +166,8 @@ class NodeProcess:
         self._log = open(log_path, 'w', encoding='utf-8')
         self.process = subprocess.Popen(command, env=env, stdout=self._log,
                                         stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                        start_new_session=True, cwd=str(ROOT))
+                                        start_new_session=True, cwd=str(ROOT),
+                                        preexec_fn=_terminate_with_parent)
 
     def check_running(self):
         """Raise DemoError (with the end of the log) if the process has exited."""
@@ -222,7 +252,7 @@ class DemoClient:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
 
-    def wait_ready(self, processes, timeout_s=STARTUP_TIMEOUT_S):
+    def wait_ready(self, processes, timeout_s=STARTUP_TIMEOUT_S, tick=lambda: None):
         """Wait for the service and the logger's subscription; check the nodes are alone."""
         deadline = time.monotonic() + timeout_s
         while True:
@@ -239,6 +269,7 @@ class DemoClient:
                     LOGGER_NODE in subscribers)) if not ok]
                 raise DemoError(f'not ready after {timeout_s:.0f} s: {", ".join(missing)}')
             self.executor.spin_once(timeout_sec=0.1)
+            tick()
         names = [name for name, _ in self.node.get_node_names_and_namespaces()]
         for expected in (PLANNER_NODE, LOGGER_NODE):
             if names.count(expected) > 1:
@@ -523,15 +554,16 @@ def run(arguments):
     prepare_out(out_dir)
     timings = {}
     env = node_environment(arguments.domain_id, log_dir)
-    processes, client, responses = [], None, {}
+    processes, client, responses, ready = [], None, {}, False
     try:
         with progress.stage(f'starting planner_node and logger_node (ROS_DOMAIN_ID='
                             f'{arguments.domain_id}, localhost discovery)') as stage:
             start_nodes(processes, params_file, bag_dir, env, log_dir)
             from cruise_planner import plots  # matplotlib loads while the nodes start
             client = DemoClient(arguments.domain_id)
-            client.wait_ready(processes)
+            client.wait_ready(processes, tick=stage.tick)
             stage.note = f': {SERVICE} ready, {LOGGER_NODE} subscribed'
+            ready = True
         timings['startup'] = progress.elapsed()
         for route_id, _ in CASES:
             wind = (WIND_EAST_MPS, WIND_NORTH_MPS) if route_id.endswith('_wind') else (0, 0)
@@ -550,9 +582,14 @@ def run(arguments):
         if client is not None:
             client.close()
         if processes:
-            with progress.stage('stopping the nodes (SIGINT)') as stage:
-                results = [(p.name, *p.stop()) for p in processes]
-                stage.note = ': ' + ', '.join(f'{name} exit {code}' for name, code, _ in results)
+            begin = time.monotonic()
+            # A node still starting may miss a SIGINT (seen with planner_node): then SIGTERM
+            # comes sooner.
+            results = [(p.name, *p.stop(STOP_TIMEOUT_S if ready else STARTING_STOP_TIMEOUT_S))
+                       for p in processes]
+            say(f'[{begin - progress.start:6.1f} s] stopping the nodes (SIGINT) ... done '
+                f'({time.monotonic() - begin:.2f} s): '
+                + ', '.join(f'{name} exit {code}' for name, code, _ in results))
     bad = [f'{name} exit code {code} ({how})' for name, code, how in results
            if code != 0 or how != 'SIGINT']
     if bad:
@@ -577,15 +614,22 @@ def run(arguments):
     (out_dir / 'summary.json').write_text(json.dumps(data, indent=2), encoding='utf-8')
     markdown = summary_markdown(data)
     (out_dir / 'summary.md').write_text(markdown, encoding='utf-8')
-    print(f'[{progress.elapsed():6.1f} s] wrote {_shown(out_dir)}/summary.md, '
+    say(f'[{progress.elapsed():6.1f} s] wrote {_shown(out_dir)}/summary.md, '
           'summary.json, responses.json\n')
-    print(markdown.split('\nFigures:')[0].rstrip())
+    say(markdown.split('\nFigures:')[0].rstrip())
     return data
+
+
+def _interrupt(signum, frame):
+    """SIGTERM/SIGHUP: unwind like Ctrl-C, so that the nodes are stopped on the way out."""
+    raise KeyboardInterrupt(signal.Signals(signum).name)
 
 
 def main(argv=None):
     """Entry point: run the demo; exit code 0 on success, 1 (with a message) on failure."""
     arguments = parse_arguments(sys.argv[1:] if argv is None else argv)
+    for signum in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(signum, _interrupt)
     try:
         run(arguments)
     except DemoError as error:
