@@ -615,7 +615,7 @@ def run(arguments):
     markdown = summary_markdown(data)
     (out_dir / 'summary.md').write_text(markdown, encoding='utf-8')
     say(f'[{progress.elapsed():6.1f} s] wrote {_shown(out_dir)}/summary.md, '
-          'summary.json, responses.json\n')
+        'summary.json, responses.json\n')
     say(markdown.split('\nFigures:')[0].rstrip())
     return data
 
