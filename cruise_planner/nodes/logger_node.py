@@ -25,15 +25,17 @@ the process is killed. Here no bag stays open: callbacks only queue the bytes; o
 thread takes the queued messages of one plan (same header stamp: the planner stamps a plan
 once), writes them into a new bag in ``output_dir/.incomplete-<pid>/``, closes it and renames
 the finished directory into ``output_dir`` (an atomic rename: a part is complete or absent).
-A plan's group is written as soon as a message of another plan arrives, else
-``GROUP_LINGER_S`` (0.05 s) after its first message, so the plan's burst (every model, three
-topics) lands in one part.
+A plan is written as soon as a message of a newer plan arrives, else ``GROUP_LINGER_S``
+(0.05 s) after its first message, so the plan's burst (every model, three topics) lands in one
+part; when the writer lags behind (a burst of plans), all complete plans queued go into one part.
 
-Bound: a SIGKILL loses at most the plan being received at that moment (the messages of the
-newest stamp not yet written: at most ``GROUP_LINGER_S`` plus one part-write time, a few ms,
-after its last message), plus the part being written at that instant if the kill hits those
-few ms. Every part closed before stays readable; a kill between plans loses nothing. (Data
-handed to the kernel survives a SIGKILL; there is no fsync, so a power loss may lose more.)
+Bound: a SIGKILL loses at most the plan being received at that moment (the newest plan is
+held for ``GROUP_LINGER_S`` after its first message) and the part being written at that instant
+(a part takes ~60 ms to write here, mostly rosbags' YAML metadata, measured for Zagreb-London:
+~93 KB MCAP + 2.5 KB metadata.yaml per plan). So between plans nothing is lost; in a burst of
+plans, also those received during the last part write. Every part closed before stays
+readable. (Data handed to the kernel survives a SIGKILL; there is no fsync, so a power loss
+may lose more.)
 
 SIGINT/SIGTERM: spinning stops, ``close()`` lets the writer thread write everything queued and
 joins it: every received message is in a bag.
@@ -412,9 +414,11 @@ class CruiseLogger(Node):
         """
         Wait for the next group of queued messages (lock held); None once closed and empty.
 
-        A group is the queued messages of one plan (same header stamp). It is ready when a
-        message of another plan has arrived, when its first message is GROUP_LINGER_S old,
-        or when the node is closing.
+        A group is one plan (the queued messages with its header stamp). A plan is taken as
+        complete once a message of a newer plan has arrived; then every complete plan queued
+        is written together (one part per plan normally, larger parts when the writer lags
+        behind). The newest plan is written when its first message is GROUP_LINGER_S old, or
+        at close.
         """
         while True:
             if not self._queue:
@@ -422,15 +426,23 @@ class CruiseLogger(Node):
                     return None
                 self._lock.wait()
                 continue
-            key = self._queue[0][4]
-            age_s = time.monotonic() - self._queue[0][5]
-            if (self._stopping or age_s >= GROUP_LINGER_S
-                    or any(m[4] != key for m in self._queue)):
-                group = [m for m in self._queue if m[4] == key]
-                self._queue = [m for m in self._queue if m[4] != key]
-                self._queued_bytes -= sum(len(m[3]) for m in group)
-                return group
-            self._lock.wait(GROUP_LINGER_S - age_s)
+            first_index = {}
+            for index, message in enumerate(self._queue):
+                first_index.setdefault(message[4], index)
+            newest = max(first_index, key=first_index.get)
+            complete = [m for m in self._queue if m[4] != newest]
+            age_s = time.monotonic() - self._queue[first_index[newest]][5]
+            if complete and not self._stopping:
+                group = complete
+            elif self._stopping or age_s >= GROUP_LINGER_S:
+                group = list(self._queue)
+            else:
+                self._lock.wait(GROUP_LINGER_S - age_s)
+                continue
+            taken = {id(m) for m in group}
+            self._queue = [m for m in self._queue if id(m) not in taken]
+            self._queued_bytes -= sum(len(m[3]) for m in group)
+            return group
 
     def _writer_loop(self):
         """Writer thread: write queued groups as parts until close() and the queue is empty."""
