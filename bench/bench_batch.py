@@ -11,7 +11,9 @@ numba cache loaded and a plan made), requests in chunks; a worker returns the fl
 and fuel of each model (the trajectories stay in the worker, as in a what-if loop that keeps
 the figures). Single: the same batch in one process. Plans per second of each and the ratio.
 Each of the REPEATS rounds runs the whole batch on the workers and a third of it (every
-third pair) in this process.
+third pair) in this process. The CPU time the workers (psutil) and this process used in the
+timed runs, over the wall time, says how many cores the runs actually got on a shared
+machine; the CPU time per plan is the load-independent cost.
 """
 
 import random
@@ -88,29 +90,51 @@ def plan_pair(pair):
     return [(m.summary.flight_time_s, m.summary.fuel_burned_kg) for m in route_plan.models]
 
 
+def _cpu_s(processes):
+    """Return the user + system CPU seconds the processes used so far."""
+    total = 0.0
+    for process in processes:
+        times = process.cpu_times()
+        total += times.user + times.system
+    return total
+
+
 def run(profile=False):
     """Measure; return the results dict."""
     from concurrent.futures import ProcessPoolExecutor
     import multiprocessing
     import os
     import time
+
+    import psutil
     pairs = city_pairs()
     lengths = [benchlib.great_circle_km(o, d) for o, d in pairs]
     _worker_init()
     parallel, single, answers, serial = [], [], None, []
     context = multiprocessing.get_context('spawn')
     slices = [pairs[k::REPEATS] for k in range(REPEATS)]
+    wall = {'parallel': 0.0, 'single': 0.0}
+    cpu = {'parallel': 0.0, 'single': 0.0}
     with ProcessPoolExecutor(WORKERS, mp_context=context, initializer=_worker_init) as pool:
         list(pool.map(plan_pair, pairs[:100], chunksize=5))   # warm-up of both workers
+        workers = [psutil.Process(p.pid) for p in multiprocessing.active_children()]
         for part in slices:
             # The whole batch on both workers, then a third of it in this process (interleaved,
             # so that the machine's load hits both alike; the workers idle meanwhile).
+            cpu_before = _cpu_s(workers)
             started = time.perf_counter()
             answers = list(pool.map(plan_pair, pairs, chunksize=CHUNK))
-            parallel.append(len(pairs) / (time.perf_counter() - started))
+            elapsed = time.perf_counter() - started
+            cpu['parallel'] += _cpu_s(workers) - cpu_before
+            wall['parallel'] += elapsed
+            parallel.append(len(pairs) / elapsed)
+            cpu_before = time.process_time()
             started = time.perf_counter()
             serial.append([plan_pair(pair) for pair in part])
-            single.append(len(part) / (time.perf_counter() - started))
+            elapsed = time.perf_counter() - started
+            cpu['single'] += time.process_time() - cpu_before
+            wall['single'] += elapsed
+            single.append(len(part) / elapsed)
     by_slice = [answers[k::REPEATS] for k in range(REPEATS)]
     assert serial == by_slice, 'the workers and the single process disagree'
     results = {
@@ -121,6 +145,9 @@ def run(profile=False):
         'parallel_plans_per_s': benchlib.stats(parallel),
         'single_plans_per_s': benchlib.stats(single),
     }
+    results['cores_obtained_parallel'] = cpu['parallel'] / wall['parallel']
+    results['cores_obtained_single'] = cpu['single'] / wall['single']
+    results['cpu_ms_per_plan'] = cpu['parallel'] / (len(pairs) * REPEATS) * 1e3
     results['parallel_over_single'] = (results['parallel_plans_per_s']['median']
                                        / results['single_plans_per_s']['median'])
     met = benchlib.target_met('6', results['parallel_plans_per_s']['median'])

@@ -11,7 +11,8 @@ above the empty mass; thrust required stays below thrust available throughout, w
 route, the samples per model and the size of the output, as float64 arrays and as the
 serialised cruise_planner_msgs/Trajectory message (rclpy.serialization, CDR). The routes
 are interleaved; a least-squares line time = fixed + per_km * length separates the cost that
-does not grow with length.
+does not grow with length. The integration alone (``integrate_model`` of both models, the
+compiled RK4 kernel and its arrival event) is timed in the same loop, per 1 000 km too.
 """
 
 import benchlib
@@ -28,6 +29,7 @@ def run(profile=False):
     from cruise_planner.nodes import convert
     from cruise_planner.physics import plan
     from cruise_planner.physics import TRAJECTORY_FIELDS
+    from cruise_planner.physics.planner import integrate_model
     import numpy as np
     from rclpy.serialization import serialize_message
     aircraft = benchlib.aircraft()
@@ -42,11 +44,16 @@ def run(profile=False):
         for _ in range(3):
             plans[name] = plan(request, aircraft, settings)
     durations = {name: [] for name in requests}
+    integration = {name: [] for name in requests}
     for _ in range(REPEATS):
         for name, request in requests.items():
             started = time.perf_counter()
             plan(request, aircraft, settings)
-            durations[name].append(time.perf_counter() - started)
+            middle = time.perf_counter()
+            for model in request.earth_models:
+                integrate_model(request, aircraft, model, settings)
+            integration[name].append(time.perf_counter() - middle)
+            durations[name].append(middle - started)
 
     header = convert.make_header(frame_id='route_enu')
     results = {'sample_interval_s': requests[routes[0][0]].sample_interval_s,
@@ -57,9 +64,13 @@ def run(profile=False):
             m.trajectory, name, m.earth_model, header))) for m in route_plan.models]
         samples = [len(m.trajectory) for m in route_plan.models]
         per_plan_ms = benchlib.scaled(benchlib.stats(durations[name]), 1e3)
+        integration_ms = benchlib.scaled(benchlib.stats(integration[name]), 1e3)
         results['routes'][name] = {
             'length_km': lengths_km[name], 'plan_ms': per_plan_ms,
             'ms_per_1000_km': benchlib.scaled(per_plan_ms, 1000.0 / lengths_km[name]),
+            'integration_ms': integration_ms,
+            'integration_ms_per_1000_km': benchlib.scaled(integration_ms,
+                                                          1000.0 / lengths_km[name]),
             'samples_per_model': samples,
             'array_bytes': sum(n * 8 * len(TRAJECTORY_FIELDS) for n in samples),
             'message_bytes': sum(message_bytes),
@@ -67,6 +78,8 @@ def run(profile=False):
             'max_thrust_fraction': [m.summary.max_thrust_fraction for m in route_plan.models]}
     per_km = [r['ms_per_1000_km']['median'] for r in results['routes'].values()]
     results['per_1000_km_spread_pct'] = (max(per_km) / min(per_km) - 1.0) * 100.0
+    per_km = [r['integration_ms_per_1000_km']['median'] for r in results['routes'].values()]
+    results['integration_per_1000_km_spread_pct'] = (max(per_km) / min(per_km) - 1.0) * 100.0
     x = np.array([r['length_km'] for r in results['routes'].values()])
     y = np.array([r['plan_ms']['median'] for r in results['routes'].values()])
     slope, intercept = np.polyfit(x, y, 1)

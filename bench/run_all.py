@@ -116,9 +116,12 @@ def table_rows(r):
         km = route['length_km']
         figure('5', f'{name} {km:,.0f} km: plan', route['plan_ms'], 'ms')
         figure('5', '  per 1000 km', route['ms_per_1000_km'], 'ms')
+        figure('5', '  integration alone, per 1000 km', route['integration_ms_per_1000_km'],
+               'ms')
         single('5', '  samples/model, message bytes',
                f'{route["samples_per_model"][0]}, {route["message_bytes"]:,}', '')
     single('5', 'spread of per-1000-km cost (max/min - 1)', c['per_1000_km_spread_pct'], '%')
+    single('5', 'spread of it, integration alone', c['integration_per_1000_km_spread_pct'], '%')
     single('5', 'fit: fixed cost per plan', c['fit']['fixed_ms'], 'ms')
     single('5', 'fit: cost per 1000 km', c['fit']['ms_per_1000_km'], 'ms')
     b = r['bench_batch']
@@ -126,6 +129,9 @@ def table_rows(r):
            'plans/s')
     figure('6', 'batch, single process', b['single_plans_per_s'], 'plans/s')
     single('6', '  parallel / single', b['parallel_over_single'], 'x')
+    single('6', '  CPU cores obtained, parallel runs', b['cores_obtained_parallel'], '')
+    single('6', '  CPU cores obtained, single runs', b['cores_obtained_single'], '')
+    single('6', '  CPU time per plan (workers)', b['cpu_ms_per_plan'], 'ms')
     m = r['bench_memory']
     single('7', 'planner_node idle RSS (after start-up)', m['idle_rss_mb'], 'MB')
     figure('7', f'planner_node peak RSS, {m["length_km"]:,.0f} km at 1 s', m['peak_rss_mb'],
@@ -199,6 +205,9 @@ def main():
         unit = benchlib.TARGETS[key][3]
         print(f'  ({key:>2}) {t["description"]}: {_fmt(t["value"])} {unit} (target '
               f'{t["target"]}): {"met" if t["met"] else "MISSED"}')
+    worst = max(d['arrival_m'] for d in results['bench_seed']['seed_minus_planner'].values())
+    print(f'  check: the seed-method baseline flies the same flight as the planner (arrival '
+          f'{_fmt(worst)} m apart at most, limit 1 m): {"ok" if worst <= 1.0 else "FAILED"}')
     missed = [key for key, t in targets.items() if not t['met']]
     for key in missed:
         for script, field in PROFILES.get(key, []):
