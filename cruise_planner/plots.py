@@ -15,7 +15,7 @@ The great circle drawn for reference is computed here from the route's end point
 physics geodesy helpers, independently of the planner's guidance. No map tiles, no downloads.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 import json
 import math
 import os
@@ -144,6 +144,36 @@ def route_from_trajectories(models, name=''):
     return RouteEnds(math.degrees(lat0), math.degrees(lon0),
                      math.degrees(math.asin(max(-1.0, min(1.0, point[2])))),
                      math.degrees(math.atan2(point[1], point[0])), name)
+
+
+def with_place_names(route, tolerance_m=1000.0):
+    """
+    Return route with the names of its ends from config/routes.yaml, where they match.
+
+    A configured route whose origin and destination both lie within tolerance_m of route's
+    gives the names (e.g. Zagreb, London). Names already set, or no match: route unchanged.
+    """
+    if route.origin_name or route.destination_name:
+        return route
+    try:
+        from cruise_planner import config
+        import yaml
+        with open(os.path.join(config.config_dir(), 'routes.yaml'), encoding='utf-8') as stream:
+            entries = yaml.safe_load(stream)['routes']
+        routes, _ = config.load_routes()
+    except (OSError, KeyError, TypeError, ValueError, ImportError):
+        return route
+    for name, ((lat1, lon1), (lat2, lon2)) in routes.items():
+        apart = [geodesy.great_circle_distance_m(a, b, c, d) for a, b, c, d in (
+            (lat1, lon1, route.origin_latitude_deg, route.origin_longitude_deg),
+            (lat2, lon2, route.destination_latitude_deg, route.destination_longitude_deg))]
+        if max(apart) <= tolerance_m:
+            entry = entries.get(name) or {}
+            return replace(route, name=route.name or name,
+                           origin_name=str((entry.get('origin') or {}).get('name', '')),
+                           destination_name=str((entry.get('destination') or {}).get(
+                               'name', '')))
+    return route
 
 
 def great_circle_deg(route, count=361):
@@ -456,7 +486,7 @@ def draw_all(models, out_dir, prefix='', route=None, title=''):
     reconstructed from the trajectories (:func:`route_from_trajectories`). ``title`` is
     appended to every figure's title (e.g. the route id and the wind).
     """
-    route = route or route_from_trajectories(models)
+    route = with_place_names(route or route_from_trajectories(models))
     return [draw_coefficients(models, out_dir, prefix, title),
             draw_angles(models, out_dir, prefix, title),
             draw_ground_track(models, out_dir, route, prefix, title),
@@ -519,8 +549,13 @@ def plan_sets_from_messages(trajectories, summaries=()):
     sets = []
     for route_id, models in groups.items():
         models = {name: tuple(value) for name, value in models.items()}
+        title = route_id
+        summary = next((value[1] for value in models.values() if value[1] is not None), None)
+        if summary is not None:
+            title += (f', {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
+                      f'Mach {summary.mach:g}')
         sets.append(PlotSet(f'{route_id}_', models, route_from_trajectories(models, route_id),
-                            route_id))
+                            title))
     return sets
 
 

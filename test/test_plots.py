@@ -215,3 +215,10 @@ def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
         np.testing.assert_array_equal(getattr(trajectory, name),
                                       getattr(expected_result.trajectory, name))
     assert summary == expected_result.summary
+
+
+def test_place_names_from_the_configured_routes(calm_plan):
+    route = plots.with_place_names(plots.route_from_request(calm_plan.request))
+    assert (route.origin_name, route.destination_name) == ('Zagreb', 'London')
+    elsewhere = plots.RouteEnds(10.0, 20.0, 11.0, 25.0)
+    assert plots.with_place_names(elsewhere) == elsewhere
