@@ -29,6 +29,7 @@ from cruise_planner.physics.results import ModelResult
 from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
+from cruise_planner.physics.results import TRAJECTORY_FIELDS
 from numba import njit
 import numpy as np
 
@@ -266,9 +267,16 @@ def plan(request, aircraft, settings=PlannerSettings(), progress=None):
         times, states, params, steps = integrate_model(request, aircraft, model, settings,
                                                        progress=callback)
         trajectory = build_trajectory(request, times, states, params)
-        if not np.all(np.isfinite(trajectory.thrust_n)):
+        if not all(np.all(np.isfinite(getattr(trajectory, name))) for name in TRAJECTORY_FIELDS):
             raise PlanningError('earth_models', f'{model}: the integration left the valid '
                                 'state space', INFEASIBLE)
+        empty_kg = aircraft.operating_empty_mass_kg
+        if trajectory.mass_kg[-1] < empty_kg:
+            raise PlanningError('mass_kg', f'{model}: the flight burns '
+                                f'{request.mass_kg - trajectory.mass_kg[-1]:.0f} kg of fuel, more '
+                                f'than the {request.mass_kg - empty_kg:.0f} kg the aircraft can '
+                                f'carry above its operating empty mass of {empty_kg:g} kg',
+                                INFEASIBLE)
         summary = summarize(request, model, trajectory, steps, time.perf_counter() - started)
         if summary.max_thrust_fraction > 1.0 + 1e-9:
             raise PlanningError('cruise_altitude_m, mach, mass_kg', f'{model}: thrust required '

@@ -136,6 +136,19 @@ def validate_request(request, aircraft, max_samples):
                             f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
                             'geocentric longitude/latitude are regular')
 
+    if 'flat' in models:
+        # The flat plan flown on the sphere is a rhumb line at the initial course; its
+        # latitude grows linearly with distance, phi = phi1 + s cos(psi0) / r, and it must
+        # not reach the pole region where dead reckoning in longitude is singular.
+        course = float(geodesy.initial_course_rad(phi1, lam1, phi2, lam2))
+        end_deg = lat1 + math.degrees(length_m * math.cos(course) / (EARTH_RADIUS_M + altitude_m))
+        if abs(end_deg) > MAX_ROUTE_LATITUDE_DEG:
+            raise PlanningError('earth_models', f'flat: its plan (a rhumb line at a constant course of '
+                                f'{math.degrees(course):.1f} deg) flown on the sphere would '
+                                f'reach latitude {end_deg:.1f} deg, beyond '
+                                f'+/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route without the flat '
+                                'model', INFEASIBLE)
+
     _, _, density, sound_speed = isa_state(altitude_m)
     airspeed = mach * sound_speed
     wind = math.hypot(wind_e, wind_n)

@@ -53,8 +53,10 @@ SENSIBLE = {
     'origin_longitude_deg': st.floats(-180.0, 180.0),
     'destination_latitude_deg': st.floats(-70.0, 70.0),
     'destination_longitude_deg': st.floats(-180.0, 180.0),
-    'cruise_altitude_m': st.floats(0.0, 13747.0),
-    'mach': st.floats(0.3, 0.92),
+    # Airliner cruise: low and slow over 10,000 km needs more fuel than a 747 carries, which
+    # the planner refuses (INFEASIBLE); the wild values below still cover the whole range.
+    'cruise_altitude_m': st.floats(8000.0, 12500.0),
+    'mach': st.floats(0.7, 0.9),
     'mass_kg': st.floats(178756.0, 396893.0),
     'wind_east_mps': st.floats(-80.0, 80.0),
     'wind_north_mps': st.floats(-80.0, 80.0),
@@ -176,8 +178,9 @@ def test_plan_fuzz_mostly_sensible_requests(warm):
         check_one(request, tally)
     run()
     tally.report('mostly sensible')
-    # Derandomized: the mix is fixed, but make sure both sides of the property were exercised.
-    assert tally.counts.get('success', 0) >= 20, tally.counts
+    # Derandomized: the mix is fixed, but make sure both sides of the property were exercised
+    # (random city pairs are often longer than a 747's fuel allows: INFEASIBLE, mass_kg).
+    assert tally.counts.get('success', 0) >= 15, tally.counts
     assert sum(tally.counts.values()) - tally.counts.get('success', 0) >= 20, tally.counts
 
 
@@ -194,8 +197,6 @@ def test_plan_fuzz_anything(warm):
     tally.report('anything')
 
 
-@pytest.mark.xfail(strict=True, reason='found by the fuzzing: no fuel check, a plan may burn '
-                   'more than the aircraft weighs (to be fixed in the physics core)')
 def test_a_plan_never_burns_more_fuel_than_the_aircraft_carries(warm):
     """Refuse (INFEASIBLE) a flight that would end below the operating empty mass."""
     aircraft = load_aircraft('b747')

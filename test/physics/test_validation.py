@@ -53,6 +53,15 @@ CASES = [
     ({'sample_interval_s': 0.1, 'origin_latitude_deg': -40.0, 'origin_longitude_deg': 170.0,
      'destination_latitude_deg': 50.0, 'destination_longitude_deg': 10.0},
      'sample_interval_s', 'cap of 100000', INVALID_REQUEST),
+    # A constant course of ~31 deg for 7,900 km: the flat plan's rhumb line passes 89.5 N.
+    ({'destination_latitude_deg': 60.0, 'destination_longitude_deg': 150.0,
+      'earth_models': ('flat',)}, 'earth_models', 'rhumb', INFEASIBLE),
+    # Found by the fuzzing: at 1 m and Mach 0.5, 12,400 km burn more fuel than a 747 carries.
+    ({'origin_latitude_deg': 1.4, 'origin_longitude_deg': -155.28,
+      'destination_latitude_deg': 67.33, 'destination_longitude_deg': -31.91,
+      'cruise_altitude_m': 1.0, 'mach': 0.5, 'mass_kg': 377139.2,
+      'earth_models': ('rotating_sphere',), 'sample_interval_s': 300.0}, 'mass_kg',
+     'operating empty mass', INFEASIBLE),
     ({'cruise_altitude_m': 13700.0, 'mass_kg': 396000.0}, 'cruise_altitude_m, mach, mass_kg',
      'thrust required', INFEASIBLE),
 ]
