@@ -141,7 +141,8 @@ def validate_request(request, aircraft, max_samples):
         # latitude grows linearly with distance, phi = phi1 + s cos(psi0) / r, and it must
         # not reach the pole region where dead reckoning in longitude is singular.
         course = float(geodesy.initial_course_rad(phi1, lam1, phi2, lam2))
-        end_deg = lat1 + math.degrees(length_m * math.cos(course) / (EARTH_RADIUS_M + altitude_m))
+        rise_rad = length_m * math.cos(course) / (EARTH_RADIUS_M + altitude_m)
+        end_deg = lat1 + math.degrees(rise_rad)
         if abs(end_deg) > MAX_ROUTE_LATITUDE_DEG:
             raise PlanningError('earth_models', f'flat: its plan (a rhumb line at a constant course of '
                                 f'{math.degrees(course):.1f} deg) flown on the sphere would '
