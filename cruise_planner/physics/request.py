@@ -144,11 +144,11 @@ def validate_request(request, aircraft, max_samples):
         rise_rad = length_m * math.cos(course) / (EARTH_RADIUS_M + altitude_m)
         end_deg = lat1 + math.degrees(rise_rad)
         if abs(end_deg) > MAX_ROUTE_LATITUDE_DEG:
-            raise PlanningError('earth_models', 'flat: its plan (a rhumb line at a constant '
-                                f'course of {math.degrees(course):.1f} deg) flown on the sphere would '
-                                f'reach latitude {end_deg:.1f} deg, beyond '
-                                f'+/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route without the flat '
-                                'model', INFEASIBLE)
+            raise PlanningError(
+                'earth_models', 'flat: its plan (a rhumb line at a constant course of '
+                f'{math.degrees(course):.1f} deg) flown on the sphere would reach latitude '
+                f'{end_deg:.1f} deg, beyond +/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route '
+                'without the flat model', INFEASIBLE)
 
     _, _, density, sound_speed = isa_state(altitude_m)
     airspeed = mach * sound_speed
