@@ -4,10 +4,11 @@
 Benchmark 6: a batch of 1 000 random city pairs, both models, on both cores.
 
 Pairs are drawn with a seeded RNG from CITIES (major airports), kept when the great circle is
-500-8 000 km long and stays below 89.5 deg latitude; each is a full request (11000 m,
-Mach 0.9, reference mass, both models, 30 s samples), one plan = one request with both
-models. Parallel: a ProcessPoolExecutor with 2 workers (spawned, each warmed up first: the
-numba cache loaded and a plan made), requests in chunks; a worker returns the flight time
+500-8 000 km long and the request passes the planner's validation (latitudes, the flat
+model's rhumb line, thrust); each is a full request (11000 m, Mach 0.9, the maximum
+take-off mass so that the fuel suffices for 8 000 km, both models, 30 s samples), one plan =
+one request with both models. Parallel: a ProcessPoolExecutor with 2 workers (spawned, each
+warmed up first: the numba cache loaded and a plan made), requests in chunks; a worker returns the flight time
 and fuel of each model (the trajectories stay in the worker, as in a what-if loop that keeps
 the figures). Single: the same batch in one process. Plans per second of each and the ratio.
 Each of the REPEATS rounds runs the whole batch on the workers and a third of it (every
@@ -52,20 +53,29 @@ CITIES = (
 )
 
 
-def city_pairs(count=BATCH, seed=SEED):
-    """Return count random (origin, destination) (lat, lon) pairs, 500-8 000 km, seeded."""
-    import math
+def batch_request(pair):
+    """Return the RouteRequest of a (origin, destination) pair of the batch."""
+    return benchlib.route_request(pair[0], pair[1],
+                                  mass_kg=benchlib.aircraft().maximum_takeoff_mass_kg)
 
-    from cruise_planner.physics import geodesy
+
+def city_pairs(count=BATCH, seed=SEED):
+    """Return count random valid (origin, destination) (lat, lon) pairs, 500-8 000 km."""
+    from cruise_planner.physics import PlanningError
+    from cruise_planner.physics import validate_request
     rng = random.Random(seed)
+    aircraft = benchlib.aircraft()
     pairs = []
     while len(pairs) < count:
         (_, a_lat, a_lon), (_, b_lat, b_lon) = rng.sample(CITIES, 2)
-        length = benchlib.great_circle_km((a_lat, a_lon), (b_lat, b_lon))
-        top = math.degrees(geodesy.highest_latitude_rad(
-            *map(math.radians, (a_lat, a_lon, b_lat, b_lon))))
-        if MIN_KM <= length <= MAX_KM and top < 89.5:
-            pairs.append(((a_lat, a_lon), (b_lat, b_lon)))
+        pair = ((a_lat, a_lon), (b_lat, b_lon))
+        if not MIN_KM <= benchlib.great_circle_km(*pair) <= MAX_KM:
+            continue
+        try:
+            validate_request(batch_request(pair), aircraft, 100000)
+        except PlanningError:
+            continue
+        pairs.append(pair)
     return pairs
 
 
@@ -85,7 +95,7 @@ def _worker_init():
 
 def plan_pair(pair):
     """Plan one request (both models) in a worker; return [(flight time s, fuel kg), ...]."""
-    request = benchlib.route_request(pair[0], pair[1])
+    request = batch_request(pair)
     route_plan = _WORKER['plan'](request, _WORKER['aircraft'], _WORKER['settings'])
     return [(m.summary.flight_time_s, m.summary.fuel_burned_kg) for m in route_plan.models]
 

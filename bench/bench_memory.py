@@ -4,8 +4,9 @@
 Benchmark 7: peak resident memory (RSS) of planner_node during a 15 000 km plan at 1 s.
 
 A fresh ``planner_node`` process (config/planner.yaml) is asked over the service for
-Singapore - New York (SIN-JFK, 15 339 km; maximum take-off mass), both default models, at a
-1 s sample interval (about 56 000 samples per model). A thread samples the node's RSS with
+Athens - Sydney (ATH-SYD, 15 302 km; 13000 m, Mach 0.9, maximum take-off mass, as in the
+scaling benchmark), both default models, at a 1 s sample interval (about 57 600 samples per
+model). A thread samples the node's RSS with
 psutil every millisecond from before the call until the response is in hand; the peak of
 each call, over REPEATS calls, and the idle RSS after start-up (the warm-up plan done) are
 reported in MB (10^6 bytes).
@@ -121,6 +122,8 @@ def run(profile=False):
         (request.origin.latitude, request.origin.longitude) = origin
         (request.destination.latitude, request.destination.longitude) = destination
         request.mass_kg = benchlib.aircraft().maximum_takeoff_mass_kg
+        request.cruise_altitude_m = benchlib.SCALING_CRUISE['cruise_altitude_m']
+        request.mach = benchlib.SCALING_CRUISE['mach']
         request.sample_interval_s = 1.0
         sampler = RssSampler(node.pid)
         peaks, durations, samples, after = [], [], [], []
@@ -151,7 +154,8 @@ def run(profile=False):
         if profile or not benchlib.target_met('7', results['peak_rss_mb']['median']):
             results['import_floor_rss_mb'] = import_floor_mb()
             local = benchlib.route_request(origin, destination, sample_interval_s=1.0,
-                                           mass_kg=request.mass_kg, route_id=name)
+                                           mass_kg=request.mass_kg, route_id=name,
+                                           **benchlib.SCALING_CRUISE)
             plan_mb, total_mb = traced_plan_peak_mb(local)
             results['traced_python_peak_mb'] = {'plan': plan_mb,
                                                 'plan_fill_serialize': total_mb}

@@ -4,11 +4,11 @@
 Benchmark 5: scaling with route length, about 500, 1 400, 5 000, 10 000 and 15 000 km.
 
 Real airport pairs (benchlib.SCALING_ROUTES: FCO-MXP, Zagreb-London of routes.yaml, LHR-LOS,
-FRA-SIN, SIN-JFK; the highest great-circle latitude is 87.5 deg, SIN-JFK), both models,
-11000 m, Mach 0.9, the maximum take-off mass (396 893 kg, so that the longest flights end
-above the empty mass; thrust required stays below thrust available throughout, which
-``plan`` checks), default sample interval. Per route: time per plan and per 1 000 km of
-route, the samples per model and the size of the output, as float64 arrays and as the
+FRA-SIN, ATH-SYD; all great circles and the flat model's rhumb lines stay below 89.5 deg
+latitude), both models, 13000 m, Mach 0.9, the maximum take-off mass 396 893 kg (the only
+cruise found at which the B747 carries the fuel for 15 000 km; ``plan`` checks thrust and fuel
+and refuses an infeasible flight), default sample interval. Per route: time per plan and per
+1 000 km of route, the samples per model and the size of the output, as float64 arrays and as the
 serialised cruise_planner_msgs/Trajectory message (rclpy.serialization, CDR). The routes
 are interleaved; a least-squares line time = fixed + per_km * length separates the cost that
 does not grow with length. The integration alone (``integrate_model`` of both models, the
@@ -36,7 +36,7 @@ def run(profile=False):
     settings = planner_settings(load_planner_defaults())
     routes = benchlib.scaling_routes()
     requests = {name: benchlib.route_request(o, d, mass_kg=aircraft.maximum_takeoff_mass_kg,
-                                             route_id=name)
+                                             route_id=name, **benchlib.SCALING_CRUISE)
                 for name, o, d in routes}
     lengths_km = {name: benchlib.great_circle_km(o, d) for name, o, d in routes}
     plans = {}
@@ -57,7 +57,8 @@ def run(profile=False):
 
     header = convert.make_header(frame_id='route_enu')
     results = {'sample_interval_s': requests[routes[0][0]].sample_interval_s,
-               'mass_kg': aircraft.maximum_takeoff_mass_kg, 'repeats': REPEATS, 'routes': {}}
+               'mass_kg': aircraft.maximum_takeoff_mass_kg, **benchlib.SCALING_CRUISE,
+               'repeats': REPEATS, 'routes': {}}
     for name, _, _ in routes:
         route_plan = plans[name]
         message_bytes = [len(serialize_message(convert.trajectory_msg(

@@ -36,8 +36,12 @@ SCALING_ROUTES = (
     ('zagreb_london', None, None),                                         # routes.yaml 1337 km
     ('london_lagos', (51.4700, -0.4543), (6.5774, 3.3212)),               # LHR-LOS 5004 km
     ('frankfurt_singapore', (50.0379, 8.5622), (1.3644, 103.9915)),       # FRA-SIN 10278 km
-    ('singapore_new_york', (1.3644, 103.9915), (40.6413, -73.7781)),      # SIN-JFK 15339 km
+    ('athens_sydney', (37.9364, 23.9445), (-33.9461, 151.1772)),          # ATH-SYD 15302 km
 )
+#: Cruise of the scaling routes and of the memory benchmark: the B747 can fly 15 000 km with
+#: its fuel (take-off at the maximum mass, 218 t above the empty mass) only high up: at
+#: 11000 m, Mach 0.9 ATH-SYD would burn 240 t; at 13000 m, Mach 0.9 it burns 215 t.
+SCALING_CRUISE = {'cruise_altitude_m': 13000.0, 'mach': 0.9}
 
 
 def stats(values):
