@@ -10,9 +10,9 @@ take-off mass so that the fuel suffices for 8 000 km, both models, 30 s samples)
 one request with both models. Parallel: a ProcessPoolExecutor with 2 workers (spawned, each
 warmed up first: the numba cache loaded and a plan made), requests in chunks; a worker
 returns the flight time and fuel of each model (the trajectories stay in the worker, as in a
-what-if loop that keeps the figures). Single: the same batch in one process. Plans per second of each and the ratio.
-Each of the REPEATS rounds runs the whole batch on the workers and a third of it (every
-third pair) in this process. The CPU time the workers (psutil) and this process used in the
+what-if loop that keeps the figures). Single: the same batch in one process. Plans per
+second of each and the ratio. Each of the REPEATS rounds runs the whole batch on the
+workers and a third of it (every third pair) in this process. The CPU time the workers (psutil) and this process used in the
 timed runs, over the wall time, says how many cores the runs actually got on a shared
 machine; the CPU time per plan is the load-independent cost.
 """
