@@ -7,14 +7,17 @@ Pairs are drawn with a seeded RNG from CITIES (major airports), kept when the gr
 500-8 000 km long and the request passes the planner's validation (latitudes, the flat
 model's rhumb line, thrust); each is a full request (11000 m, Mach 0.9, the maximum
 take-off mass so that the fuel suffices for 8 000 km, both models, 30 s samples), one plan =
-one request with both models. Parallel: a ProcessPoolExecutor with 2 workers (spawned, each
-warmed up first: the numba cache loaded and a plan made), requests in chunks; a worker
-returns the flight time and fuel of each model (the trajectories stay in the worker, as in a
-what-if loop that keeps the figures). Single: the same batch in one process. Plans per
-second of each and the ratio. Each of the REPEATS rounds runs the whole batch on the
-workers and a third of it (every third pair) in this process. The CPU time the workers (psutil) and this process used in the
-timed runs, over the wall time, says how many cores the runs actually got on a shared
-machine; the CPU time per plan is the load-independent cost.
+one request with both models.
+
+Parallel: a ProcessPoolExecutor with 2 workers (spawned, each warmed up first: the numba
+cache loaded and a plan made), requests in chunks; a worker returns the flight time and fuel
+of each model (the trajectories stay in the worker, as in a what-if loop that keeps the
+figures). Single: the same requests in this process. Each of the REPEATS rounds runs the
+whole batch on the workers and then a third of it (every third pair) in this process, so
+that the machine's load hits both alike; plans per second of each and their ratio. The CPU
+time the workers (psutil) and this process used in the timed runs, over the wall time, says
+how many cores the runs actually got on a shared machine; the CPU time per plan is the
+load-independent cost.
 """
 
 import random
