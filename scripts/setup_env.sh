@@ -89,6 +89,9 @@ PY_ID="$("$VENV/bin/python" -S -c 'import sys; print(sys.version)')"
 # Everything below runs with the venv's tools first on PATH.
 export PATH="$VENV/bin:$PATH"
 export VIRTUAL_ENV="$VENV"
+# ament_cmake finds the rosidl generators and typesupports through the ament index: in
+# AMENT_PREFIX_PATH, else only in CMAKE_INSTALL_PREFIX.
+export AMENT_PREFIX_PATH="$VENV" CMAKE_PREFIX_PATH="$VENV"
 export PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_NO_INPUT=1
 
 # 2 and 3. Requirements and the CMake path fix.
@@ -105,16 +108,13 @@ if ! stamp_ok requirements "$REQ_HASH"; then
 fi
 
 # 4. The interface package, built against and installed into the venv.
-MSG_HASH="$(printf '%s\n%s\n' "$REQ_HASH" "$(hash_files msg_schemas)" | sha256sum | cut -d' ' -f1)"
+MSG_HASH="$(printf '%s\n%s\n' "$REQ_HASH" "$(hash_files msg_schemas scripts/setup_env.sh)" |
+    sha256sum | cut -d' ' -f1)"
 if ! stamp_ok msgs "$MSG_HASH"; then
     step "building msg_schemas/ (cruise_planner_msgs) with cmake (15-45 s)"
     rm -f "$STAMPS/msgs"
-    # Remove what the previous build installed, so a deleted interface leaves nothing behind.
-    if [ -f "$STAMPS/msgs.manifest" ]; then
-        while IFS= read -r f; do
-            case "$f" in "$VENV"/*) rm -f -- "$f" ;; esac
-        done <"$STAMPS/msgs.manifest"
-    fi
+    # Build first and install at the end, so the venv's copy is replaced in one quick step
+    # (others may be running tests from this venv meanwhile).
     rm -rf "$MSG_BUILD"
     run_logged msgs-configure cmake -S "$ROOT/msg_schemas" -B "$MSG_BUILD" \
         -DCMAKE_BUILD_TYPE=Release \
@@ -124,6 +124,14 @@ if ! stamp_ok msgs "$MSG_HASH"; then
         -DBUILD_TESTING=OFF
     run_logged msgs-build cmake --build "$MSG_BUILD" -j "$(nproc)"
     run_logged msgs-install cmake --install "$MSG_BUILD"
+    # Remove files the previous build installed and this one did not (a deleted interface).
+    if [ -f "$STAMPS/msgs.manifest" ]; then
+        LC_ALL=C sort -u "$MSG_BUILD/install_manifest.txt" >"$MSG_BUILD/manifest.new"
+        LC_ALL=C sort -u "$STAMPS/msgs.manifest" | LC_ALL=C comm -23 - "$MSG_BUILD/manifest.new" |
+            while IFS= read -r f; do
+                case "$f" in "$VENV"/*) rm -f -- "$f" ;; esac
+            done
+    fi
     cp "$MSG_BUILD/install_manifest.txt" "$STAMPS/msgs.manifest"
     stamp_set msgs "$MSG_HASH"
     step_done

@@ -51,7 +51,8 @@ def test_colcon_builds_both_packages(tmp_path):
         '--event-handlers', 'console_direct-', 'console_stderr-', 'status-',
         'desktop_notification-', 'terminal_title-',
         '--parallel-workers', str(os.cpu_count() or 1),
-        '--cmake-args', '-DBUILD_TESTING=OFF', '-DCMAKE_BUILD_TYPE=Release',
+        # No CMAKE_BUILD_TYPE: no optimisation, about 30 % less compile time than Release.
+        '--cmake-args', '-DBUILD_TESTING=OFF',
         f'-DPython3_EXECUTABLE={VENV / "bin" / "python"}',
     ]
     result = subprocess.run(command, cwd=workspace, env=env, stdin=subprocess.DEVNULL,
