@@ -86,6 +86,11 @@ TOPICS = {
 }
 # Definitions registered in the typestore, dependencies first.
 MSG_NAMES = ('GeoPoint', 'Trajectory', 'HeadingProfile', 'RouteSummary', 'ModelComparison')
+# History depth of the logger's subscriptions [messages per topic]: the reader's queue while
+# the executor takes messages out, so a burst of plans is not overwritten before the callback
+# runs (with the publisher's depth, 10, plans were lost in a burst of 40). Late-joining
+# delivery is still bounded by the publisher's depth.
+SUBSCRIPTION_DEPTH = 1000
 # Time the writer waits after the first queued message, so one plan lands in one part [s].
 GROUP_LINGER_S = 0.05
 # Retry interval of a part that could not be written (disk or permission error) [s].
@@ -382,7 +387,7 @@ class CruiseLogger(Node):
                     msg_class, topic,
                     lambda data, topic=topic, msgtype=msgtype: self._on_message(
                         topic, msgtype, data),
-                    plan_topic_qos(), raw=True)
+                    plan_topic_qos(SUBSCRIPTION_DEPTH), raw=True)
 
     def _check_output_dir(self):
         """Create the output directory now, so an unwritable one is reported at once."""

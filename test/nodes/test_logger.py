@@ -246,3 +246,27 @@ def test_bad_parameters_on_set_are_rejected(procs, client, tmp_path):
     assert {t for t, _, _ in bag['messages']} == {SUMMARY}
     assert len(bag['messages']) == 2
     assert not (output_dir / 'csv').exists()
+
+
+@pytest.mark.timeout(90)
+def test_burst_of_plans_loses_nothing(procs, client, tmp_path):
+    """40 plans, 4 at a time (the planner's default cap): every message is in the bag."""
+    output_dir = tmp_path / 'rec'
+    procs.planner()
+    client.plan()
+    logger = procs.logger(output_dir)
+    _wait_logger_ready(logger)
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the first plan')
+    plans = 1
+    for _ in range(10):
+        futures = [client.client.call_async(client.PlanRoute.Request()) for _ in range(4)]
+        lf.wait_for(lambda: all(f.done() for f in futures), 60.0, message='4 responses')
+        plans += sum(f.result().success for f in futures)
+    assert plans >= 30
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6 * plans, 30.0,
+                message=f'{6 * plans} messages on disk')
+    assert logger.stop(signal.SIGTERM) == 0
+    bag = lf.read_bag_isolated(output_dir)
+    for topic in lf.TOPICS:
+        assert sum(t == topic for t, _, _ in bag['messages']) == 2 * plans, topic
+    assert len({json.dumps(m['header']) for _, _, m in bag['messages']}) == plans
