@@ -108,20 +108,22 @@ if ! stamp_ok requirements "$REQ_HASH"; then
 fi
 
 # 4. The interface package, built against and installed into the venv.
-MSG_HASH="$(printf '%s\n%s\n' "$REQ_HASH" "$(hash_files msg_schemas scripts/setup_env.sh)" |
+MSG_CMAKE_ARGS=(
+    -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH="$VENV"
+    -DCMAKE_INSTALL_PREFIX="$VENV"
+    -DPython3_EXECUTABLE="$VENV/bin/python"
+    -DBUILD_TESTING=OFF
+)
+MSG_HASH="$(printf '%s\n%s\n%s\n' "$REQ_HASH" "${MSG_CMAKE_ARGS[*]}" "$(hash_files msg_schemas)" |
     sha256sum | cut -d' ' -f1)"
 if ! stamp_ok msgs "$MSG_HASH"; then
-    step "building msg_schemas/ (cruise_planner_msgs) with cmake (15-45 s)"
+    step "building msg_schemas/ (cruise_planner_msgs) with cmake (30-80 s)"
     rm -f "$STAMPS/msgs"
     # Build first and install at the end, so the venv's copy is replaced in one quick step
     # (others may be running tests from this venv meanwhile).
     rm -rf "$MSG_BUILD"
-    run_logged msgs-configure cmake -S "$ROOT/msg_schemas" -B "$MSG_BUILD" \
-        -DCMAKE_BUILD_TYPE=Release \
-        -DCMAKE_PREFIX_PATH="$VENV" \
-        -DCMAKE_INSTALL_PREFIX="$VENV" \
-        -DPython3_EXECUTABLE="$VENV/bin/python" \
-        -DBUILD_TESTING=OFF
+    run_logged msgs-configure cmake -S "$ROOT/msg_schemas" -B "$MSG_BUILD" "${MSG_CMAKE_ARGS[@]}"
     run_logged msgs-build cmake --build "$MSG_BUILD" -j "$(nproc)"
     run_logged msgs-install cmake --install "$MSG_BUILD"
     # Remove files the previous build installed and this one did not (a deleted interface).
