@@ -31,7 +31,7 @@ part; when the writer lags behind (a burst of plans), all complete plans queued 
 
 Bound: a SIGKILL loses at most the plan being received at that moment (the newest plan is
 held for ``GROUP_LINGER_S`` after its first message) and the part being written at that instant
-(a part takes ~60 ms to write here, mostly rosbags' YAML metadata, measured for Zagreb-London:
+(a part takes ~25-60 ms to write here, mostly rosbags' YAML metadata; Zagreb-London:
 ~93 KB MCAP + 2.5 KB metadata.yaml per plan). So between plans nothing is lost; in a burst of
 plans, also those received during the last part write. Every part closed before stays
 readable. (Data handed to the kernel survives a SIGKILL; there is no fsync, so a power loss
