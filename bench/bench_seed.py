@@ -6,8 +6,10 @@ Benchmark 3: the seed's method against the planner, Zagreb-London, in the same r
 The seed's method is ``seed_method.py``: fixed-step RK4 at dt = 1 s, one scalar pure-Python
 step at a time on plain floats with ``math`` (the SEED-METHOD BASELINE, a benchmark-only
 re-implementation of the same equations). It flies one model at a time; its time for both
-models is the sum of the two. The planner is ``plan`` at its defaults. Seed runs and planner
-runs are interleaved; the ratios are of medians measured here.
+models is the sum of the two. The planner is ``plan`` at its defaults; its integration alone
+(``integrate_model`` of both models: the compiled RK4 and the arrival event, without the
+time series, summaries and comparison) is timed too, to show what bounds the ratio. Seed
+runs and planner runs are interleaved; the ratios are of medians measured here.
 
 Also measured, for context only: the package's own kernels run by the interpreter
 (``NUMBA_DISABLE_JIT=1``, numpy arrays, the same dt = 1 s), in a subprocess.
@@ -66,6 +68,7 @@ def run(profile=False):
     from cruise_planner.config import load_planner_defaults
     from cruise_planner.config import planner_settings
     from cruise_planner.physics import plan
+    from cruise_planner.physics.planner import integrate_model
     import seed_method
     aircraft = benchlib.aircraft()
     settings = planner_settings(load_planner_defaults())
@@ -82,6 +85,7 @@ def run(profile=False):
 
     seed = {model: [] for model in MODELS}
     ours = {name: [] for name in requests}
+    integration = []
     seed_results = {}
     for _ in range(SEED_REPEATS):
         for model in MODELS:
@@ -93,10 +97,15 @@ def run(profile=False):
                 started = time.perf_counter()
                 plan(request, aircraft, settings)
                 ours[name].append(time.perf_counter() - started)
+            started = time.perf_counter()
+            for model in MODELS:
+                integrate_model(both, aircraft, model, settings)
+            integration.append(time.perf_counter() - started)
     seed['both'] = [a + b for a, b in zip(seed['flat'], seed['rotating_sphere'])]
     seed_ms = {name: benchlib.scaled(benchlib.stats(d), 1e3) for name, d in seed.items()}
     ours_ms = {name: benchlib.scaled(benchlib.stats(d), 1e3) for name, d in ours.items()}
     ratio = {name: seed_ms[name]['median'] / ours_ms[name]['median'] for name in seed_ms}
+    integration_ms = benchlib.scaled(benchlib.stats(integration), 1e3)
 
     reference = plan(both, aircraft, settings)
     differences = {}
@@ -117,6 +126,10 @@ def run(profile=False):
     results = {
         'route': 'zagreb_london', 'seed_step_s': seed_method.SEED_STEP_S,
         'seed_ms': seed_ms, 'planner_ms': ours_ms, 'speedup': ratio,
+        'planner_integration_only_ms': integration_ms,
+        'integration_share_of_plan_pct': integration_ms['median'] / ours_ms['both']['median']
+        * 100.0,
+        'speedup_integration_only': seed_ms['both']['median'] / integration_ms['median'],
         'seed_minus_planner': differences,
         'interpreted_kernels_ms': interpreted_ms,
         'interpreted_speedup': {k: interpreted_ms[k]['median'] / ours_ms[k]['median']

@@ -96,6 +96,9 @@ def table_rows(r):
         figure('3', f'  planner, same run, {label}', d['planner_ms'][case], 'ms')
     for case, label in names:
         single('3', f'  speed-up over seed, {label}', d['speedup'][case], 'x')
+    figure('3', '  planner integration alone, both', d['planner_integration_only_ms'], 'ms')
+    single('3', '    its share of the plan time', d['integration_share_of_plan_pct'], '%')
+    single('3', '    speed-up over seed of it alone', d['speedup_integration_only'], 'x')
     figure('3', 'ctx: package kernels interpreted, both', d['interpreted_kernels_ms']['both'],
            'ms')
     single('3', 'ctx:   speed-up over them, both', d['interpreted_speedup']['both'], 'x')
