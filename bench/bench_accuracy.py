@@ -7,7 +7,8 @@ Converged run, per Earth model: the adaptive integrator (scipy DOP853) with rtol
 1e-10 -> 1e-11 -> 1e-12 -> 1e-13 until the arrival point moves less than 1 mm between two
 steps of the tightening; the tighter run is the reference. Errors of the planner at its
 defaults (RK4, 15 s steps, 30 s samples) and of the seed's method (scalar RK4, dt = 1 s):
-arrival position (straight-line distance, m), flight time (s) and fuel burned (kg).
+arrival position (straight-line distance, m), flight time (s) and fuel burned (kg). Context:
+the planner with rk4_max_step_s = 30 s (one step per sample).
 """
 
 import dataclasses
@@ -59,16 +60,20 @@ def run(profile=False):
     settings = planner_settings(load_planner_defaults())
     request = benchlib.zagreb_london_request(MODELS)
     ours = plan(request, aircraft, settings)
+    coarse = plan(request, aircraft, dataclasses.replace(settings, rk4_max_step_s=30.0))
     results = {'route': 'zagreb_london', 'models': {}}
     for model in MODELS:
         reference, rtol, shifts = converged(request, aircraft, settings, model)
         o = ours.model(model).summary
+        c = coarse.model(model).summary
         s = seed_method.seed_flight(request, aircraft, model, settings)
         results['models'][model] = {
             'converged_rtol': rtol, 'rtol_arrival_shifts_m': shifts,
             'converged_flight_time_s': reference.flight_time_s,
             'converged_fuel_kg': reference.fuel_burned_kg,
             'planner': errors(*_arrival(o), o.flight_time_s, o.fuel_burned_kg, reference),
+            'planner_30s_step': errors(*_arrival(c), c.flight_time_s, c.fuel_burned_kg,
+                                       reference),
             'seed_method': errors(s['arrival_latitude_deg'], s['arrival_longitude_deg'],
                                   s['arrival_altitude_m'], s['flight_time_s'],
                                   s['fuel_burned_kg'], reference)}

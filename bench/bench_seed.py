@@ -8,8 +8,10 @@ step at a time on plain floats with ``math`` (the SEED-METHOD BASELINE, a benchm
 re-implementation of the same equations). It flies one model at a time; its time for both
 models is the sum of the two. The planner is ``plan`` at its defaults; its integration alone
 (``integrate_model`` of both models: the compiled RK4 and the arrival event, without the
-time series, summaries and comparison) is timed too, to show what bounds the ratio. Seed
-runs and planner runs are interleaved; the ratios are of medians measured here.
+time series, summaries and comparison) is timed too, to show what bounds the ratio, and, as
+context, the planner with rk4_max_step_s = 30 s (one RK4 step per 30 s sample; its accuracy
+is in bench_accuracy.py). Seed runs and planner runs are interleaved; the ratios are of
+medians measured here.
 
 Also measured, for context only: the package's own kernels run by the interpreter
 (``NUMBA_DISABLE_JIT=1``, numpy arrays, the same dt = 1 s), in a subprocess.
@@ -17,6 +19,7 @@ The accuracy check of the baseline: its arrival point, flight time and fuel agai
 planner's (printed; against the converged run in bench_accuracy.py).
 """
 
+import dataclasses
 import json
 import os
 import subprocess
@@ -86,6 +89,9 @@ def run(profile=False):
     seed = {model: [] for model in MODELS}
     ours = {name: [] for name in requests}
     integration = []
+    # Context: the planner with the RK4 step at the whole 30 s sample interval.
+    coarse_settings = dataclasses.replace(settings, rk4_max_step_s=30.0)
+    coarse = []
     seed_results = {}
     for _ in range(SEED_REPEATS):
         for model in MODELS:
@@ -101,11 +107,15 @@ def run(profile=False):
             for model in MODELS:
                 integrate_model(both, aircraft, model, settings)
             integration.append(time.perf_counter() - started)
+            started = time.perf_counter()
+            plan(both, aircraft, coarse_settings)
+            coarse.append(time.perf_counter() - started)
     seed['both'] = [a + b for a, b in zip(seed['flat'], seed['rotating_sphere'])]
     seed_ms = {name: benchlib.scaled(benchlib.stats(d), 1e3) for name, d in seed.items()}
     ours_ms = {name: benchlib.scaled(benchlib.stats(d), 1e3) for name, d in ours.items()}
     ratio = {name: seed_ms[name]['median'] / ours_ms[name]['median'] for name in seed_ms}
     integration_ms = benchlib.scaled(benchlib.stats(integration), 1e3)
+    coarse_ms = benchlib.scaled(benchlib.stats(coarse), 1e3)
 
     reference = plan(both, aircraft, settings)
     differences = {}
@@ -130,6 +140,8 @@ def run(profile=False):
         'integration_share_of_plan_pct': integration_ms['median'] / ours_ms['both']['median']
         * 100.0,
         'speedup_integration_only': seed_ms['both']['median'] / integration_ms['median'],
+        'planner_30s_step_ms': coarse_ms,
+        'speedup_30s_step': seed_ms['both']['median'] / coarse_ms['median'],
         'seed_minus_planner': differences,
         'interpreted_kernels_ms': interpreted_ms,
         'interpreted_speedup': {k: interpreted_ms[k]['median'] / ours_ms[k]['median']

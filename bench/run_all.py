@@ -102,6 +102,8 @@ def table_rows(r):
     figure('3', 'ctx: package kernels interpreted, both', d['interpreted_kernels_ms']['both'],
            'ms')
     single('3', 'ctx:   speed-up over them, both', d['interpreted_speedup']['both'], 'x')
+    figure('3', 'ctx: planner at rk4_max_step_s 30, both', d['planner_30s_step_ms'], 'ms')
+    single('3', 'ctx:   speed-up over seed, both', d['speedup_30s_step'], 'x')
     for model, diff in d['seed_minus_planner'].items():
         single('3', f'  seed - planner {model}: arrival', diff['arrival_m'], 'm')
         single('3', f'  seed - planner {model}: time', diff['flight_time_s'], 's')
@@ -109,7 +111,7 @@ def table_rows(r):
     a = r['bench_accuracy']
     for model, m in a['models'].items():
         single('4', f'converged {model}: rtol', m['converged_rtol'], '')
-        for who in ('planner', 'seed_method'):
+        for who in ('planner', 'seed_method', 'planner_30s_step'):
             e = m[who]
             single('4', f'  {who} {model}: arrival error', e['arrival_m'], 'm')
             single('4', f'  {who} {model}: time error', e['flight_time_s'], 's')
