@@ -54,6 +54,7 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 import yaml
 
 NODE_NAME = 'cruise_planner'
@@ -65,6 +66,13 @@ FEEDBACK_PERIOD_S = 0.005
 #: How long a finished goal's result is kept for a late get_result call [s].
 RESULT_TIMEOUT_S = 60
 LOG_ID_LENGTH = 40
+#: Requests a service (and the action's goal/cancel/result services) holds before taking.
+#: The ROS default (keep-last 10) silently drops the oldest waiting request when more than
+#: 10 clients call at once: seen here with 16 clients, about 1 request in 60 never answered.
+REQUEST_QUEUE_DEPTH = 1000
+SERVICE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=REQUEST_QUEUE_DEPTH,
+                         reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.VOLATILE)
 
 
 def _float(description, low, high, read_only=False):
@@ -176,12 +184,14 @@ class PlannerNode(Node):
                            for model in MODEL_NAMES}
         group = ReentrantCallbackGroup()
         self._service = self.create_service(PlanRoute, '~/plan_route', self._on_service,
-                                            callback_group=group)
+                                            qos_profile=SERVICE_QOS, callback_group=group)
         self._action = ActionServer(
             self, PlanRouteAction, '~/plan_route_action', execute_callback=self._on_goal,
             goal_callback=lambda goal: GoalResponse.ACCEPT,
             cancel_callback=lambda goal_handle: CancelResponse.ACCEPT,
-            callback_group=group, result_timeout=RESULT_TIMEOUT_S)
+            callback_group=group, result_timeout=RESULT_TIMEOUT_S,
+            goal_service_qos_profile=SERVICE_QOS, result_service_qos_profile=SERVICE_QOS,
+            cancel_service_qos_profile=SERVICE_QOS)
         self.get_logger().info(
             f'ready: {self.get_fully_qualified_name()}/plan_route (service) and '
             f'{self.get_fully_qualified_name()}/plan_route_action (action); at most '

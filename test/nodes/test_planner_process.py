@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 pytestmark = pytest.mark.timeout(90)
 
@@ -303,3 +304,22 @@ def test_parameters_change_the_defaults_and_the_sample_cap(client, parameters):
         assert set_value(client, parameters, 'default_mach', 0.9).successful
         assert set_value(client, parameters, 'max_samples', 100000).successful
     assert client.call(PlanRoute.Request()).summaries[0].mach == 0.9
+
+
+def test_a_burst_of_requests_is_answered_every_one(client, tools):
+    """40 requests at once (past the cap of 4): each gets an answer, success or BUSY."""
+    deep = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100,
+                      reliability=ReliabilityPolicy.RELIABLE)
+    burst_client = client.node.create_client(PlanRoute, '/cruise_planner/plan_route',
+                                             qos_profile=deep)
+    try:
+        assert burst_client.wait_for_service(10.0)
+        futures = [burst_client.call_async(PlanRoute.Request(route_id=f'burst-{i}'))
+                   for i in range(40)]
+        assert tools.wait_until(lambda: all(f.done() for f in futures), 30.0), \
+            f'{sum(not f.done() for f in futures)} of 40 requests never answered'
+        codes = [f.result().error_code for f in futures]
+        assert set(codes) <= {CODES.NONE, CODES.BUSY}, codes
+        assert codes.count(CODES.NONE) >= 4
+    finally:
+        client.node.destroy_client(burst_client)
