@@ -10,10 +10,12 @@ config/ (not through convert), and positions with an independent haversine / geo
 import threading
 import uuid
 
+from action_msgs.msg import GoalStatus
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
 from cruise_planner.nodes.planner_node import PARAMETERS, PlannerNode
 from cruise_planner.nodes.qos import plan_topic_qos
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
 from geographiclib.geodesic import Geodesic
@@ -132,3 +134,20 @@ def test_late_subscriber_receives_the_plan(client, make_client, tools):
     assert path.header.frame_id == 'route_enu'
     assert path.poses[-1].pose.position.x == response.trajectories[0].east_m[-1]
     assert path.poses[-1].pose.position.y == response.trajectories[0].north_m[-1]
+
+
+def test_an_exception_in_a_callback_is_answered_internal(planner, client, monkeypatch):
+    """A bug inside planning (simulated) gives INTERNAL with a message; the node goes on."""
+    def broken(*args, **kwargs):
+        raise ZeroDivisionError('simulated bug')
+    monkeypatch.setattr(planner, '_plan_into', broken)
+    response = client.call(PlanRoute.Request())
+    assert not response.success
+    assert response.error_code == PlanRoute.Response.INTERNAL
+    assert 'ZeroDivisionError: simulated bug' in response.message
+    handle = client.send_goal(PlanRouteAction.Goal())
+    answer = client.result(handle.get_result_async(), 10.0)
+    assert answer.status == GoalStatus.STATUS_ABORTED
+    assert answer.result.error_code == PlanRoute.Response.INTERNAL
+    monkeypatch.undo()
+    assert client.call(PlanRoute.Request()).success
