@@ -297,9 +297,13 @@ class BagParts:
 class CruiseLogger(Node):
     """Records the plan topics into rosbag2 (MCAP) bag parts and one CSV per trajectory."""
 
-    def __init__(self):
-        """Declare and validate parameters, subscribe, start the writer thread."""
-        super().__init__(NODE_NAME)
+    def __init__(self, **node_options):
+        """
+        Declare and validate parameters, subscribe, start the writer thread.
+
+        node_options go to rclpy's Node (e.g. context, parameter_overrides).
+        """
+        super().__init__(NODE_NAME, **node_options)
         self._lock = threading.Condition()
         # Not yet in a bag: [(topic, msgtype, timestamp_ns, bytes, plan stamp, monotonic s)].
         self._queue = []

@@ -270,3 +270,65 @@ def test_burst_of_plans_loses_nothing(procs, client, tmp_path):
     for topic in lf.TOPICS:
         assert sum(t == topic for t, _, _ in bag['messages']) == 2 * plans, topic
     assert len({json.dumps(m['header']) for _, _, m in bag['messages']}) == plans
+
+
+def _cdr(typestore, msgtype, values, samples=0):
+    """
+    Serialize a message with rosbags: values by field name, the rest 0, '' or samples zeros.
+
+    (rclpy 7.1.6's serialize_message returned ~20 bytes more than the CDR payload here, which
+    rosbags rejects as a size mismatch; messages that arrive over DDS have the exact length.)
+    """
+    import numpy as np
+
+    def build(name, given):
+        fields = {}
+        for field, (node, detail) in typestore.fielddefs[name][1]:
+            if field in given:
+                value = given[field]
+            elif node == 2:                                  # a nested message
+                value = build(detail, {})
+            elif node == 4:                                  # a sequence (float64[] here)
+                value = np.zeros(samples)
+            else:
+                value = '' if detail[0] == 'string' else 0
+            fields[field] = np.asarray(value, dtype=float) if node == 4 else value
+        return typestore.types[name](**fields)
+    return bytes(typestore.serialize_cdr(build(msgtype, values), msgtype))
+
+
+@pytest.mark.timeout(60)
+def test_close_writes_every_queued_message(ros_domain, tmp_path):
+    """In-process: close() right after messages arrive (still queued) writes them all."""
+    import rclpy
+    from rclpy.parameter import Parameter
+    from rclpy.signals import SignalHandlerOptions
+    from cruise_planner.nodes import logger_node
+    output_dir = tmp_path / 'rec'
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=ros_domain,
+               signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        node = logger_node.CruiseLogger(context=context, parameter_overrides=[
+            Parameter('output_dir', value=str(output_dir))])
+        try:
+            typestore = logger_node.build_typestore()
+            header = typestore.types['std_msgs/msg/Header']
+            stamp = typestore.types['builtin_interfaces/msg/Time']
+            for plan in range(5):
+                for key, (topic, _, msgtype) in logger_node.TOPICS.items():
+                    values = {'route_id': 'r', 'earth_model': 'flat',
+                              'header': header(stamp=stamp(sec=1000 + plan, nanosec=0),
+                                               frame_id='enu')}
+                    node._on_message(topic, msgtype, _cdr(typestore, msgtype, values, 2))
+        finally:
+            node.close()
+            node.destroy_node()
+    finally:
+        context.try_shutdown()
+    assert lf.recorded_count(output_dir) == 15
+    bag = lf.read_bag_isolated(output_dir)
+    assert [m['header']['stamp']['sec'] for t, _, m in bag['messages'] if t == TRAJECTORY] == \
+        list(range(1000, 1005))
+    assert len(list((output_dir / 'csv').glob('r_flat*.csv'))) == 5
+    assert not list(output_dir.glob('.incomplete-*'))
