@@ -66,6 +66,10 @@ def _fmt(value):
     return f'{value:.1e}'
 
 
+def _triple(*values):
+    return ', '.join(_fmt(v) for v in values)
+
+
 def table_rows(r):
     """Return the rows (id, quantity, median, min, max, unit) of the results r."""
     rows = []
@@ -105,17 +109,15 @@ def table_rows(r):
     figure('3', 'ctx: planner at rk4_max_step_s 30, both', d['planner_30s_step_ms'], 'ms')
     single('3', 'ctx:   speed-up over seed, both', d['speedup_30s_step'], 'x')
     for model, diff in d['seed_minus_planner'].items():
-        single('3', f'  seed - planner {model}: arrival', diff['arrival_m'], 'm')
-        single('3', f'  seed - planner {model}: time', diff['flight_time_s'], 's')
-        single('3', f'  seed - planner {model}: fuel', diff['fuel_kg'], 'kg')
+        single('3', f'  seed - planner, {model} (arrival m, time s, fuel kg)',
+               _triple(diff['arrival_m'], diff['flight_time_s'], diff['fuel_kg']), '')
     a = r['bench_accuracy']
     for model, m in a['models'].items():
-        single('4', f'converged {model}: rtol', m['converged_rtol'], '')
+        single('4', f'converged run {model}: rtol', m['converged_rtol'], '')
         for who in ('planner', 'seed_method', 'planner_30s_step'):
             e = m[who]
-            single('4', f'  {who} {model}: arrival error', e['arrival_m'], 'm')
-            single('4', f'  {who} {model}: time error', e['flight_time_s'], 's')
-            single('4', f'  {who} {model}: fuel error', e['fuel_kg'], 'kg')
+            single('4', f'  {who} error (arrival m, time s, fuel kg)',
+                   _triple(e['arrival_m'], e['flight_time_s'], e['fuel_kg']), '')
     c = r['bench_scaling']
     for name, route in c['routes'].items():
         km = route['length_km']
@@ -123,7 +125,7 @@ def table_rows(r):
         figure('5', '  per 1000 km', route['ms_per_1000_km'], 'ms')
         figure('5', '  integration alone, per 1000 km', route['integration_ms_per_1000_km'],
                'ms')
-        single('5', '  samples/model, message bytes',
+        single('5', '  samples per model, Trajectory message bytes (both)',
                f'{route["samples_per_model"][0]}, {route["message_bytes"]:,}', '')
     single('5', 'spread of per-1000-km cost (max/min - 1)', c['per_1000_km_spread_pct'], '%')
     single('5', 'spread of it, integration alone', c['integration_per_1000_km_spread_pct'], '%')
@@ -167,8 +169,14 @@ def target_values(r):
 def print_table(rows):
     """Print the rows as one fixed-width table."""
     header = ('#', 'quantity', 'median', 'min', 'max', 'unit')
-    cells = [header] + [(k, q, _fmt(a), _fmt(b), _fmt(c), u) for k, q, a, b, c, u in rows]
-    widths = [max(len(str(row[i])) for row in cells) for i in range(len(header))]
+    cells = [header]
+    for k, q, a, b, c, u in rows:
+        if isinstance(a, str):   # a list of values: shown after the quantity
+            cells.append((k, f'{q}: {a}' + (f' {u}' if u else ''), '', '', '', ''))
+        else:
+            cells.append((k, q, _fmt(a), _fmt(b), _fmt(c), u))
+    sized = [row for row in cells if row[2] != '' or row[5] != '']
+    widths = [max(len(str(row[i])) for row in sized) for i in range(len(header))]
     for n, row in enumerate(cells):
         print('  '.join(str(v).rjust(w) if i in (2, 3, 4) else str(v).ljust(w)
                         for i, (v, w) in enumerate(zip(row, widths))).rstrip())
