@@ -40,9 +40,12 @@ DOMAIN_IDS = range(1, 102)
 _LOCK_DIR = pathlib.Path(tempfile.gettempdir()) / 'cruise_planner_ros_domains'
 _module_counter = itertools.count()
 
-#: A long route (Singapore - New York, ~15 300 km): at a 1 s sample interval each model has
-#: ~60 000 samples, so a plan runs long enough to cancel it or to overlap another request.
-LONG_ROUTE = ((1.3644, 103.9915), (40.6413, -73.7781))
+#: A long route (Dubai - Singapore, ~5 800 km; longer ones now exceed the B747's fuel or the
+#: flat model's rhumb line leaves +/-89.5 deg): at a 0.3 s sample interval each model has
+#: ~73 000 samples (three models: ~0.8 s of integration, ~40 MB of result), so a plan runs
+#: long enough to cancel it or to overlap another request.
+LONG_ROUTE = ((25.2528, 55.3644), (1.3644, 103.9915))
+LONG_SAMPLE_INTERVAL_S = 0.3
 #: London (config/routes.yaml: 51 30 35 N, 0 07 05 W), written out independently here.
 LONDON_DEG = (51.0 + 30.0 / 60.0 + 35.0 / 3600.0, -(7.0 / 60.0 + 5.0 / 3600.0))
 
@@ -236,13 +239,13 @@ def haversine_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=6371000.0):
 
 def long_request(cls=PlanRoute.Request, models=('flat', 'sphere', 'rotating_sphere'),
                  route_id='long'):
-    """Return a long-running request (LONG_ROUTE, 1 s samples) of the given message class."""
+    """Return a long-running request (LONG_ROUTE, 0.3 s samples) of the given message class."""
     request = cls()
     request.route_id = route_id
     (request.origin.latitude, request.origin.longitude), (
         request.destination.latitude, request.destination.longitude) = LONG_ROUTE
     request.earth_models = list(models)
-    request.sample_interval_s = 1.0
+    request.sample_interval_s = LONG_SAMPLE_INTERVAL_S
     return request
 
 
@@ -251,5 +254,6 @@ def tools():
     """Return the helpers above for test modules (conftest is not importable by name)."""
     import types
     return types.SimpleNamespace(
-        LONG_ROUTE=LONG_ROUTE, LONDON_DEG=LONDON_DEG, PARAMS_FILE=PARAMS_FILE, ROOT=ROOT,
+        LONG_ROUTE=LONG_ROUTE, LONG_SAMPLE_INTERVAL_S=LONG_SAMPLE_INTERVAL_S,
+        LONDON_DEG=LONDON_DEG, PARAMS_FILE=PARAMS_FILE, ROOT=ROOT,
         haversine_m=haversine_m, long_request=long_request, wait_until=wait_until)

@@ -139,11 +139,11 @@ BAD_REQUESTS = {
                              'sample_interval_s'),
     'sample_interval_negative': (set_field('sample_interval_s', -30.0), CODES.INVALID_REQUEST,
                                  'sample_interval_s'),
-    'above_sample_cap': (both(set_field('sample_interval_s', 0.2),
-                              set_field('origin.latitude', 1.3644),
-                              set_field('origin.longitude', 103.9915),
-                              set_field('destination.latitude', 40.6413),
-                              set_field('destination.longitude', -73.7781)),
+    'above_sample_cap': (both(set_field('sample_interval_s', 0.1),
+                              set_field('origin.latitude', 25.2528),
+                              set_field('origin.longitude', 55.3644),
+                              set_field('destination.latitude', 1.3644),
+                              set_field('destination.longitude', 103.9915)),
                          CODES.INVALID_REQUEST, 'cap of 100000'),
 }
 
