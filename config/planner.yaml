@@ -10,7 +10,7 @@ cruise_planner:
     default_route: zagreb_london
     max_samples: 100000
     max_concurrent_requests: 4
-    rk4_max_step_s: 15.0
+    rk4_max_step_s: 30.0
     bank_limit_deg: 25.0
     history_depth: 10
     path_frame_id: route_enu

@@ -16,17 +16,33 @@ import numpy as np
 
 
 def unit_vector(latitude_rad, longitude_rad):
-    """Earth-fixed unit position vector(s), shape (..., 3)."""
+    """Return the Earth-fixed unit position vector(s), shape (..., 3)."""
     cl = np.cos(latitude_rad)
+    if np.ndim(latitude_rad) == 0 and np.ndim(longitude_rad) == 0:
+        return np.array([cl * math.cos(longitude_rad), cl * math.sin(longitude_rad),
+                         math.sin(latitude_rad)])
     return np.stack([cl * np.cos(longitude_rad), cl * np.sin(longitude_rad),
                      np.sin(latitude_rad)], axis=-1)
 
 
+def cross3(a, b):
+    """Cross product of two 3-vectors (faster than numpy.cross for single vectors)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 def central_angle_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
-    """Central angle between two points (rad), atan2 form (accurate at all separations)."""
-    u1 = unit_vector(lat1_rad, lon1_rad)
-    u2 = unit_vector(lat2_rad, lon2_rad)
-    return np.arctan2(np.linalg.norm(np.cross(u1, u2), axis=-1), np.sum(u1 * u2, axis=-1))
+    """Return the central angle between two points (rad), accurate at all separations.
+
+    Vincenty's formula for the sphere: atan2(|u1 x u2|, u1 . u2) written out in latitude and
+    longitude; elementwise on arrays.
+    """
+    dlon = np.subtract(lon2_rad, lon1_rad)
+    c1, s1 = np.cos(lat1_rad), np.sin(lat1_rad)
+    c2, s2 = np.cos(lat2_rad), np.sin(lat2_rad)
+    cd = np.cos(dlon)
+    across = np.hypot(c2 * np.sin(dlon), c1 * s2 - s1 * c2 * cd)
+    return np.arctan2(across, s1 * s2 + c1 * c2 * cd)
 
 
 def great_circle_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=EARTH_RADIUS_M):
@@ -47,9 +63,9 @@ def cross_and_along_track_m(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2
                             radius_m=EARTH_RADIUS_M):
     """Cross-track (m, + right of the direction 1 -> 2) and along-track (m) distances."""
     origin = unit_vector(lat1_rad, lon1_rad)
-    normal = np.cross(origin, unit_vector(lat2_rad, lon2_rad))
+    normal = cross3(origin, unit_vector(lat2_rad, lon2_rad))
     normal = normal / np.linalg.norm(normal)
-    tangent = np.cross(normal, origin)
+    tangent = cross3(normal, origin)
     point = unit_vector(lat_rad, lon_rad)
     cross = -radius_m * np.arcsin(np.clip(point @ normal, -1.0, 1.0))
     along = radius_m * np.arctan2(point @ tangent, point @ origin)
@@ -71,10 +87,10 @@ def great_circle_points(lat1_rad, lon1_rad, lat2_rad, lon2_rad, count):
     """Latitudes and longitudes (rad) of count points evenly spaced on the segment 1 -> 2."""
     origin = unit_vector(lat1_rad, lon1_rad)
     destination = unit_vector(lat2_rad, lon2_rad)
-    normal = np.cross(origin, destination)
+    normal = cross3(origin, destination)
+    angle = math.atan2(np.linalg.norm(normal), origin @ destination)
     normal = normal / np.linalg.norm(normal)
-    tangent = np.cross(normal, origin)
-    angle = math.atan2(np.linalg.norm(np.cross(origin, destination)), origin @ destination)
+    tangent = cross3(normal, origin)
     fractions = np.linspace(0.0, angle, count)[:, np.newaxis]
     points = np.cos(fractions) * origin + np.sin(fractions) * tangent
     return np.arcsin(np.clip(points[:, 2], -1.0, 1.0)), np.arctan2(points[:, 1], points[:, 0])

@@ -65,14 +65,15 @@ def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
     aux = np.empty(L.AUX_SIZE)
     trial = np.empty(L.STATE_SIZE)
     steps = 0
+    to_go_before = distance_to_go_m(y, p)
     for written in range(sample_count):
         for whole_steps in range(steps_per_sample):
-            to_go_before = distance_to_go_m(y, p)
             _rk4_step(y, p, step_s, k1, k2, k3, k4, stage, aux, trial)
             steps += 1
             to_go_after = distance_to_go_m(trial, p)
             if to_go_after > 0.0:
                 y[:] = trial
+                to_go_before = to_go_after
                 continue
             # Arrival inside this step: secant (regula falsi) on the step length.
             lo, hi = 0.0, step_s

@@ -5,7 +5,7 @@ The fast path (compiled RK4) against the reference path: speed never changes res
 
 Reference: scipy's DOP853 at rtol 1e-12 on the same equations; and the same kernel run by
 the Python interpreter (NUMBA_DISABLE_JIT=1 in a subprocess) against the compiled one.
-Stated tolerance of the fast path at its defaults (15 s steps): 1 m in position, 1 ms in
+Stated tolerance of the fast path at its defaults (30 s steps): 1 m in position, 1 ms in
 time, 0.01 kg in fuel, 1e-5 rad (0.0006 deg) in angles along the whole trajectory.
 """
 
