@@ -12,7 +12,12 @@ import math
 
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from geographiclib.geodesic import Geodesic
+from numba import njit
+from numba import vectorize
 import numpy as np
+
+_F4 = ['float64(float64, float64, float64, float64)']
+_F6 = ['float64(float64, float64, float64, float64, float64, float64)']
 
 
 def unit_vector(latitude_rad, longitude_rad):
@@ -31,18 +36,20 @@ def cross3(a, b):
                      a[0] * b[1] - a[1] * b[0]])
 
 
+@vectorize(_F4, cache=True)
 def central_angle_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
-    """Return the central angle between two points (rad), accurate at all separations.
-
-    Vincenty's formula for the sphere: atan2(|u1 x u2|, u1 . u2) written out in latitude and
-    longitude; elementwise on arrays.
     """
-    dlon = np.subtract(lon2_rad, lon1_rad)
-    c1, s1 = np.cos(lat1_rad), np.sin(lat1_rad)
-    c2, s2 = np.cos(lat2_rad), np.sin(lat2_rad)
-    cd = np.cos(dlon)
-    across = np.hypot(c2 * np.sin(dlon), c1 * s2 - s1 * c2 * cd)
-    return np.arctan2(across, s1 * s2 + c1 * c2 * cd)
+    Return the central angle between two points (rad), accurate at all separations.
+
+    Vincenty's formula for the sphere, atan2(|u1 x u2|, u1 . u2) written out in latitude and
+    longitude; a numpy ufunc (scalars or arrays).
+    """
+    dlon = lon2_rad - lon1_rad
+    c1, s1 = math.cos(lat1_rad), math.sin(lat1_rad)
+    c2, s2 = math.cos(lat2_rad), math.sin(lat2_rad)
+    cd = math.cos(dlon)
+    across = math.hypot(c2 * math.sin(dlon), c1 * s2 - s1 * c2 * cd)
+    return math.atan2(across, s1 * s2 + c1 * c2 * cd)
 
 
 def great_circle_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=EARTH_RADIUS_M):
@@ -51,25 +58,54 @@ def great_circle_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=EAR
                                         np.radians(lat2_deg), np.radians(lon2_deg))
 
 
+@vectorize(_F4, cache=True)
 def initial_course_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     """Return the initial great-circle course 1 -> 2, from north clockwise, in [0, 2 pi)."""
     dlon = lon2_rad - lon1_rad
-    y = np.sin(dlon) * np.cos(lat2_rad)
-    x = np.cos(lat1_rad) * np.sin(lat2_rad) - np.sin(lat1_rad) * np.cos(lat2_rad) * np.cos(dlon)
-    return np.mod(np.arctan2(y, x), 2.0 * np.pi)
+    y = math.sin(dlon) * math.cos(lat2_rad)
+    x = (math.cos(lat1_rad) * math.sin(lat2_rad)
+         - math.sin(lat1_rad) * math.cos(lat2_rad) * math.cos(dlon))
+    return math.atan2(y, x) % (2.0 * math.pi)
+
+
+@njit(cache=True)
+def _track_dot_products(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
+    # Unit vectors u (point), o (origin), d (destination); n = o x d / |o x d|, t = n x o.
+    # Returns (u.n, u.t, u.o).
+    cl = math.cos(lat_rad)
+    ux, uy, uz = cl * math.cos(lon_rad), cl * math.sin(lon_rad), math.sin(lat_rad)
+    c1 = math.cos(lat1_rad)
+    ox, oy, oz = c1 * math.cos(lon1_rad), c1 * math.sin(lon1_rad), math.sin(lat1_rad)
+    c2 = math.cos(lat2_rad)
+    dx, dy, dz = c2 * math.cos(lon2_rad), c2 * math.sin(lon2_rad), math.sin(lat2_rad)
+    nx, ny, nz = oy * dz - oz * dy, oz * dx - ox * dz, ox * dy - oy * dx
+    norm = math.sqrt(nx * nx + ny * ny + nz * nz)
+    nx, ny, nz = nx / norm, ny / norm, nz / norm
+    tx, ty, tz = ny * oz - nz * oy, nz * ox - nx * oz, nx * oy - ny * ox
+    return (ux * nx + uy * ny + uz * nz, ux * tx + uy * ty + uz * tz,
+            ux * ox + uy * oy + uz * oz)
+
+
+@vectorize(_F6, cache=True)
+def cross_track_rad(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
+    """Return the cross-track angle of a point from the great circle 1 -> 2 (rad, + right)."""
+    u_n, _, _ = _track_dot_products(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad)
+    return -math.asin(min(1.0, max(-1.0, u_n)))
+
+
+@vectorize(_F6, cache=True)
+def along_track_rad(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
+    """Return the along-track angle of a point on the great circle 1 -> 2 from point 1 (rad)."""
+    _, u_t, u_o = _track_dot_products(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad)
+    return math.atan2(u_t, u_o)
 
 
 def cross_and_along_track_m(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad,
                             radius_m=EARTH_RADIUS_M):
-    """Cross-track (m, + right of the direction 1 -> 2) and along-track (m) distances."""
-    origin = unit_vector(lat1_rad, lon1_rad)
-    normal = cross3(origin, unit_vector(lat2_rad, lon2_rad))
-    normal = normal / np.linalg.norm(normal)
-    tangent = cross3(normal, origin)
-    point = unit_vector(lat_rad, lon_rad)
-    cross = -radius_m * np.arcsin(np.clip(point @ normal, -1.0, 1.0))
-    along = radius_m * np.arctan2(point @ tangent, point @ origin)
-    return cross, along
+    """Return cross-track (m, + right of the direction 1 -> 2) and along-track (m) distances."""
+    ends = (lat1_rad, lon1_rad, lat2_rad, lon2_rad)
+    return (radius_m * cross_track_rad(lat_rad, lon_rad, *ends),
+            radius_m * along_track_rad(lat_rad, lon_rad, *ends))
 
 
 def azimuthal_equidistant_m(lat_rad, lon_rad, lat0_rad, lon0_rad, radius_m=EARTH_RADIUS_M):
@@ -97,9 +133,20 @@ def great_circle_points(lat1_rad, lon1_rad, lat2_rad, lon2_rad, count):
 
 
 def highest_latitude_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
-    """Largest |latitude| (rad) on the great-circle segment 1 -> 2 (to ~1e-5 rad)."""
-    latitudes, _ = great_circle_points(lat1_rad, lon1_rad, lat2_rad, lon2_rad, 2001)
-    return float(np.max(np.abs(latitudes)))
+    """
+    Return the largest |latitude| (rad) on the great-circle segment 1 -> 2.
+
+    Clairaut: the great circle's vertex has cos(lat_v) = |sin(course1) cos(lat1)|; the segment
+    contains a vertex exactly when the course crosses east or west on the way, i.e. when the
+    northward component of the course changes sign between the two ends (a segment shorter
+    than half a circle passes at most one vertex).
+    """
+    course1 = float(initial_course_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad))
+    course2 = float(initial_course_rad(lat2_rad, lon2_rad, lat1_rad, lon1_rad)) + math.pi
+    ends = max(abs(lat1_rad), abs(lat2_rad))
+    if math.cos(course1) * math.cos(course2) < 0.0:
+        return max(ends, math.acos(min(1.0, abs(math.sin(course1) * math.cos(lat1_rad)))))
+    return ends
 
 
 def orthodrome_latitude_rad(lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):

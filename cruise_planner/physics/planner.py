@@ -275,7 +275,8 @@ def plan(request, aircraft, settings=PlannerSettings(), progress=None):
         times, states, params, steps = integrate_model(request, aircraft, model, settings,
                                                        progress=callback)
         trajectory = build_trajectory(request, times, states, params)
-        if not all(np.all(np.isfinite(getattr(trajectory, name))) for name in TRAJECTORY_FIELDS):
+        if not np.isfinite(np.concatenate([getattr(trajectory, name)
+                                           for name in TRAJECTORY_FIELDS])).all():
             raise PlanningError('earth_models', f'{model}: the integration left the valid '
                                 'state space', INFEASIBLE)
         empty_kg = aircraft.operating_empty_mass_kg

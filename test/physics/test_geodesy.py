@@ -79,3 +79,13 @@ def test_highest_latitude_of_a_segment():
     assert top == pytest.approx(vertex, abs=1e-3)
     assert math.degrees(geodesy.highest_latitude_rad(*map(math.radians, (*ZAGREB, *LONDON)))) \
         == pytest.approx(LONDON[0], abs=1e-9)
+
+
+@pytest.mark.parametrize('a, b', [((-33.94, 151.17), (-33.39, -70.79)), ((51.47, -0.45),
+                                  (35.55, 139.78)), ((10.0, 20.0), (-10.0, 40.0)),
+                                  ((60.0, 0.0), (60.0, 10.0)), ((-5.0, 0.0), (-70.0, 2.0))])
+def test_highest_latitude_against_sampled_geographiclib_points(a, b):
+    line = SPHERE.InverseLine(*a, *b)
+    sampled = max(abs(line.Position(f * line.s13)['lat2']) for f in np.linspace(0, 1, 20001))
+    top = math.degrees(geodesy.highest_latitude_rad(*map(math.radians, (*a, *b))))
+    assert top == pytest.approx(sampled, abs=1e-4)
