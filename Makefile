@@ -8,10 +8,17 @@ PYTEST_ARGS ?=
 # Runs a command inside the project's environment (scripts/env.sh is the one place for it).
 IN_ENV := . scripts/env.sh &&
 
-.PHONY: setup test lint bench clean distclean
+.PHONY: setup demo test lint bench clean distclean
 
 setup:
 	@scripts/setup_env.sh
+
+# The main job: Zagreb-London through the ROS nodes; results in out/demo/.
+# Extra demo arguments, e.g. make demo DEMO_ARGS='--sample-interval-s 10'
+DEMO_ARGS ?=
+
+demo: setup
+	@$(IN_ENV) $(VENV)/bin/python scripts/demo.py $(DEMO_ARGS)
 
 test: setup
 	@$(IN_ENV) $(VENV)/bin/python -m pytest test $(PYTEST_ARGS)
