@@ -115,7 +115,7 @@ PARAMETERS = (
     ('max_concurrent_requests', 4, _int(
         'Plans computed at once (service and action together); more are answered BUSY',
         1, MAX_CONCURRENT_LIMIT)),
-    ('rk4_max_step_s', 15.0, _float('Largest RK4 step [s] (the step divides the sample '
+    ('rk4_max_step_s', 30.0, _float('Largest RK4 step [s] (the step divides the sample '
                                     'interval)', 0.01, 600.0)),
     ('bank_limit_deg', 25.0, _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
     ('history_depth', 10, _int(

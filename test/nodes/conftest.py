@@ -26,7 +26,7 @@ from cruise_planner_msgs.srv import PlanRoute
 import pytest
 import rclpy
 from rclpy.action import ActionClient
-from rclpy.executors import MultiThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -107,18 +107,34 @@ def wait_until(predicate, timeout_s, period_s=0.005):
 
 
 class RosClient:
-    """A client node spun by a background executor, with blocking helpers for the tests."""
+    """
+    A client node spun by a background thread, with blocking helpers for the tests.
+
+    rclpy 7.1.6's ActionClient registers a request's future only after sending it, so a fast
+    answer handled by another thread in between is dropped ("Ignoring unexpected goal
+    response", ros2/rclpy#1123) and the future never completes: seen here. So the node is
+    spun by a SingleThreadedExecutor (callbacks run in the spinning thread) under ``lock``,
+    and the action requests below are sent holding the same lock.
+    """
 
     def __init__(self, context, name):
         """Create the node and start spinning it."""
         self.context = context
         self.node = rclpy.create_node(name, context=context)
-        self.executor = MultiThreadedExecutor(num_threads=4, context=context)
+        self.executor = SingleThreadedExecutor(context=context)
         self.executor.add_node(self.node)
-        self._thread = threading.Thread(target=self.executor.spin, daemon=True)
+        self.lock = threading.RLock()
+        self._running = True
+        self._thread = threading.Thread(target=self._spin, daemon=True)
         self._thread.start()
         self.service = self.node.create_client(PlanRoute, SERVICE)
         self.action = ActionClient(self.node, PlanRouteAction, ACTION)
+
+    def _spin(self):
+        while self._running and self.context.ok():
+            with self.lock:
+                self.executor.spin_once(timeout_sec=0.005)
+            time.sleep(0.0002)     # let a sender take the lock
 
     def wait_ready(self, timeout_s=30.0, process=None):
         """Wait for the planner's service and action server (fail early if process died)."""
@@ -141,19 +157,34 @@ class RosClient:
         """Call the PlanRoute service; the response."""
         return self.result(self.service.call_async(request), timeout_s)
 
+    def send_goal_async(self, goal, feedback_callback=None):
+        """Send an action goal (holding the lock); the future of its goal handle."""
+        with self.lock:
+            return self.action.send_goal_async(goal, feedback_callback=feedback_callback)
+
+    def result_async(self, handle):
+        """Ask for a goal's result (holding the lock); the future of the result response."""
+        with self.lock:
+            return handle.get_result_async()
+
+    def cancel_async(self, handle):
+        """Ask to cancel a goal (holding the lock); the future of the cancel response."""
+        with self.lock:
+            return handle.cancel_goal_async()
+
     def send_goal(self, goal, feedback=None, timeout_s=10.0):
         """Send an action goal; the accepted goal handle (feedback appended to a list)."""
         callback = None if feedback is None else (lambda msg: feedback.append(
             (time.monotonic(), msg.feedback)))
-        handle = self.result(self.action.send_goal_async(goal, feedback_callback=callback),
-                             timeout_s)
+        handle = self.result(self.send_goal_async(goal, callback), timeout_s)
         assert handle.accepted
         return handle
 
     def close(self):
         """Stop spinning and destroy the node."""
-        self.executor.shutdown(timeout_sec=2.0)
+        self._running = False
         self._thread.join(timeout=5.0)
+        self.executor.shutdown(timeout_sec=2.0)
         self.action.destroy()
         self.node.destroy_node()
 

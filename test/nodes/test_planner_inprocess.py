@@ -146,7 +146,7 @@ def test_an_exception_in_a_callback_is_answered_internal(planner, client, monkey
     assert response.error_code == PlanRoute.Response.INTERNAL
     assert 'ZeroDivisionError: simulated bug' in response.message
     handle = client.send_goal(PlanRouteAction.Goal())
-    answer = client.result(handle.get_result_async(), 10.0)
+    answer = client.result(client.result_async(handle), 10.0)
     assert answer.status == GoalStatus.STATUS_ABORTED
     assert answer.result.error_code == PlanRoute.Response.INTERNAL
     monkeypatch.undo()

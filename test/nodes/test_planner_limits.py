@@ -35,7 +35,7 @@ def start_long_goal(client, tools):
 
 def test_second_long_request_past_the_cap_is_busy(client, tools):
     handle, _ = start_long_goal(client, tools)
-    first = handle.get_result_async()
+    first = client.result_async(handle)
     started = time.monotonic()
     second = client.call(tools.long_request(route_id='second'))
     busy_after_s = time.monotonic() - started
@@ -45,7 +45,7 @@ def test_second_long_request_past_the_cap_is_busy(client, tools):
     assert 'max_concurrent_requests' in second.message
     # Also an action goal past the cap: aborted with BUSY.
     status_goal = client.send_goal(tools.long_request(PlanRouteAction.Goal, route_id='third'))
-    third = client.result(status_goal.get_result_async(), 10.0)
+    third = client.result(client.result_async(status_goal), 10.0)
     assert third.status == GoalStatus.STATUS_ABORTED
     assert third.result.error_code == PlanRoute.Response.BUSY
     answer = client.result(first, 60.0)
@@ -58,8 +58,8 @@ def test_second_long_request_past_the_cap_is_busy(client, tools):
 
 def test_cancelled_goal_frees_its_slot_at_once(client, tools):
     handle, _ = start_long_goal(client, tools)
-    client.result(handle.cancel_goal_async(), 10.0)
-    answer = client.result(handle.get_result_async(), 10.0)
+    client.result(client.cancel_async(handle), 10.0)
+    answer = client.result(client.result_async(handle), 10.0)
     assert answer.status == GoalStatus.STATUS_CANCELED
     # With a cap of 1, BUSY here would mean the cancelled goal still held the planner.
     response = client.call(PlanRoute.Request())

@@ -11,7 +11,7 @@ import math
 import time
 
 from action_msgs.msg import GoalStatus
-from cruise_planner.config import load_aircraft, load_routes
+from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary
@@ -53,7 +53,7 @@ def explicit_request(cls=PlanRoute.Request):
 def run_goal(client, goal, feedback=None, timeout_s=60.0):
     """Send a goal and wait for its result: (status, result)."""
     handle = client.send_goal(goal, feedback)
-    answer = client.result(handle.get_result_async(), timeout_s)
+    answer = client.result(client.result_async(handle), timeout_s)
     return answer.status, answer.result
 
 
@@ -69,9 +69,10 @@ def test_service_against_the_process(client):
     assert response.success, response.message
     aircraft = load_aircraft('b747')
     (lat1, lon1), (lat2, lon2) = load_routes()[0]['zagreb_london']
+    step_s = load_planner_defaults()['rk4_max_step_s']
     expected = plan(RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9,
                                  aircraft.reference_mass_kg, 'b747'),
-                    aircraft, PlannerSettings(rk4_max_step_s=15.0))
+                    aircraft, PlannerSettings(rk4_max_step_s=step_s))
     for msg, model in zip(response.summaries, expected.models):
         assert msg.earth_model == model.earth_model
         assert (msg.flight_time_s, msg.fuel_burned_kg, msg.arrival_miss_m) == (
@@ -216,9 +217,9 @@ def test_cancel_stops_the_integration(client, tools):
     handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
     assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
     canceled_at = time.monotonic()
-    cancel = client.result(handle.cancel_goal_async(), 10.0)
+    cancel = client.result(client.cancel_async(handle), 10.0)
     assert len(cancel.goals_canceling) == 1
-    answer = client.result(handle.get_result_async(), 20.0)
+    answer = client.result(client.result_async(handle), 20.0)
     stopped_s = time.monotonic() - canceled_at
     assert answer.status == GoalStatus.STATUS_CANCELED, answer.result.message
     assert answer.result.error_code == CODES.CANCELED
@@ -233,7 +234,7 @@ def test_short_request_is_answered_while_a_long_plan_runs(client, tools, long_vi
     if long_via == 'action':
         feedback = []
         handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
-        long_result = handle.get_result_async()
+        long_result = client.result_async(handle)
         assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
     else:
         long_result = client.service.call_async(tools.long_request())
