@@ -148,9 +148,9 @@ class RosClient:
             time.sleep(0.05)
         raise AssertionError('planner service/action not available in time')
 
-    def result(self, future, timeout_s=60.0):
+    def result(self, future, timeout_s=60.0, what='answer'):
         """Wait for an rclpy future; its result."""
-        assert wait_until(future.done, timeout_s), 'no answer in time'
+        assert wait_until(future.done, timeout_s), f'no {what} within {timeout_s} s'
         return future.result()
 
     def call(self, request, timeout_s=60.0):
@@ -176,7 +176,7 @@ class RosClient:
         """Send an action goal; the accepted goal handle (feedback appended to a list)."""
         callback = None if feedback is None else (lambda msg: feedback.append(
             (time.monotonic(), msg.feedback)))
-        handle = self.result(self.send_goal_async(goal, callback), timeout_s)
+        handle = self.result(self.send_goal_async(goal, callback), timeout_s, 'goal response')
         assert handle.accepted
         return handle
 

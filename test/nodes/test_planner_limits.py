@@ -18,11 +18,23 @@ pytestmark = pytest.mark.timeout(90)
 
 
 @pytest.fixture(scope='module')
-def client(start_planner, make_client):
-    planner = start_planner('-p', 'max_concurrent_requests:=1')
+def planner(start_planner):
+    return start_planner('-p', 'max_concurrent_requests:=1')
+
+
+@pytest.fixture(scope='module')
+def client(planner, make_client):
     client = make_client('limits_client')
     client.wait_ready(30.0, planner)
     return client
+
+
+def wait(client, future, timeout_s, planner, what):
+    """Wait for a future; on a timeout, fail with the planner's log."""
+    try:
+        return client.result(future, timeout_s, what)
+    except AssertionError as error:
+        raise AssertionError(f'{error}; planner log:\n{planner.output()[-4000:]}') from None
 
 
 def start_long_goal(client, tools):
@@ -33,7 +45,7 @@ def start_long_goal(client, tools):
     return handle, feedback
 
 
-def test_second_long_request_past_the_cap_is_busy(client, tools):
+def test_second_long_request_past_the_cap_is_busy(client, tools, planner):
     handle, _ = start_long_goal(client, tools)
     first = client.result_async(handle)
     started = time.monotonic()
@@ -44,11 +56,13 @@ def test_second_long_request_past_the_cap_is_busy(client, tools):
     assert second.error_code == PlanRoute.Response.BUSY, second.message
     assert 'max_concurrent_requests' in second.message
     # Also an action goal past the cap: aborted with BUSY.
-    status_goal = client.send_goal(tools.long_request(PlanRouteAction.Goal, route_id='third'))
-    third = client.result(client.result_async(status_goal), 10.0)
+    status_goal = wait(client, client.send_goal_async(
+        tools.long_request(PlanRouteAction.Goal, route_id='third')), 10.0, planner,
+        'BUSY goal response')
+    third = wait(client, client.result_async(status_goal), 10.0, planner, 'BUSY result')
     assert third.status == GoalStatus.STATUS_ABORTED
     assert third.result.error_code == PlanRoute.Response.BUSY
-    answer = client.result(first, 60.0)
+    answer = wait(client, first, 60.0, planner, 'long result')
     assert answer.status == GoalStatus.STATUS_SUCCEEDED, answer.result.message
     assert busy_after_s < 0.5, busy_after_s
     # The slot is free again once the plan is done.
