@@ -47,8 +47,8 @@ setup(
     entry_points={
         'console_scripts': [
             'cruise-planner = cruise_planner.cli:main',
-            'planner_node = cruise_planner.nodes.planner_node:main',
-            'logger_node = cruise_planner.nodes.logger_node:main',
+            'planner_node = cruise_planner.nodes.entry:planner_main',
+            'logger_node = cruise_planner.nodes.entry:logger_main',
         ],
     },
 )

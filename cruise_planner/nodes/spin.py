@@ -9,11 +9,10 @@ KeyboardInterrupt inside spin crashed at destroy_node in some runs on this platf
 and the executor spins in short slices until the flag is set.
 """
 
-import signal
 import sys
-import threading
 
 import rclpy
+from cruise_planner.nodes import stop_signals
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
@@ -26,17 +25,13 @@ def run_node(node_factory, args=None, threads=4):
 
     The node may define ``close()``, called after spinning stops and before destruction
     (for example to flush and close files). A node that fails to start (bad parameters)
-    gives exit code 2 after its error is printed.
+    gives exit code 2 after its error is printed. A SIGINT/SIGTERM received at any time since
+    ``stop_signals.install()`` (the console entry points call it first of all) stops the node.
     """
+    stop = stop_signals.install()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = threading.Event()
-
-    def request_stop(signum, frame):
-        stop.set()
-    previous = {sig: signal.signal(sig, request_stop) for sig in (signal.SIGINT, signal.SIGTERM)}
     node = None
     executor = None
-    exit_code = 0
     try:
         try:
             node = node_factory()
@@ -55,6 +50,5 @@ def run_node(node_factory, args=None, threads=4):
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-    return exit_code
+        stop_signals.restore()
+    return 0

@@ -1,0 +1,40 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+A process-wide stop flag set by SIGINT and SIGTERM, installable before any heavy import.
+
+A node process spends its first seconds importing numpy, scipy, numba and rclpy and loading
+compiled kernels. A SIGINT in that window was lost (a process started with SIGINT ignored, as
+a shell does for background jobs, keeps it ignored until Python handlers are installed), and
+the node then ran until killed. The console entry points install these handlers first of all
+(``cruise_planner.nodes.entry``); ``spin.run_node`` reads the same flag, so a signal that
+arrives during start-up stops the node as soon as it exists. Only the standard library here.
+"""
+
+import signal
+import threading
+
+STOP_REQUESTED = threading.Event()
+_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+_previous = {}
+
+
+def _request_stop(signum, frame):
+    STOP_REQUESTED.set()
+
+
+def install():
+    """Route SIGINT and SIGTERM to STOP_REQUESTED (idempotent); return the event."""
+    for sig in _SIGNALS:
+        current = signal.getsignal(sig)
+        if current is not _request_stop:
+            _previous[sig] = current
+            signal.signal(sig, _request_stop)
+    return STOP_REQUESTED
+
+
+def restore():
+    """Put back the handlers that were there before install()."""
+    for sig, handler in list(_previous.items()):
+        signal.signal(sig, handler)
+        del _previous[sig]
