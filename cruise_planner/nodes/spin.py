@@ -11,8 +11,8 @@ and the executor spins in short slices until the flag is set.
 
 import sys
 
-import rclpy
 from cruise_planner.nodes import stop_signals
+import rclpy
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
