@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import struct
 
 from builtin_interfaces.msg import Time
-from cruise_planner.physics import PlanningError, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.physics import RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner.physics.errors import CANCELED, INFEASIBLE, INVALID_REQUEST
 from cruise_planner_msgs.msg import (
     GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
@@ -288,10 +288,3 @@ def fill_error(result, code, message):
     result.summaries = []
     result.comparisons = []
     return result
-
-
-def error_message(error):
-    """Return the client-facing message of an error ('field: reason' for a PlanningError)."""
-    if isinstance(error, PlanningError):
-        return str(error)
-    return f'internal error: {type(error).__name__}: {error}'

@@ -20,10 +20,11 @@ request is answered at once with BUSY. The executor has more threads than the la
 cap, so a BUSY answer (and parameter services, cancel requests) never waits for a plan.
 
 Robustness: every exception inside a callback becomes success=false with INTERNAL and is
-logged; nothing propagates into the executor. Parameters are range-checked by their
-descriptors and checked for meaning (known aircraft, route, models, integrator) by an on-set
-callback, at start (bad values: exit code 2) and when set at run time (rejected with a reason,
-the old value kept).
+logged; nothing propagates into the executor. The service and the action's services queue up
+to REQUEST_QUEUE_DEPTH requests (the ROS default of 10 dropped requests under 16 clients).
+Parameters are range-checked by their descriptors and checked for meaning (known aircraft,
+route, models, integrator) by an on-set callback, at start (bad values: exit code 2) and when
+set at run time (rejected with a reason, the old value kept).
 """
 
 import gc
