@@ -21,6 +21,7 @@ import tempfile
 import threading
 import time
 
+from cruise_planner.nodes.planner_node import SERVICE_QOS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest
@@ -127,8 +128,13 @@ class RosClient:
         self._running = True
         self._thread = threading.Thread(target=self._spin, daemon=True)
         self._thread.start()
-        self.service = self.node.create_client(PlanRoute, SERVICE)
-        self.action = ActionClient(self.node, PlanRouteAction, ACTION)
+        # Deep queues: a service's responses reach every client's reader, and the default
+        # keep-last 10 loses this client's response when others' arrive first (seen here).
+        self.service = self.node.create_client(PlanRoute, SERVICE, qos_profile=SERVICE_QOS)
+        self.action = ActionClient(self.node, PlanRouteAction, ACTION,
+                                   goal_service_qos_profile=SERVICE_QOS,
+                                   result_service_qos_profile=SERVICE_QOS,
+                                   cancel_service_qos_profile=SERVICE_QOS)
 
     def _spin(self):
         while self._running and self.context.ok():

@@ -311,6 +311,7 @@ def test_a_burst_of_requests_is_answered_every_one(client, tools):
     """40 requests at once (past the cap of 4): each gets an answer, success or BUSY."""
     deep = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100,
                       reliability=ReliabilityPolicy.RELIABLE)
+    # A deep client queue too: the 40 responses all reach this client's reader.
     burst_client = client.node.create_client(PlanRoute, '/cruise_planner/plan_route',
                                              qos_profile=deep)
     try:
