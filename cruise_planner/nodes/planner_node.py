@@ -21,7 +21,7 @@ cap, so a BUSY answer (and parameter services, cancel requests) never waits for 
 
 Robustness: every exception inside a callback becomes success=false with INTERNAL and is
 logged; nothing propagates into the executor. The service and the action's services queue up
-to REQUEST_QUEUE_DEPTH requests (the ROS default of 10 dropped requests under 16 clients).
+to qos.SERVICE_QUEUE_DEPTH requests (the ROS default of 10 dropped requests under 16 clients).
 Parameters are range-checked by their descriptors and checked for meaning (known aircraft,
 route, models, integrator) by an on-set callback, at start (bad values: exit code 2) and when
 set at run time (rejected with a reason, the old value kept).
@@ -37,6 +37,7 @@ import traceback
 from cruise_planner import config
 from cruise_planner.nodes import convert
 from cruise_planner.nodes.qos import plan_topic_qos
+from cruise_planner.nodes.qos import service_qos
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.physics import (
     MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
@@ -55,7 +56,6 @@ from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 import yaml
 
 NODE_NAME = 'cruise_planner'
@@ -68,12 +68,7 @@ FEEDBACK_PERIOD_S = 0.005
 RESULT_TIMEOUT_S = 60
 LOG_ID_LENGTH = 40
 #: Requests a service (and the action's goal/cancel/result services) holds before taking.
-#: The ROS default (keep-last 10) silently drops the oldest waiting request when more than
-#: 10 clients call at once: seen here with 16 clients, about 1 request in 60 never answered.
-REQUEST_QUEUE_DEPTH = 1000
-SERVICE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=REQUEST_QUEUE_DEPTH,
-                         reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.VOLATILE)
+SERVICE_QOS = service_qos()
 
 
 def _float(description, low, high, read_only=False):

@@ -1,7 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-QoS profiles of the plan topics, chosen on purpose and shared by publisher and subscriber.
+QoS profiles of the plan topics and the planning services, chosen on purpose, shared.
 
 Plans are published once per request and must reach subscribers that start later (a logger,
 a display): reliable, transient local (the publisher keeps the last ``depth`` messages for
@@ -14,6 +14,11 @@ from rclpy.qos import QoSProfile
 from rclpy.qos import ReliabilityPolicy
 
 DEFAULT_HISTORY_DEPTH = 10
+#: Requests (server side) or responses (client side) a service endpoint holds before taking.
+#: The ROS default (keep-last 10) silently drops the oldest when more than 10 clients call at
+#: once: seen here with 16 clients, about 1 request in 60 never answered; and since every
+#: response reaches every client's reader, a client's own response was dropped likewise.
+SERVICE_QUEUE_DEPTH = 1000
 
 
 def plan_topic_qos(depth=DEFAULT_HISTORY_DEPTH):
@@ -21,3 +26,10 @@ def plan_topic_qos(depth=DEFAULT_HISTORY_DEPTH):
     return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=int(depth),
                       reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def service_qos(depth=SERVICE_QUEUE_DEPTH):
+    """Reliable, volatile, keep-last(depth) profile for the planning service and its clients."""
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=int(depth),
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)

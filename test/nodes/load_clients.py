@@ -103,6 +103,7 @@ def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.signals import SignalHandlerOptions
+        from cruise_planner.nodes.qos import service_qos
         from cruise_planner_msgs.srv import PlanRoute
 
         context = rclpy.Context()
@@ -110,7 +111,7 @@ def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
         node = rclpy.create_node(f'load_client_{index}', context=context)
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(node)
-        client = node.create_client(PlanRoute, service)
+        client = node.create_client(PlanRoute, service, qos_profile=service_qos())
         if not client.wait_for_service(timeout_sec=60.0):
             raise RuntimeError(f'client {index}: service {service} not available')
         handshake(client, executor, PlanRoute)
