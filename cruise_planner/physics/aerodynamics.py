@@ -15,32 +15,32 @@ import math
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def dynamic_pressure_pa(density_kgpm3, airspeed_mps):
     """Dynamic pressure q = rho V^2 / 2 (Pa)."""
     return 0.5 * density_kgpm3 * airspeed_mps * airspeed_mps
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def induced_drag_factor(aspect_ratio, oswald_efficiency):
     """K = 1 / (pi A e) of the parabolic polar (dimensionless)."""
     return 1.0 / (math.pi * aspect_ratio * oswald_efficiency)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def lift_coefficient(lift_n, dynamic_pressure, reference_area_m2):
     """Lift coefficient CL = L / (q S)."""
     return lift_n / (dynamic_pressure * reference_area_m2)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def drag_coefficient(lift_coeff, cd_min, induced_factor, cl_min_drag):
     """Drag polar CD = CDmin + K (CL - CL_minD)^2 (eq. 4.1, corrected)."""
     excess = lift_coeff - cl_min_drag
     return cd_min + induced_factor * excess * excess
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def trim_alpha_elevator(lift_coeff, cl0, cl_alpha, cl_delta, cm0, cm_alpha, cm_delta):
     """Trim angle of attack and elevator (rad) from eq. 4.3 (Cramer's rule on the 2x2 system)."""
     determinant = cl_alpha * cm_delta - cl_delta * cm_alpha

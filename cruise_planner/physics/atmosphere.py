@@ -37,13 +37,13 @@ _TROPOPAUSE_PRESSURE_PA = SEA_LEVEL_PRESSURE_PA * (
 ) ** (-STANDARD_GRAVITY_MPS2 / (TROPOSPHERE_LAPSE_KPM * GAS_CONSTANT_JPKGK))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def geopotential_altitude_m(altitude_m):
     """Geopotential altitude (m) of a geometric altitude (m), ISO 2533 eq. 8."""
     return ISA_EARTH_RADIUS_M * altitude_m / (ISA_EARTH_RADIUS_M + altitude_m)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def isa_state(altitude_m):
     """
     Return (temperature_K, pressure_Pa, density_kgpm3, sound_speed_mps) at a geometric altitude.

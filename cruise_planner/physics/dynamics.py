@@ -44,7 +44,7 @@ from cruise_planner.physics.gravity import normal_gravity_mps2
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def gravity_mps2(y, p):
     """Gravity magnitude (m/s^2) under the model's gravity option."""
     kind = int(p[L.P_GRAVITY_MODEL])
@@ -55,7 +55,7 @@ def gravity_mps2(y, p):
     return normal_gravity_mps2(y[L.LATITUDE], y[L.ALTITUDE])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def flat_accelerations(y, p):
     """Eq. 3.6: gravity only, (a_t, a_n, a_l) in m/s^2."""
     g = gravity_mps2(y, p)
@@ -63,7 +63,7 @@ def flat_accelerations(y, p):
     return -g * math.sin(gamma), -g * math.cos(gamma), 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def sphere_accelerations(y, p):
     """Non-rotating sphere: gravity and curvature terms, (a_t, a_n, a_l) in m/s^2."""
     g = gravity_mps2(y, p)
@@ -78,7 +78,7 @@ def sphere_accelerations(y, p):
     return a_t, a_n, a_l
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def rotating_sphere_accelerations(y, p):
     """Sphere rotating at Omega, Earth-fixed frame: sphere terms + Coriolis (+ centripetal)."""
     a_t, a_n, a_l = sphere_accelerations(y, p)
@@ -100,7 +100,7 @@ def rotating_sphere_accelerations(y, p):
     return a_t, a_n, a_l
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def model_accelerations(y, p):
     """Dispatch to the Earth model selected in p."""
     model = int(p[L.P_MODEL])
@@ -111,7 +111,7 @@ def model_accelerations(y, p):
     return rotating_sphere_accelerations(y, p)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt):
     """Fill dydt for specific forces (f_t, f_n, f_l) in m/s^2 and a fuel flow in kg/s."""
     a_t, a_n, a_l = model_accelerations(y, p)

@@ -68,7 +68,7 @@ def initial_course_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     return math.atan2(y, x) % (2.0 * math.pi)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def _track_dot_products(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     # Unit vectors u (point), o (origin), d (destination); n = o x d / |o x d|, t = n x o.
     # Returns (u.n, u.t, u.o).

@@ -23,7 +23,7 @@ from cruise_planner.physics.earth import NORMAL_GRAVITY_G0_MPS2
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def normal_gravity_mps2(latitude_rad, altitude_m):
     """Return normal gravity (m/s^2) of eq. 3.8 with the inverse-square altitude factor."""
     cos_2lat = math.cos(2.0 * latitude_rad)
@@ -32,7 +32,7 @@ def normal_gravity_mps2(latitude_rad, altitude_m):
     return NORMAL_GRAVITY_G0_MPS2 * latitude_factor / (height_ratio * height_ratio)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def gravitation_mps2(radius_m):
     """Newtonian gravitation GM/r^2 (m/s^2) at a distance radius_m from the Earth's centre."""
     return EARTH_GM_M3PS2 / (radius_m * radius_m)

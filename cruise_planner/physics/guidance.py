@@ -38,13 +38,13 @@ from cruise_planner.physics.propulsion import thrust_available_n
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def wrap_angle_rad(angle_rad):
     """Wrap an angle to [-pi, pi)."""
     return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def path_geometry(y, p):
     """
     Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
@@ -81,13 +81,13 @@ def path_geometry(y, p):
     return cross, along, path_course, rate
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def distance_to_go_m(y, p):
     """Route length minus the along-track distance flown (m), the arrival event function."""
     return p[L.P_ROUTE_LENGTH] - path_geometry(y, p)[1]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def evaluate(y, p, dydt, aux):
     """
     Guidance, aerodynamics, propulsion and equations of motion at one state.

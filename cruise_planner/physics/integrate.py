@@ -32,7 +32,7 @@ ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 
 ARRIVAL_TOLERANCE_M = 1e-6
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, out):
     evaluate(y, p, k1, aux)
     for i in range(L.STATE_SIZE):
@@ -48,7 +48,7 @@ def _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, out):
         out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model='numpy')
 def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
     """
     Advance y (in place) by up to sample_count samples, writing each into samples.

@@ -136,7 +136,7 @@ def time_limit_s(request, params):
     return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model='numpy')
 def evaluate_states(states, params):
     """Auxiliary outputs (see layout.AUX_*) at each state row: shape (n, AUX_SIZE)."""
     aux = np.empty((states.shape[0], L.AUX_SIZE))
@@ -172,7 +172,7 @@ def build_trajectory(request, times, states, params):
     lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
         request.destination_longitude_deg)
     east, north = geodesy.azimuthal_equidistant_m(lat, lon, lat1, lon1)
-    cross, _ = geodesy.cross_and_along_track_m(lat, lon, lat1, lon1, lat2, lon2)
+    cross = EARTH_RADIUS_M * geodesy.cross_track_rad(lat, lon, lat1, lon1, lat2, lon2)
     to_go = EARTH_RADIUS_M * geodesy.central_angle_rad(lat, lon, lat2, lon2)
     gamma = states[:, L.GAMMA]
     return Trajectory(
@@ -190,9 +190,15 @@ def build_trajectory(request, times, states, params):
         cross_track_m=cross, distance_to_go_m=to_go)
 
 
-def _time_mean(times, values):
-    duration = times[-1] - times[0]
-    return float(np.trapezoid(values, times) / duration) if duration > 0 else float(values[0])
+def _time_mean_weights(times):
+    # Trapezoid-rule weights w with sum(w * values) = time mean of values over the flight.
+    if times.size < 2 or times[-1] <= times[0]:
+        return np.full(times.size, 1.0 / times.size)
+    steps = np.diff(times)
+    weights = np.zeros(times.size)
+    weights[:-1] += steps
+    weights[1:] += steps
+    return weights / (2.0 * (times[-1] - times[0]))
 
 
 def route_distances_m(request):
@@ -207,6 +213,9 @@ def summarize(request, model, trajectory, steps, compute_time_s, distances_m=Non
     """Summary figures of one model's trajectory."""
     great_circle_m, geodesic_m = distances_m or route_distances_m(request)
     t = trajectory.time_s
+    mean_bank, mean_cl, mean_cd, mean_airspeed, mean_ground_speed = (np.stack([
+        trajectory.bank_angle_rad, trajectory.lift_coefficient, trajectory.drag_coefficient,
+        trajectory.airspeed_mps, trajectory.ground_speed_mps]) @ _time_mean_weights(t)).tolist()
     return Summary(
         earth_model=model, aircraft=request.aircraft,
         cruise_altitude_m=request.cruise_altitude_m, mach=request.mach,
@@ -219,12 +228,12 @@ def summarize(request, model, trajectory, steps, compute_time_s, distances_m=Non
         arrival_altitude_m=float(trajectory.altitude_m[-1]),
         arrival_miss_m=float(trajectory.distance_to_go_m[-1]),
         max_abs_cross_track_m=float(np.max(np.abs(trajectory.cross_track_m))),
-        mean_bank_angle_rad=_time_mean(t, trajectory.bank_angle_rad),
+        mean_bank_angle_rad=mean_bank,
         max_abs_bank_angle_rad=float(np.max(np.abs(trajectory.bank_angle_rad))),
-        mean_lift_coefficient=_time_mean(t, trajectory.lift_coefficient),
-        mean_drag_coefficient=_time_mean(t, trajectory.drag_coefficient),
-        mean_airspeed_mps=_time_mean(t, trajectory.airspeed_mps),
-        mean_ground_speed_mps=_time_mean(t, trajectory.ground_speed_mps),
+        mean_lift_coefficient=mean_cl,
+        mean_drag_coefficient=mean_cd,
+        mean_airspeed_mps=mean_airspeed,
+        mean_ground_speed_mps=mean_ground_speed,
         max_thrust_fraction=float(np.max(trajectory.thrust_n / trajectory.thrust_available_n)),
         integrator=request.integrator, step_count=int(steps), compute_time_s=compute_time_s)
 
@@ -240,7 +249,7 @@ def _at_fractions(trajectory, fractions):
 
 def compare(reference, other):
     """Compare two ModelResults at equal fractions of the distance flown."""
-    fractions = np.linspace(0.0, 1.0, 501)
+    fractions = np.linspace(0.0, 1.0, 201)
     lat_r, lon_r, bank_r = _at_fractions(reference.trajectory, fractions)
     lat_o, lon_o, bank_o = _at_fractions(other.trajectory, fractions)
     separation = EARTH_RADIUS_M * geodesy.central_angle_rad(lat_r, lon_r, lat_o, lon_o)

@@ -14,13 +14,13 @@ from cruise_planner.physics.atmosphere import SEA_LEVEL_DENSITY_KGPM3
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def thrust_available_n(density_kgpm3, sea_level_static_thrust_n, lapse_exponent):
     """Maximum thrust (N) of all engines at a density: T_SL (rho/rho_SL)^x."""
     return sea_level_static_thrust_n * (density_kgpm3 / SEA_LEVEL_DENSITY_KGPM3) ** lapse_exponent
 
 
-@njit(cache=True)
+@njit(cache=True, error_model='numpy')
 def fuel_flow_kgps(thrust_n, tsfc_kgpns):
     """Fuel mass flow (kg/s) = TSFC (kg/(N s)) x thrust (N)."""
     return tsfc_kgpns * thrust_n

@@ -27,6 +27,7 @@ from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.physics.errors import INFEASIBLE
 from cruise_planner.physics.errors import INVALID_REQUEST
 from cruise_planner.physics.request import INTEGRATORS
+from hypothesis import example
 from hypothesis import given
 from hypothesis import HealthCheck
 from hypothesis import settings
@@ -82,6 +83,20 @@ WILD.update({name: WILD_TEXT for name in ('aircraft', 'integrator', 'route_id')}
 WILD['earth_models'] = st.one_of(
     st.lists(st.one_of(st.sampled_from(MODEL_NAMES), WILD_TEXT), max_size=5).map(tuple),
     st.lists(st.sampled_from(MODEL_NAMES), min_size=2, max_size=6).map(tuple))
+
+
+#: Requests the B747 can fly (always run, whatever hypothesis draws): every model, wind, both
+#: integrators, both hemispheres.
+FLYABLE = (
+    RouteRequest(45.814, 15.978, 51.510, -0.118, 11000.0, 0.9, 283175.7, 'b747',
+                 ('flat', 'sphere', 'rotating_sphere'), route_id='zagreb_london'),
+    RouteRequest(-33.94, 151.17, -37.67, 144.84, 10000.0, 0.8, 300000.0, 'b747',
+                 ('rotating_sphere',), wind_east_mps=-30.0, wind_north_mps=12.0),
+    RouteRequest(40.64, -73.78, 51.47, -0.45, 12000.0, 0.85, 380000.0, 'b747',
+                 ('sphere', 'flat'), integrator='adaptive', sample_interval_s=120.0),
+    RouteRequest(1.36, 103.99, 25.25, 55.36, 11500.0, 0.86, 390000.0, 'b747',
+                 ('flat', 'rotating_sphere'), wind_east_mps=25.0, sample_interval_s=7.5),
+)
 
 
 @st.composite
@@ -174,13 +189,18 @@ def test_plan_fuzz_mostly_sensible_requests(warm):
 
     @FUZZ
     @given(requests())
+    @example(FLYABLE[0])
+    @example(FLYABLE[1])
+    @example(FLYABLE[2])
+    @example(FLYABLE[3])
     def run(request):
         check_one(request, tally)
     run()
     tally.report('mostly sensible')
-    # Derandomized: the mix is fixed, but make sure both sides of the property were exercised
-    # (random city pairs are often longer than a 747's fuel allows: INFEASIBLE, mass_kg).
-    assert tally.counts.get('success', 0) >= 15, tally.counts
+    # Hypothesis adapts its search to timing, so the random mix varies from run to run (random
+    # city pairs are often longer than a 747's fuel allows: INFEASIBLE, mass_kg). The explicit
+    # flyable examples make sure the success side of the property is always exercised.
+    assert tally.counts.get('success', 0) >= len(FLYABLE), tally.counts
     assert sum(tally.counts.values()) - tally.counts.get('success', 0) >= 20, tally.counts
 
 
