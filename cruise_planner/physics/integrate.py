@@ -26,7 +26,6 @@ from cruise_planner.physics.guidance import distance_to_go_m
 from cruise_planner.physics.guidance import evaluate
 from numba import njit
 import numpy as np
-from scipy.integrate import solve_ivp
 
 ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3])
 ARRIVAL_TOLERANCE_M = 1e-6
@@ -150,6 +149,9 @@ def _rhs(t, y, params):
 def integrate_adaptive(y0, params, sample_interval_s, max_time_s, max_samples, rtol=1e-10,
                        atol=ADAPTIVE_ATOL, progress=None):
     """Integrate with scipy's DOP853 to the arrival event; resample at the sample interval."""
+    # Imported here: scipy costs a planner process ~40 MB and 0.16 s at start, for an
+    # integrator most requests never use.
+    from scipy.integrate import solve_ivp
     def arrival(t, y, p):
         return distance_to_go_m(y, p)
     arrival.terminal = True
