@@ -149,9 +149,10 @@ def _rhs(t, y, params):
 def integrate_adaptive(y0, params, sample_interval_s, max_time_s, max_samples, rtol=1e-10,
                        atol=ADAPTIVE_ATOL, progress=None):
     """Integrate with scipy's DOP853 to the arrival event; resample at the sample interval."""
-    # Imported here: scipy costs a planner process ~40 MB and 0.16 s at start, for an
-    # integrator most requests never use.
+    # Imported here: scipy.integrate costs a planner process ~23 MB and 0.16 s at start, for
+    # an integrator most requests never use (numba itself loads the scipy core).
     from scipy.integrate import solve_ivp
+
     def arrival(t, y, p):
         return distance_to_go_m(y, p)
     arrival.terminal = True
