@@ -15,8 +15,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 VENV = ROOT / '.venv'
 CONSOLE_SCRIPTS = {
     'cruise-planner': 'cruise_planner.cli:main',
-    'planner_node': 'cruise_planner.nodes.planner_node:main',
-    'logger_node': 'cruise_planner.nodes.logger_node:main',
+    'planner_node': 'cruise_planner.nodes.entry:planner_main',
+    'logger_node': 'cruise_planner.nodes.entry:logger_main',
 }
 
 
