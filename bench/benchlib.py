@@ -290,18 +290,25 @@ class ServiceClient:
             if not node_process.alive():
                 raise RuntimeError(f'planner_node exited:\n{node_process.output()}')
             if self.client.service_is_ready():
+                from cruise_planner.nodes.service_handshake import handshake
+                handshake(self.client, self._wait_for_future, timeout_s=timeout_s)
                 return
             time.sleep(0.05)
         raise RuntimeError(f'planner service not available in {timeout_s} s:\n'
                            f'{node_process.output()}')
 
-    def call(self, request, timeout_s=120.0):
-        """Call the service and wait for the answer; return the response."""
+    @staticmethod
+    def _wait_for_future(future, timeout_s):
+        """Return whether a future (spun by the executor thread) is done within timeout_s."""
         import threading
         done = threading.Event()
-        future = self.client.call_async(request)
         future.add_done_callback(lambda _: done.set())
-        if not done.wait(timeout_s):
+        return done.wait(timeout_s) or future.done()
+
+    def call(self, request, timeout_s=120.0):
+        """Call the service and wait for the answer; return the response."""
+        future = self.client.call_async(request)
+        if not self._wait_for_future(future, timeout_s):
             raise RuntimeError('no answer from the planner in time')
         return future.result()
 

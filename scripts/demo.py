@@ -270,6 +270,10 @@ class DemoClient:
                 raise DemoError(f'not ready after {timeout_s:.0f} s: {", ".join(missing)}')
             self.executor.spin_once(timeout_sec=0.1)
             tick()
+        # The first response can be lost while DDS still matches the response path.
+        from cruise_planner.nodes.service_handshake import handshake
+        handshake(self.client, lambda future, timeout_s: self.executor.spin_until_future_complete(
+            future, timeout_sec=timeout_s) or future.done(), timeout_s=timeout_s)
         names = [name for name, _ in self.node.get_node_names_and_namespaces()]
         for expected in (PLANNER_NODE, LOGGER_NODE):
             if names.count(expected) > 1:

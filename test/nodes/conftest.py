@@ -150,6 +150,9 @@ class RosClient:
                 raise AssertionError(f'planner exited with {process.returncode}:\n'
                                      f'{process.output()}')
             if self.service.service_is_ready() and self.action.server_is_ready():
+                from cruise_planner.nodes.service_handshake import handshake
+                handshake(self.service,
+                          lambda future, timeout_s: wait_until(future.done, timeout_s))
                 return
             time.sleep(0.05)
         raise AssertionError('planner service/action not available in time')

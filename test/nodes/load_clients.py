@@ -72,28 +72,6 @@ def response_problem(response, route_id):
     return None
 
 
-def handshake(client, executor, srv_type, timeout_s=60.0, attempt_s=2.0):
-    """
-    Send cheap invalid requests until one is answered: the request/response path is matched.
-
-    wait_for_service only means the server's endpoints were discovered; a response sent before
-    the server has matched this client's response reader is dropped (Fast DDS waits up to
-    100 ms for it: ros2/rmw_fastrtps#390, #467), which 16 processes starting at once on two
-    cores exceed. Returns the number of attempts.
-    """
-    deadline = time.monotonic() + timeout_s
-    attempts = 0
-    while time.monotonic() < deadline:
-        attempts += 1
-        probe = srv_type.Request(route_id=f'handshake-{attempts}', mach=-1.0)
-        future = client.call_async(probe)
-        executor.spin_until_future_complete(future, timeout_sec=attempt_s)
-        if future.done():
-            return attempts
-        client.remove_pending_request(future)
-    raise RuntimeError(f'no answer to a handshake request within {timeout_s} s')
-
-
 def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
     """Process target: send ``count`` Zagreb-London requests, put the records on the queue."""
     records = []
@@ -114,7 +92,9 @@ def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
         client = node.create_client(PlanRoute, service, qos_profile=service_qos())
         if not client.wait_for_service(timeout_sec=60.0):
             raise RuntimeError(f'client {index}: service {service} not available')
-        handshake(client, executor, PlanRoute)
+        from cruise_planner.nodes.service_handshake import handshake
+        handshake(client, lambda future, timeout_s: executor.spin_until_future_complete(
+            future, timeout_sec=timeout_s) or future.done())
         barrier.wait(timeout=120.0)
         for number in range(count):
             route_id = f'load-{index}-{number}'

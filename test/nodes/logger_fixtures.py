@@ -163,6 +163,14 @@ class Processes:
                 process.kill()
 
 
+def wait_until_done(future, timeout_s, interval_s=0.01):
+    """Return whether an rclpy future (spun by another thread) is done within timeout_s."""
+    deadline = time.monotonic() + timeout_s
+    while not future.done() and time.monotonic() < deadline:
+        time.sleep(interval_s)
+    return future.done()
+
+
 def wait_for(predicate, timeout, interval=0.05, message='condition'):
     """Poll predicate until true; AssertionError after timeout seconds."""
     deadline = time.monotonic() + timeout
@@ -290,6 +298,8 @@ class PlanClient:
     def plan(self, timeout=120.0):
         """Call plan_route with the default request (Zagreb-London); wait for its messages."""
         assert self.client.wait_for_service(timeout_sec=60.0), 'no plan_route service'
+        from cruise_planner.nodes.service_handshake import handshake
+        handshake(self.client, wait_until_done)
         before = {topic: self.count(topic) for topic in TOPICS}
         future = self.client.call_async(self.PlanRoute.Request())
         wait_for(future.done, timeout, message='the plan_route response')
