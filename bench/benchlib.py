@@ -11,7 +11,6 @@ that writes its results as JSON; ``run_all.py`` runs them one after the other.
 
 import argparse
 import cProfile
-import fcntl
 import functools
 import io
 import json
@@ -21,7 +20,6 @@ import pathlib
 import pstats
 import statistics
 import sys
-import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -175,28 +173,10 @@ def write_results(results, path):
 
 # --- ROS helpers (imported lazily: the in-process benchmarks do not need rclpy) ------------
 
-_LOCK_DIR = pathlib.Path(tempfile.gettempdir()) / 'cruise_planner_ros_domains'
-
-
 def claim_domain_id():
-    """
-    Lock and return a free ROS_DOMAIN_ID in 1..101 and its lock file (keep it open).
-
-    The same lock folder as the node tests' fixtures (test/nodes/conftest.py), so that a
-    benchmark and a concurrent test run never share a domain.
-    """
-    _LOCK_DIR.mkdir(exist_ok=True)
-    start = (os.getpid() * 31 + 13) % 101
-    for k in range(101):
-        domain_id = 1 + (start + k) % 101
-        lock = open(_LOCK_DIR / f'{domain_id}.lock', 'w')
-        try:
-            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            lock.close()
-            continue
-        return domain_id, lock
-    raise RuntimeError('no free ROS_DOMAIN_ID in 1..101')
+    """Lock a free ROS_DOMAIN_ID (the node tests' lock folder); return (id, lock file)."""
+    from cruise_planner.nodes.domain_ids import claim_domain_id as claim
+    return claim()
 
 
 def ros_environment(domain_id):

@@ -9,7 +9,6 @@ runs on this machine do not collide, and with discovery limited to localhost. Bo
 os.environ before rclpy.init and so are inherited by the node processes started here.
 """
 
-import fcntl
 import itertools
 import math
 import os
@@ -21,6 +20,7 @@ import tempfile
 import threading
 import time
 
+from cruise_planner.nodes.domain_ids import claim_domain_id
 from cruise_planner.nodes.planner_node import SERVICE_QOS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
@@ -37,8 +37,6 @@ PARAMS_FILE = ROOT / 'config' / 'planner.yaml'
 SERVICE = '/cruise_planner/plan_route'
 ACTION = '/cruise_planner/plan_route_action'
 #: ROS domain ids usable here (the Jazzy docs: 0-101; 0 is everyone's default, so not used).
-DOMAIN_IDS = range(1, 102)
-_LOCK_DIR = pathlib.Path(tempfile.gettempdir()) / 'cruise_planner_ros_domains'
 _module_counter = itertools.count()
 
 #: A long route (Dubai - Singapore, ~5 800 km; longer ones now exceed the B747's fuel or the
@@ -51,26 +49,10 @@ LONG_SAMPLE_INTERVAL_S = 0.3
 LONDON_DEG = (51.0 + 30.0 / 60.0 + 35.0 / 3600.0, -(7.0 / 60.0 + 5.0 / 3600.0))
 
 
-def _claim_domain_id():
-    """Lock and return a free domain id (and the open lock file, to keep it locked)."""
-    _LOCK_DIR.mkdir(exist_ok=True)
-    start = (os.getpid() * 31 + next(_module_counter) * 7) % len(DOMAIN_IDS)
-    for k in range(len(DOMAIN_IDS)):
-        domain_id = DOMAIN_IDS[(start + k) % len(DOMAIN_IDS)]
-        lock = open(_LOCK_DIR / f'{domain_id}.lock', 'w')
-        try:
-            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            lock.close()
-            continue
-        return domain_id, lock
-    raise RuntimeError('no free ROS_DOMAIN_ID in 1..101')
-
-
 @pytest.fixture(scope='module')
 def ros_domain():
     """Give the module its own ROS_DOMAIN_ID (in os.environ, for child processes too)."""
-    domain_id, lock = _claim_domain_id()
+    domain_id, lock = claim_domain_id(next(_module_counter))
     saved = {k: os.environ.get(k) for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')}
     os.environ['ROS_DOMAIN_ID'] = str(domain_id)
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'

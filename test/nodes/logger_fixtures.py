@@ -4,7 +4,7 @@
 Helpers of the logger tests: processes, an in-process plan subscriber, an isolated bag reader.
 
 Loaded by the logger test modules from its file (pytest runs with --import-mode=importlib, so
-test folders are not on sys.path). Nothing here is a test.
+test folders are not on sys.path), which take the fixtures `procs` and `client` from here.
 """
 
 import json
@@ -15,6 +15,8 @@ import signal
 import subprocess
 import threading
 import time
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 VENV_BIN = ROOT / '.venv' / 'bin'
@@ -317,3 +319,19 @@ class PlanClient:
         self.executor.shutdown(timeout_sec=2.0)
         self.node.destroy_node()
         self._rclpy.try_shutdown(context=self.context)
+
+
+@pytest.fixture
+def procs(ros_domain, tmp_path):
+    """Start processes for one test; end every one of them afterwards."""
+    processes = Processes(ros_domain, tmp_path)
+    yield processes
+    processes.end_all()
+
+
+@pytest.fixture
+def client(ros_domain):
+    """Run the in-process test subscriber and plan_route client."""
+    plan_client = PlanClient(ros_domain)
+    yield plan_client
+    plan_client.close()

@@ -33,21 +33,9 @@ def _helpers():
 
 lf = _helpers()
 
-
-@pytest.fixture
-def procs(ros_domain, tmp_path):
-    """Start processes for one test; end every one of them afterwards."""
-    processes = lf.Processes(ros_domain, tmp_path)
-    yield processes
-    processes.end_all()
-
-
-@pytest.fixture
-def client(ros_domain):
-    """Run the in-process test subscriber and plan_route client."""
-    plan_client = lf.PlanClient(ros_domain)
-    yield plan_client
-    plan_client.close()
+# The fixtures of the logger tests (the test module namespace is where pytest finds them).
+procs = lf.procs
+client = lf.client
 
 
 def _start_logger(procs, output_dir, name):
