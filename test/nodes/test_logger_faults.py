@@ -121,6 +121,10 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
         for _ in range(3):
             client.plan()
             time.sleep(0.1)        # a gap between plans (longer than GROUP_LINGER_S)
+        # Under load the writer may lag behind a plan every 0.1 s (that is a burst, whose bound
+        # is weaker: module docstring); the claim here is about plans recorded before the kill.
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept + 6 * 3, 20.0,
+                    message='the three plans recorded before the kill')
         client.plan()              # ... and the kill while this plan is being received
         logger.kill()
         bag = lf.read_bag_isolated(output_dir)   # every part readable
