@@ -247,6 +247,7 @@ class ServiceClient:
         """Initialise rclpy on the domain, create the PlanRoute client, start spinning."""
         import threading
 
+        from cruise_planner import interface
         from cruise_planner_msgs.srv import PlanRoute
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
@@ -257,7 +258,7 @@ class ServiceClient:
         self.node = rclpy.create_node(name, context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
-        self.client = self.node.create_client(PlanRoute, '/cruise_planner/plan_route')
+        self.client = self.node.create_client(PlanRoute, interface.PLAN_ROUTE_SERVICE_NAME)
         self.request_type = PlanRoute.Request
         self.response_type = PlanRoute.Response
         self._thread = threading.Thread(target=self.executor.spin, daemon=True)

@@ -19,10 +19,10 @@ Example::
 
 from pathlib import Path
 
+from cruise_planner import interface
 from rosbags.highlevel import AnyReader
 
-TOPIC_KINDS = {'/cruise_planner/trajectory': 'trajectory', '/cruise_planner/heading': 'heading',
-               '/cruise_planner/summary': 'summary'}
+TOPIC_KINDS = {interface.planner_endpoint(short): short for short in interface.RECORDABLE_TOPICS}
 
 
 def list_bags(path):

@@ -10,7 +10,7 @@ import os
 import re
 
 from cruise_planner.physics.aircraft import aircraft_from_mapping
-from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.errors import InvalidRequest
 import yaml
 
 _NAME = re.compile(r'^[a-z0-9_][a-z0-9_.-]{0,63}$')
@@ -44,11 +44,11 @@ def available_aircraft(directory=None):
 
 
 def load_aircraft(name, directory=None):
-    """Load config/aircraft/<name>.yaml as an Aircraft; PlanningError names an unknown one."""
+    """Load config/aircraft/<name>.yaml as an Aircraft; InvalidRequest names an unknown one."""
     known = available_aircraft(directory)
     if not isinstance(name, str) or not _NAME.match(name) or name not in known:
         shown = name if isinstance(name, str) and len(name) <= 40 else f'{str(name)[:40]}...'
-        raise PlanningError('aircraft', f'unknown aircraft {shown!r}; known: {", ".join(known)}')
+        raise InvalidRequest('aircraft', f'unknown aircraft {shown!r}; known: {", ".join(known)}')
     path = os.path.join(directory or config_dir(), 'aircraft', f'{name}.yaml')
     return aircraft_from_mapping(name, _read_yaml(path))
 

@@ -20,6 +20,7 @@ import json
 import math
 import os
 
+from cruise_planner import interface
 from cruise_planner.physics import geodesy
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.results import Summary, Trajectory, TRAJECTORY_FIELDS
@@ -572,8 +573,10 @@ def load_bag(path):
 def _messages_by_kind(messages):
     """(trajectories, summaries) from what read_plan_messages returns."""
     if isinstance(messages, dict):
-        trajectories = messages.get('/cruise_planner/trajectory', messages.get('trajectory', []))
-        summaries = messages.get('/cruise_planner/summary', messages.get('summary', []))
+        trajectories = messages.get(interface.TRAJECTORY_TOPIC_NAME,
+                                    messages.get(interface.TRAJECTORY_TOPIC, []))
+        summaries = messages.get(interface.SUMMARY_TOPIC_NAME,
+                                 messages.get(interface.SUMMARY_TOPIC, []))
         return list(trajectories), list(summaries)
     trajectories, summaries = [], []
     for item in messages:

@@ -45,10 +45,12 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-SERVICE = '/cruise_planner/plan_route'
-TRAJECTORY_TOPIC = '/cruise_planner/trajectory'
-PLANNER_NODE = 'cruise_planner'
-LOGGER_NODE = 'cruise_logger'
+from cruise_planner import interface  # noqa: E402 (after the sys.path line above)
+
+SERVICE = interface.PLAN_ROUTE_SERVICE_NAME
+TRAJECTORY_TOPIC = interface.TRAJECTORY_TOPIC_NAME
+PLANNER_NODE = interface.PLANNER_NODE
+LOGGER_NODE = interface.LOGGER_NODE
 #: The wind case: westerly jet stream, 40 m/s toward the east (see the module docstring).
 WIND_EAST_MPS = 40.0
 WIND_NORTH_MPS = 0.0

@@ -185,7 +185,7 @@ def test_messages_grouped_by_route(calm_plan, wind_plan):
 def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
     """A bag written by the logger's own bag writer (no nodes needed), drawn per route_id."""
     from cruise_planner.nodes import convert, logger_node
-    from cruise_planner.nodes.qos import plan_topic_qos
+    from cruise_planner.interface import plan_topic_qos
     from rclpy.serialization import serialize_message
     parts = logger_node.BagParts(logger_node.build_typestore(), plan_topic_qos())
     header = convert.make_header()

@@ -30,29 +30,14 @@ from dataclasses import dataclass
 import struct
 
 from builtin_interfaces.msg import Time
+from cruise_planner.interface import ErrorCode
 from cruise_planner.physics import RouteRequest, TRAJECTORY_FIELDS
-from cruise_planner.physics.errors import CANCELED, INFEASIBLE, INVALID_REQUEST
 from cruise_planner_msgs.msg import (
     GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
-from cruise_planner_msgs.srv import PlanRoute
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
 from std_msgs.msg import Header
-
-#: Error codes of the PlanRoute response / result (the same constants in both).
-NONE = PlanRoute.Response.NONE
-INVALID = PlanRoute.Response.INVALID_REQUEST
-INFEASIBLE_CODE = PlanRoute.Response.INFEASIBLE
-BUSY = PlanRoute.Response.BUSY
-CANCELED_CODE = PlanRoute.Response.CANCELED
-INTERNAL = PlanRoute.Response.INTERNAL
-
-_CODE_OF_KIND = {INVALID_REQUEST: INVALID, INFEASIBLE: INFEASIBLE_CODE, CANCELED: CANCELED_CODE}
-
-#: Names of the codes, for logs.
-CODE_NAMES = {NONE: 'NONE', INVALID: 'INVALID_REQUEST', INFEASIBLE_CODE: 'INFEASIBLE',
-              BUSY: 'BUSY', CANCELED_CODE: 'CANCELED', INTERNAL: 'INTERNAL'}
 
 #: The float64[] series of HeadingProfile.msg.
 HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
@@ -60,11 +45,6 @@ HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad',
 
 #: RouteSummary.msg fields not copied one-to-one from physics.Summary.
 _SUMMARY_SPECIAL = ('header', 'route_id', 'arrival')
-
-
-def error_code(error):
-    """Return the PlanRoute error code of a PlanningError (by its kind); INTERNAL if unknown."""
-    return _CODE_OF_KIND.get(getattr(error, 'kind', None), INTERNAL)
 
 
 @dataclass(frozen=True)
@@ -270,7 +250,7 @@ def fill_result(result, route_plan, header):
     """Fill a PlanRoute response or action result with a successful plan; returns it."""
     route_id = route_plan.request.route_id
     result.success = True
-    result.error_code = NONE
+    result.error_code = int(ErrorCode.NONE)
     result.message = ''
     result.trajectories = [trajectory_msg(m.trajectory, route_id, m.earth_model, header)
                            for m in route_plan.models]

@@ -62,7 +62,8 @@ import threading
 import time
 
 from ament_index_python.packages import get_package_share_directory, PackageNotFoundError
-from cruise_planner.nodes.qos import plan_topic_qos
+from cruise_planner import interface
+from cruise_planner.interface import plan_topic_qos
 from cruise_planner.nodes.spin import run_node
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
@@ -76,21 +77,16 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.errors import WriterError
 from rosbags.typesys import get_types_from_msg, get_typestore, Stores
 
-NODE_NAME = 'cruise_logger'
-MSG_PACKAGE = 'cruise_planner_msgs'
+NODE_NAME = interface.LOGGER_NODE
+MSG_PACKAGE = interface.MSG_PACKAGE
+_CLASSES = {interface.TRAJECTORY_TOPIC: Trajectory, interface.HEADING_TOPIC: HeadingProfile,
+            interface.SUMMARY_TOPIC: RouteSummary}
 # Short name -> (topic, rclpy message class, rosbag2 type name).
-TOPICS = {
-    'trajectory': ('/cruise_planner/trajectory', Trajectory, f'{MSG_PACKAGE}/msg/Trajectory'),
-    'heading': ('/cruise_planner/heading', HeadingProfile, f'{MSG_PACKAGE}/msg/HeadingProfile'),
-    'summary': ('/cruise_planner/summary', RouteSummary, f'{MSG_PACKAGE}/msg/RouteSummary'),
-}
+TOPICS = {short: (interface.planner_endpoint(short), _CLASSES[short], msgtype)
+          for short, msgtype in interface.RECORDABLE_TOPICS.items()}
 # Definitions registered in the typestore, dependencies first.
-MSG_NAMES = ('GeoPoint', 'Trajectory', 'HeadingProfile', 'RouteSummary', 'ModelComparison')
-# History depth of the logger's subscriptions [messages per topic]: the reader's queue while
-# the executor takes messages out, so a burst of plans is not overwritten before the callback
-# runs (with the publisher's depth, 10, plans were lost in a burst of 40). Late-joining
-# delivery is still bounded by the publisher's depth.
-SUBSCRIPTION_DEPTH = 1000
+MSG_NAMES = interface.RECORDED_MESSAGE_NAMES
+SUBSCRIPTION_DEPTH = interface.PLAN_SUBSCRIPTION_DEPTH
 # Time the writer waits after the first queued message, so one plan lands in one part [s].
 GROUP_LINGER_S = 0.05
 # Retry interval of a part that could not be written (disk or permission error) [s].

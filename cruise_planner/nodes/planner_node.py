@@ -35,9 +35,9 @@ import time
 import traceback
 
 from cruise_planner import config
+from cruise_planner import interface
+from cruise_planner.interface import error_code_of, ErrorCode
 from cruise_planner.nodes import convert
-from cruise_planner.nodes.qos import plan_topic_qos
-from cruise_planner.nodes.qos import service_qos
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.physics import (
     MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
@@ -58,7 +58,6 @@ from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 import yaml
 
-NODE_NAME = 'cruise_planner'
 #: Upper end of max_concurrent_requests; the executor gets this many threads plus spares.
 MAX_CONCURRENT_LIMIT = 16
 SPARE_THREADS = 4
@@ -67,8 +66,6 @@ FEEDBACK_PERIOD_S = 0.005
 #: How long a finished goal's result is kept for a late get_result call [s].
 RESULT_TIMEOUT_S = 60
 LOG_ID_LENGTH = 40
-#: Requests a service (and the action's goal/cancel/result services) holds before taking.
-SERVICE_QOS = service_qos()
 
 
 def _float(description, low, high, read_only=False):
@@ -139,7 +136,7 @@ class PlannerNode(Node):
         Raises ValueError with a readable message for invalid parameters (spin.run_node then
         exits with code 2). Keyword arguments go to rclpy.node.Node (context, cli_args, ...).
         """
-        super().__init__(NODE_NAME, **kwargs)
+        super().__init__(interface.PLANNER_NODE, **kwargs)
         try:
             self._setup()
         except Exception:
@@ -172,22 +169,29 @@ class PlannerNode(Node):
         self._warm_up()
 
         depth = self.get_parameter('history_depth').value
-        qos = plan_topic_qos(depth)
-        self._trajectory_pub = self.create_publisher(Trajectory, '~/trajectory', qos)
-        self._heading_pub = self.create_publisher(HeadingProfile, '~/heading', qos)
-        self._summary_pub = self.create_publisher(RouteSummary, '~/summary', qos)
-        self._path_pubs = {model: self.create_publisher(Path, f'~/path/{model}', qos)
-                           for model in MODEL_NAMES}
+        qos = interface.plan_topic_qos(depth)
+        own = interface.private_name
+        self._trajectory_pub = self.create_publisher(
+            Trajectory, own(interface.TRAJECTORY_TOPIC), qos)
+        self._heading_pub = self.create_publisher(
+            HeadingProfile, own(interface.HEADING_TOPIC), qos)
+        self._summary_pub = self.create_publisher(RouteSummary, own(interface.SUMMARY_TOPIC), qos)
+        self._path_pubs = {
+            model: self.create_publisher(Path, own(interface.path_topic(model)), qos)
+            for model in MODEL_NAMES}
         group = ReentrantCallbackGroup()
-        self._service = self.create_service(PlanRoute, '~/plan_route', self._on_service,
-                                            qos_profile=SERVICE_QOS, callback_group=group)
+        service_qos = interface.service_qos()
+        self._service = self.create_service(
+            PlanRoute, own(interface.PLAN_ROUTE_SERVICE), self._on_service,
+            qos_profile=service_qos, callback_group=group)
         self._action = ActionServer(
-            self, PlanRouteAction, '~/plan_route_action', execute_callback=self._on_goal,
+            self, PlanRouteAction, own(interface.PLAN_ROUTE_ACTION),
+            execute_callback=self._on_goal,
             goal_callback=lambda goal: GoalResponse.ACCEPT,
             cancel_callback=lambda goal_handle: CancelResponse.ACCEPT,
             callback_group=group, result_timeout=RESULT_TIMEOUT_S,
-            goal_service_qos_profile=SERVICE_QOS, result_service_qos_profile=SERVICE_QOS,
-            cancel_service_qos_profile=SERVICE_QOS)
+            goal_service_qos_profile=service_qos, result_service_qos_profile=service_qos,
+            cancel_service_qos_profile=service_qos)
         self.get_logger().info(
             f'ready: {self.get_fully_qualified_name()}/plan_route (service) and '
             f'{self.get_fully_qualified_name()}/plan_route_action (action); at most '
@@ -278,7 +282,7 @@ class PlannerNode(Node):
         models = ','.join(_shorten(m, 20) for m in request.earth_models[:4]) or 'default'
         try:
             if not self._acquire_slot():
-                convert.fill_error(result, convert.BUSY, 'busy: already computing the maximum '
+                convert.fill_error(result, ErrorCode.BUSY, 'busy: already computing the maximum '
                                    f'of {self.get_parameter("max_concurrent_requests").value} '
                                    'concurrent plans (max_concurrent_requests); retry later')
             else:
@@ -293,12 +297,12 @@ class PlannerNode(Node):
             self.get_logger().error(f'{kind}: internal error: {error!r}')
             self.get_logger().error(_traceback())
             try:
-                convert.fill_error(result, convert.INTERNAL,
+                convert.fill_error(result, ErrorCode.INTERNAL,
                                    f'internal error: {type(error).__name__}: {error}')
             except Exception:  # noqa: B902
                 pass
         outcome = 'OK' if result.success else (
-            f'{convert.CODE_NAMES.get(result.error_code, result.error_code)} '
+            f'{_code_name(result.error_code)} '
             f'({_shorten(result.message, 120)})')
         self.get_logger().info(
             f'{kind} route_id={route_id!r} models={models}: {outcome} in '
@@ -313,11 +317,11 @@ class PlannerNode(Node):
             progress = (progress_factory or self._service_progress)(route)
             route_plan = plan(route, aircraft, settings, progress=progress)
         except PlanningError as error:
-            convert.fill_error(result, convert.error_code(error), str(error))
+            convert.fill_error(result, error_code_of(error), str(error))
             return
         problem = _non_finite(route_plan)
         if problem is not None:
-            convert.fill_error(result, convert.INTERNAL, f'internal error: {problem}')
+            convert.fill_error(result, ErrorCode.INTERNAL, f'internal error: {problem}')
             return
         header = convert.make_header(self.get_clock().now().to_msg(),
                                      self.get_parameter('path_frame_id').value)
@@ -351,7 +355,7 @@ class PlannerNode(Node):
         result = PlanRouteAction.Result()
         try:
             if goal_handle.is_cancel_requested:
-                convert.fill_error(result, convert.CANCELED_CODE, 'goal: canceled before start')
+                convert.fill_error(result, ErrorCode.CANCELED, 'goal: canceled before start')
             else:
                 reporter = _FeedbackReporter(goal_handle, self._closing)
                 self._serve('action', goal_handle.request, result, reporter.progress_for)
@@ -359,14 +363,14 @@ class PlannerNode(Node):
                     reporter.finish(result)
             if result.success:
                 goal_handle.succeed()
-            elif result.error_code == convert.CANCELED_CODE and goal_handle.is_cancel_requested:
+            elif result.error_code == ErrorCode.CANCELED and goal_handle.is_cancel_requested:
                 goal_handle.canceled()
             else:
                 goal_handle.abort()
         except Exception as error:  # noqa: B902 - the node must never die of a goal
             self.get_logger().error(f'action: internal error: {error!r}')
             self.get_logger().error(_traceback())
-            convert.fill_error(result, convert.INTERNAL,
+            convert.fill_error(result, ErrorCode.INTERNAL,
                                f'internal error: {type(error).__name__}: {error}')
             try:
                 if goal_handle.is_active:
@@ -432,6 +436,13 @@ def _non_finite(route_plan):
 
 def _traceback():
     return traceback.format_exc()
+
+
+def _code_name(code):
+    try:
+        return ErrorCode(code).name
+    except ValueError:
+        return str(code)
 
 
 def main(args=None):

@@ -9,7 +9,9 @@ The public entry point is :func:`plan`.
 
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.aircraft import aircraft_from_mapping
-from cruise_planner.physics.errors import PlanningCanceled
+from cruise_planner.physics.errors import Canceled
+from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.errors import PlanningError
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.planner import plan
@@ -23,7 +25,8 @@ from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
 
-__all__ = ['Aircraft', 'Comparison', 'MODEL_NAMES', 'ModelResult', 'PlannerSettings',
-           'PlanningCanceled', 'PlanningError', 'RoutePlan', 'RouteRequest', 'Summary',
+__all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',
+           'ModelResult', 'PlannerSettings', 'PlanningError', 'RoutePlan', 'RouteRequest',
+           'Summary',
            'TRAJECTORY_FIELDS', 'Trajectory', 'aircraft_from_mapping', 'plan',
            'validate_request']

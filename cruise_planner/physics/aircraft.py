@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import math
 
 from cruise_planner.physics.aerodynamics import induced_drag_factor
-from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.errors import InvalidRequest
 
 
 @dataclass(frozen=True)
@@ -68,33 +68,33 @@ _POSITIVE = ('reference_mass_kg', 'operating_empty_mass_kg', 'maximum_takeoff_ma
 
 
 def aircraft_from_mapping(name, data):
-    """Build an Aircraft from a parsed YAML mapping; PlanningError names a missing/bad key."""
+    """Build an Aircraft from a parsed YAML mapping; InvalidRequest names a missing/bad key."""
     values = {'name': name}
     for section, keys in _SECTIONS.items():
         block = data.get(section)
         if not isinstance(block, dict):
-            raise PlanningError(f'aircraft {name}: {section}', 'missing section')
+            raise InvalidRequest(f'aircraft {name}: {section}', 'missing section')
         for key in keys:
             if key not in block:
-                raise PlanningError(f'aircraft {name}: {section}.{key}', 'missing value')
+                raise InvalidRequest(f'aircraft {name}: {section}.{key}', 'missing value')
             try:
                 value = float(block[key])
             except (TypeError, ValueError):
-                raise PlanningError(f'aircraft {name}: {section}.{key}',
-                                    f'must be a number, got {block[key]!r}') from None
+                raise InvalidRequest(f'aircraft {name}: {section}.{key}',
+                                     f'must be a number, got {block[key]!r}') from None
             if not math.isfinite(value):
-                raise PlanningError(f'aircraft {name}: {section}.{key}', 'must be finite')
+                raise InvalidRequest(f'aircraft {name}: {section}.{key}', 'must be finite')
             if key in _POSITIVE and value <= 0.0:
-                raise PlanningError(f'aircraft {name}: {section}.{key}', 'must be > 0')
+                raise InvalidRequest(f'aircraft {name}: {section}.{key}', 'must be > 0')
             values[key] = int(value) if key == 'engine_count' else value
     aircraft = Aircraft(**values)
     if not (aircraft.operating_empty_mass_kg <= aircraft.reference_mass_kg
             <= aircraft.maximum_takeoff_mass_kg):
-        raise PlanningError(f'aircraft {name}: mass.reference_mass_kg',
-                            'must lie within [operating_empty_mass_kg, maximum_takeoff_mass_kg]')
+        raise InvalidRequest(f'aircraft {name}: mass.reference_mass_kg',
+                             'must lie within [operating_empty_mass_kg, maximum_takeoff_mass_kg]')
     determinant = (aircraft.cl_alpha_per_rad * aircraft.cm_delta_per_rad
                    - aircraft.cl_delta_per_rad * aircraft.cm_alpha_per_rad)
     if abs(determinant) < 1e-9:
-        raise PlanningError(f'aircraft {name}: aerodynamics',
-                            'the trim system of eq. 4.2 is singular (CLa Cmd - CLd Cma = 0)')
+        raise InvalidRequest(f'aircraft {name}: aerodynamics',
+                             'the trim system of eq. 4.2 is singular (CLa Cmd - CLd Cma = 0)')
     return aircraft

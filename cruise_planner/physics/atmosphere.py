@@ -16,7 +16,7 @@ extrapolating.
 import math
 
 from cruise_planner.physics.earth import ISA_EARTH_RADIUS_M
-from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.errors import InvalidRequest
 from numba import njit
 
 SEA_LEVEL_TEMPERATURE_K = 288.15
@@ -69,10 +69,10 @@ def isa(altitude_m):
     """
     ISA at a geometric altitude in [0, 20000] m, as a dict with units in the keys.
 
-    Raises PlanningError naming ``altitude_m`` outside that range (no extrapolation).
+    Raises InvalidRequest naming ``altitude_m`` outside that range (no extrapolation).
     """
     if not math.isfinite(altitude_m) or not MIN_ALTITUDE_M <= altitude_m <= MAX_ALTITUDE_M:
-        raise PlanningError(
+        raise InvalidRequest(
             'altitude_m', f'must be within [{MIN_ALTITUDE_M:g}, {MAX_ALTITUDE_M:g}] m '
             f'(ISA range), got {altitude_m!r}')
     temperature_k, pressure_pa, density_kgpm3, sound_speed_mps = isa_state(float(altitude_m))

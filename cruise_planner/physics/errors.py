@@ -1,31 +1,44 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""The one exception type of the physics core."""
+"""
+The outcomes a plan can fail with, one exception type each.
 
-INVALID_REQUEST = 'INVALID_REQUEST'
-INFEASIBLE = 'INFEASIBLE'
-CANCELED = 'CANCELED'
+Every exception names the request field at fault and what is wrong with it (with the allowed
+range), so a client can find the culprit: ``str(error)`` is ``'<field>: <reason>'``. Each type
+carries its outcome's code as the class attribute ``code``; the ROS error number of that code
+is looked up in one place, ``cruise_planner.interface.error_code_of``.
+"""
 
 
 class PlanningError(ValueError):
-    """
-    A request the planner cannot serve, naming the field and the allowed range.
+    """Base of the planner's outcomes; catch this to catch them all."""
 
-    ``field`` is the request field at fault (as named in RouteRequest and the ROS
-    request), ``reason`` what is wrong with it, ``kind`` one of INVALID_REQUEST (the
-    input is malformed or out of range), INFEASIBLE (well formed, but the aircraft cannot
-    fly it) or CANCELED.
-    """
+    code = 'INTERNAL'
 
-    def __init__(self, field, reason, kind=INVALID_REQUEST):
+    def __init__(self, field, reason):
+        """Name the field at fault (as in the ROS request) and the reason."""
         super().__init__(f'{field}: {reason}')
         self.field = field
         self.reason = reason
-        self.kind = kind
 
 
-class PlanningCanceled(PlanningError):
-    """Raised when a progress callback asks to stop the integration."""
+class InvalidRequest(PlanningError):
+    """The input is malformed, unknown or out of its allowed range."""
+
+    code = 'INVALID_REQUEST'
+
+
+class Infeasible(PlanningError):
+    """The request is well formed, but the aircraft cannot fly it (thrust, fuel, geometry)."""
+
+    code = 'INFEASIBLE'
+
+
+class Canceled(PlanningError):
+    """The caller stopped the planning (a progress callback returned False)."""
+
+    code = 'CANCELED'
 
     def __init__(self, reason='canceled by the caller'):
-        super().__init__('goal', reason, CANCELED)
+        """Name the goal as the field (a cancellation is about the whole goal)."""
+        super().__init__('goal', reason)

@@ -19,9 +19,8 @@ Each returns (times_s, states) with the arrival state last, and the number of st
 """
 
 from cruise_planner.physics import layout as L
-from cruise_planner.physics.errors import INFEASIBLE
-from cruise_planner.physics.errors import PlanningCanceled
-from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.errors import Canceled
+from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.guidance import distance_to_go_m
 from cruise_planner.physics.guidance import evaluate
 from numba import njit
@@ -106,8 +105,8 @@ def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
     Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
 
     ``progress(sim_time_s, state)`` is called after every chunk of samples; when it
-    returns False the integration stops with PlanningCanceled. More than ``max_samples``
-    samples (the arrival never reached) raise PlanningError INFEASIBLE.
+    returns False the integration stops with Canceled. More than ``max_samples``
+    samples (the arrival never reached) raise Infeasible.
     """
     steps_per_sample = _steps_per_sample(sample_interval_s, max_step_s)
     step_s = sample_interval_s / steps_per_sample
@@ -120,9 +119,9 @@ def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
     while True:
         count = min(chunk_samples, max_samples - total)
         if count <= 0:
-            raise PlanningError('sample_interval_s',
-                                f'the flight needs more than the cap of {max_samples} samples'
-                                ' before reaching the destination', INFEASIBLE)
+            raise Infeasible('sample_interval_s',
+                             f'the flight needs more than the cap of {max_samples} samples'
+                             ' before reaching the destination')
         buffer = np.empty((count, L.STATE_SIZE))
         written, arrived, chunk_steps, arrival_offset_s = rk4_advance(
             y, params, step_s, steps_per_sample, count, buffer)
@@ -132,7 +131,7 @@ def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
         if arrived:
             break
         if progress is not None and not progress((total - 1) * sample_interval_s, y):
-            raise PlanningCanceled()
+            raise Canceled()
     states = np.concatenate(chunks)
     times = np.arange(states.shape[0], dtype=float) * sample_interval_s
     times[-1] = times[-2] + arrival_offset_s
@@ -163,20 +162,20 @@ def integrate_adaptive(y0, params, sample_interval_s, max_time_s, max_samples, r
     def rhs(t, y, p):
         calls[0] += 1
         if progress is not None and calls[0] % 500 == 0 and not progress(t, y):
-            raise PlanningCanceled()
+            raise Canceled()
         return _rhs(t, y, p)
 
     solution = solve_ivp(rhs, (0.0, max_time_s), np.asarray(y0, dtype=float), method='DOP853',
                          rtol=rtol, atol=atol, events=arrival, dense_output=True,
                          args=(params,))
     if solution.status != 1 or len(solution.t_events[0]) == 0:
-        raise PlanningError('destination', 'not reached within the time limit of '
-                            f'{max_time_s:.0f} s ({solution.message})', INFEASIBLE)
+        raise Infeasible('destination', 'not reached within the time limit of '
+                         f'{max_time_s:.0f} s ({solution.message})')
     arrival_s = float(solution.t_events[0][0])
     count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
     if count + 1 > max_samples:
-        raise PlanningError('sample_interval_s', f'the flight needs {count + 1} samples, more'
-                            f' than the cap of {max_samples}', INFEASIBLE)
+        raise Infeasible('sample_interval_s', f'the flight needs {count + 1} samples, more'
+                         f' than the cap of {max_samples}')
     times = np.arange(count, dtype=float) * sample_interval_s
     if arrival_s - times[-1] > 1e-9:
         times = np.append(times, arrival_s)

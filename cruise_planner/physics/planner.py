@@ -17,8 +17,7 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.earth import EARTH_RATE_RADPS
-from cruise_planner.physics.errors import INFEASIBLE
-from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import integrate_adaptive
@@ -270,8 +269,8 @@ def plan(request, aircraft, settings=PlannerSettings(), progress=None):
     Plan a route for every requested Earth model.
 
     ``progress(model, fraction_of_model, sim_time_s, distance_to_go_m)`` is called during
-    the integration when given; returning False cancels (PlanningCanceled).
-    Raises PlanningError (INVALID_REQUEST or INFEASIBLE) naming the field at fault.
+    the integration when given; returning False cancels (Canceled).
+    Raises InvalidRequest or Infeasible naming the field at fault.
     """
     validate_request(request, aircraft, settings.max_samples)
     distances_m = route_distances_m(request)
@@ -286,21 +285,19 @@ def plan(request, aircraft, settings=PlannerSettings(), progress=None):
         trajectory = build_trajectory(request, times, states, params)
         if not np.isfinite(np.concatenate([getattr(trajectory, name)
                                            for name in TRAJECTORY_FIELDS])).all():
-            raise PlanningError('earth_models', f'{model}: the integration left the valid '
-                                'state space', INFEASIBLE)
+            raise Infeasible('earth_models', f'{model}: the integration left the valid '
+                             'state space')
         empty_kg = aircraft.operating_empty_mass_kg
         if trajectory.mass_kg[-1] < empty_kg:
-            raise PlanningError('mass_kg', f'{model}: the flight burns '
-                                f'{request.mass_kg - trajectory.mass_kg[-1]:.0f} kg of fuel, more '
-                                f'than the {request.mass_kg - empty_kg:.0f} kg the aircraft can '
-                                f'carry above its operating empty mass of {empty_kg:g} kg',
-                                INFEASIBLE)
+            raise Infeasible('mass_kg', f'{model}: the flight burns '
+                             f'{request.mass_kg - trajectory.mass_kg[-1]:.0f} kg of fuel, more '
+                             f'than the {request.mass_kg - empty_kg:.0f} kg the aircraft can '
+                             f'carry above its operating empty mass of {empty_kg:g} kg')
         summary = summarize(request, model, trajectory, steps, time.perf_counter() - started,
                             distances_m)
         if summary.max_thrust_fraction > 1.0 + 1e-9:
-            raise PlanningError('cruise_altitude_m, mach, mass_kg', f'{model}: thrust required '
-                                f'reaches {summary.max_thrust_fraction:.3f} x thrust available',
-                                INFEASIBLE)
+            raise Infeasible('cruise_altitude_m, mach, mass_kg', f'{model}: thrust required '
+                             f'reaches {summary.max_thrust_fraction:.3f} x thrust available')
         results.append(ModelResult(model, trajectory, summary))
     comparisons = [compare(results[0], other) for other in results[1:]]
     return RoutePlan(request=request, models=results, comparisons=comparisons)

@@ -18,8 +18,8 @@ from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
-from cruise_planner.physics.errors import INFEASIBLE
-from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.propulsion import thrust_available_n
@@ -55,15 +55,15 @@ class RouteRequest:
 
 def _finite(name, value):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise PlanningError(name, f'must be a number, got {type(value).__name__}')
+        raise InvalidRequest(name, f'must be a number, got {type(value).__name__}')
     if not math.isfinite(value):
-        raise PlanningError(name, f'must be finite, got {value!r}')
+        raise InvalidRequest(name, f'must be finite, got {value!r}')
     return float(value)
 
 
 def _within(name, value, low, high, unit):
     if not low <= value <= high:
-        raise PlanningError(name, f'must be within [{low:g}, {high:g}] {unit}, got {value:g}')
+        raise InvalidRequest(name, f'must be within [{low:g}, {high:g}] {unit}, got {value:g}')
 
 
 def _shorten(text, limit=40):
@@ -72,16 +72,16 @@ def _shorten(text, limit=40):
 
 def validate_request(request, aircraft, max_samples):
     """
-    Check every field of a RouteRequest; raise PlanningError naming the first bad one.
+    Check every field of a RouteRequest; raise InvalidRequest or Infeasible naming the culprit.
 
     ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
     unknown name); ``max_samples`` the cap on samples per trajectory.
     """
     if not isinstance(request.route_id, str) or len(request.route_id) > MAX_ROUTE_ID_LENGTH:
-        raise PlanningError('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
-                            f'characters, got {len(str(request.route_id))}')
+        raise InvalidRequest('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
+                             f'characters, got {len(str(request.route_id))}')
     if not request.route_id.isprintable():
-        raise PlanningError('route_id', 'must contain printable characters only')
+        raise InvalidRequest('route_id', 'must contain printable characters only')
     lat1 = _finite('origin.latitude', request.origin_latitude_deg)
     lon1 = _finite('origin.longitude', request.origin_longitude_deg)
     lat2 = _finite('destination.latitude', request.destination_latitude_deg)
@@ -99,23 +99,23 @@ def validate_request(request, aircraft, max_samples):
 
     models = tuple(request.earth_models)
     if not models:
-        raise PlanningError('earth_models', f'must name at least one of {", ".join(MODEL_NAMES)}')
+        raise InvalidRequest('earth_models', f'must name at least one of {", ".join(MODEL_NAMES)}')
     for name in models:
         if name not in MODEL_NAMES:
-            raise PlanningError('earth_models', f'unknown model {_shorten(str(name))!r}; '
-                                f'known: {", ".join(MODEL_NAMES)}')
+            raise InvalidRequest('earth_models', f'unknown model {_shorten(str(name))!r}; '
+                                 f'known: {", ".join(MODEL_NAMES)}')
     if len(set(models)) != len(models):
-        raise PlanningError('earth_models', f'each model at most once, got {", ".join(models)}')
+        raise InvalidRequest('earth_models', f'each model at most once, got {", ".join(models)}')
     if request.integrator not in INTEGRATORS:
-        raise PlanningError('integrator', f'unknown integrator '
-                            f'{_shorten(str(request.integrator))!r}; known: '
-                            f'{", ".join(INTEGRATORS)}')
+        raise InvalidRequest('integrator', f'unknown integrator '
+                             f'{_shorten(str(request.integrator))!r}; known: '
+                             f'{", ".join(INTEGRATORS)}')
 
     ceiling_m = min(aircraft.ceiling_m, MAX_ALTITUDE_M)
     _within('cruise_altitude_m', altitude_m, 0.0, ceiling_m, f'm (ceiling of {aircraft.name})')
     if not 0.0 < mach <= aircraft.maximum_operating_mach:
-        raise PlanningError('mach', f'must be within (0, {aircraft.maximum_operating_mach:g}] '
-                            f'(maximum operating Mach of {aircraft.name}), got {mach:g}')
+        raise InvalidRequest('mach', f'must be within (0, {aircraft.maximum_operating_mach:g}] '
+                             f'(maximum operating Mach of {aircraft.name}), got {mach:g}')
     _within('mass_kg', mass_kg, aircraft.operating_empty_mass_kg,
             aircraft.maximum_takeoff_mass_kg,
             f'kg (operating empty to maximum take-off mass of {aircraft.name})')
@@ -124,17 +124,17 @@ def validate_request(request, aircraft, max_samples):
     phi1, lam1, phi2, lam2 = map(math.radians, (lat1, lon1, lat2, lon2))
     length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(phi1, lam1, phi2, lam2))
     if length_m < MIN_ROUTE_LENGTH_M:
-        raise PlanningError('destination', f'must be at least {MIN_ROUTE_LENGTH_M:g} m from the '
-                            f'origin, got {length_m:.1f} m')
+        raise InvalidRequest('destination', f'must be at least {MIN_ROUTE_LENGTH_M:g} m from the '
+                             f'origin, got {length_m:.1f} m')
     if math.pi * EARTH_RADIUS_M - length_m < MIN_ANTIPODE_CLEARANCE_M:
-        raise PlanningError('destination', 'must not be (nearly) antipodal to the origin: no '
-                            'unique great circle; keep it more than '
-                            f'{MIN_ANTIPODE_CLEARANCE_M / 1000:g} km from the antipode')
+        raise InvalidRequest('destination', 'must not be (nearly) antipodal to the origin: no '
+                             'unique great circle; keep it more than '
+                             f'{MIN_ANTIPODE_CLEARANCE_M / 1000:g} km from the antipode')
     top_deg = math.degrees(geodesy.highest_latitude_rad(phi1, lam1, phi2, lam2))
     if top_deg > MAX_ROUTE_LATITUDE_DEG:
-        raise PlanningError('destination', f'the great circle reaches latitude {top_deg:.2f} deg;'
-                            f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
-                            'geocentric longitude/latitude are regular')
+        raise InvalidRequest('destination', f'the great circle reaches latitude {top_deg:.2f} deg;'
+                             f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
+                             'geocentric longitude/latitude are regular')
 
     if 'flat' in models:
         # The flat plan flown on the sphere is a rhumb line at the initial course; its
@@ -144,25 +144,25 @@ def validate_request(request, aircraft, max_samples):
         rise_rad = length_m * math.cos(course) / (EARTH_RADIUS_M + altitude_m)
         end_deg = lat1 + math.degrees(rise_rad)
         if abs(end_deg) > MAX_ROUTE_LATITUDE_DEG:
-            raise PlanningError(
+            raise Infeasible(
                 'earth_models', 'flat: its plan (a rhumb line at a constant course of '
                 f'{math.degrees(course):.1f} deg) flown on the sphere would reach latitude '
                 f'{end_deg:.1f} deg, beyond +/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route '
-                'without the flat model', INFEASIBLE)
+                'without the flat model')
 
     _, _, density, sound_speed = isa_state(altitude_m)
     airspeed = mach * sound_speed
     wind = math.hypot(wind_e, wind_n)
     if wind >= airspeed:
-        raise PlanningError('wind_mps', f'wind speed must be below the airspeed '
-                            f'{airspeed:.1f} m/s (Mach {mach:g} at {altitude_m:g} m), '
-                            f'got {wind:.1f} m/s')
+        raise InvalidRequest('wind_mps', f'wind speed must be below the airspeed '
+                             f'{airspeed:.1f} m/s (Mach {mach:g} at {altitude_m:g} m), '
+                             f'got {wind:.1f} m/s')
     expected_samples = int(length_m / (airspeed - wind) * 1.05 / interval_s) + 2
     if expected_samples > max_samples:
         shortest = length_m / (airspeed - wind) * 1.05 / (max_samples - 2)
-        raise PlanningError('sample_interval_s', f'gives about {expected_samples} samples, more '
-                            f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
-                            'for this route')
+        raise InvalidRequest('sample_interval_s', f'gives about {expected_samples} samples, more '
+                             f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
+                             'for this route')
 
     # Level-flight thrust required at the start against thrust available.
     weight_n = mass_kg * normal_gravity_mps2(phi1, altitude_m)
@@ -173,7 +173,7 @@ def validate_request(request, aircraft, max_samples):
     available_n = thrust_available_n(density, aircraft.sea_level_static_thrust_n,
                                      aircraft.thrust_lapse_density_exponent)
     if required_n > available_n:
-        raise PlanningError('cruise_altitude_m, mach, mass_kg',
-                            f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
-                            f'available {available_n / 1000:.1f} kN at {altitude_m:g} m, '
-                            f'Mach {mach:g}, {mass_kg:g} kg', INFEASIBLE)
+        raise Infeasible('cruise_altitude_m, mach, mass_kg',
+                         f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
+                         f'available {available_n / 1000:.1f} kN at {altitude_m:g} m, '
+                         f'Mach {mach:g}, {mass_kg:g} kg')

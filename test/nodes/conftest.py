@@ -20,8 +20,8 @@ import tempfile
 import threading
 import time
 
+from cruise_planner.interface import service_qos
 from cruise_planner.nodes.domain_ids import claim_domain_id
-from cruise_planner.nodes.planner_node import SERVICE_QOS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest
@@ -112,11 +112,11 @@ class RosClient:
         self._thread.start()
         # Deep queues: a service's responses reach every client's reader, and the default
         # keep-last 10 loses this client's response when others' arrive first (seen here).
-        self.service = self.node.create_client(PlanRoute, SERVICE, qos_profile=SERVICE_QOS)
+        self.service = self.node.create_client(PlanRoute, SERVICE, qos_profile=service_qos())
         self.action = ActionClient(self.node, PlanRouteAction, ACTION,
-                                   goal_service_qos_profile=SERVICE_QOS,
-                                   result_service_qos_profile=SERVICE_QOS,
-                                   cancel_service_qos_profile=SERVICE_QOS)
+                                   goal_service_qos_profile=service_qos(),
+                                   result_service_qos_profile=service_qos(),
+                                   cancel_service_qos_profile=service_qos())
 
     def _spin(self):
         while self._running and self.context.ok():

@@ -81,7 +81,7 @@ def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.signals import SignalHandlerOptions
-        from cruise_planner.nodes.qos import service_qos
+        from cruise_planner.interface import service_qos
         from cruise_planner_msgs.srv import PlanRoute
 
         context = rclpy.Context()

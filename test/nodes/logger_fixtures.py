@@ -257,7 +257,7 @@ class PlanClient:
         from rclpy.context import Context
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.signals import SignalHandlerOptions
-        from cruise_planner.nodes.qos import plan_topic_qos
+        from cruise_planner.interface import plan_topic_qos
         from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
         from cruise_planner_msgs.srv import PlanRoute
         os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'

@@ -7,8 +7,10 @@ import math
 
 from builtin_interfaces.msg import Time
 from cruise_planner.config import load_aircraft, load_routes
+from cruise_planner.interface import error_code_of, ErrorCode
 from cruise_planner.nodes import convert
 from cruise_planner.physics import plan, PlanningError, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.physics.errors import Canceled, Infeasible, InvalidRequest
 from cruise_planner.physics.results import Trajectory as PhysicsTrajectory
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
@@ -81,13 +83,18 @@ def test_aircraft_name_defaults_only_when_empty():
     assert convert.aircraft_name(PlanRoute.Request(aircraft='x'), DEFAULTS) == 'x'
 
 
-def test_error_codes_follow_the_error_kind():
-    assert convert.error_code(PlanningError('mach', 'bad')) == PlanRoute.Response.INVALID_REQUEST
-    assert convert.error_code(PlanningError('mach', 'x', 'INFEASIBLE')) == \
-        PlanRoute.Response.INFEASIBLE
-    assert convert.error_code(PlanningError('goal', 'x', 'CANCELED')) == \
-        PlanRoute.Response.CANCELED
-    assert convert.error_code(RuntimeError('x')) == PlanRoute.Response.INTERNAL
+def test_error_codes_follow_the_exception_type():
+    assert error_code_of(InvalidRequest('mach', 'bad')) == PlanRoute.Response.INVALID_REQUEST
+    assert error_code_of(Infeasible('mach', 'x')) == PlanRoute.Response.INFEASIBLE
+    assert error_code_of(Canceled()) == PlanRoute.Response.CANCELED
+    assert error_code_of(PlanningError('x', 'y')) == PlanRoute.Response.INTERNAL
+    assert error_code_of(RuntimeError('x')) == PlanRoute.Response.INTERNAL
+
+
+def test_interface_codes_are_the_message_constants():
+    for code in ErrorCode:
+        assert getattr(PlanRoute.Response, code.name) == code.value
+        assert getattr(PlanRouteAction.Result, code.name) == code.value
 
 
 def test_float_array_is_an_array_of_doubles():

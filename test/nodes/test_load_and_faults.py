@@ -31,6 +31,7 @@ import time
 import types
 
 from cruise_planner import config
+from cruise_planner.interface import error_code_of, ErrorCode
 from cruise_planner.nodes import convert
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
@@ -202,8 +203,8 @@ class LocalPlanner:
             request = convert.to_route_request(message, defaults, aircraft)
             plan(request, aircraft, self.settings)
         except PlanningError as error:
-            return convert.error_code(error), str(error)
-        return convert.NONE, ''
+            return error_code_of(error), str(error)
+        return ErrorCode.NONE, ''
 
 
 def non_finite_in(response):
@@ -233,11 +234,11 @@ def test_fuzzed_requests_through_the_service(client, planner):
         message = to_message(values)
         expected_code, expected_message = local.outcome(message)
         response = client.call(message, 30.0)
-        name = convert.CODE_NAMES.get(response.error_code, response.error_code)
+        name = ErrorCode(response.error_code).name
         tally[name] = tally.get(name, 0) + 1
-        if expected_code == convert.NONE:
+        if expected_code == ErrorCode.NONE:
             assert response.success, response.message
-            assert response.error_code == convert.NONE
+            assert response.error_code == ErrorCode.NONE
             problem = non_finite_in(response)
             assert problem is None, f'non-finite value in a success: {problem}'
             assert len(response.trajectories) == len(response.summaries) >= 1

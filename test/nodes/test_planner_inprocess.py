@@ -12,8 +12,8 @@ import uuid
 
 from action_msgs.msg import GoalStatus
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.interface import plan_topic_qos
 from cruise_planner.nodes.planner_node import PARAMETERS, PlannerNode
-from cruise_planner.nodes.qos import plan_topic_qos
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary, Trajectory

@@ -24,8 +24,8 @@ from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
 from cruise_planner.physics import RouteRequest
 from cruise_planner.physics import TRAJECTORY_FIELDS
-from cruise_planner.physics.errors import INFEASIBLE
-from cruise_planner.physics.errors import INVALID_REQUEST
+from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.request import INTEGRATORS
 from hypothesis import example
 from hypothesis import given
@@ -143,11 +143,11 @@ def check_one(request, tally):
         aircraft = load_aircraft(request.aircraft)
         result = plan(request, aircraft, SETTINGS)
     except PlanningError as error:
-        assert error.kind in (INVALID_REQUEST, INFEASIBLE), error.kind
+        assert type(error) in (InvalidRequest, Infeasible), type(error)
         assert isinstance(error.field, str) and error.field, error
         assert str(error).startswith(error.field + ': ')
         assert len(str(error)) < 600, len(str(error))
-        tally.add(f'{error.kind}:{error.field}', time.perf_counter() - started)
+        tally.add(f'{error.code}:{error.field}', time.perf_counter() - started)
         return
     check_plan(request, result)
     tally.add('success', time.perf_counter() - started)
@@ -227,7 +227,7 @@ def test_a_plan_never_burns_more_fuel_than_the_aircraft_carries(warm):
     try:
         result = plan(request, aircraft, SETTINGS)
     except PlanningError as error:
-        assert error.kind == INFEASIBLE
+        assert isinstance(error, Infeasible)
         return
     final_mass_kg = result.models[0].trajectory.mass_kg[-1]
     assert final_mass_kg >= aircraft.operating_empty_mass_kg, final_mass_kg

@@ -8,8 +8,8 @@ import math
 from cruise_planner.config import load_aircraft
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
-from cruise_planner.physics.errors import INFEASIBLE
-from cruise_planner.physics.errors import INVALID_REQUEST
+from cruise_planner.physics.errors import Infeasible as INFEASIBLE
+from cruise_planner.physics.errors import InvalidRequest as INVALID_REQUEST
 import pytest
 
 NAN, INF = math.nan, math.inf
@@ -74,7 +74,7 @@ def test_bad_request_names_the_field(zagreb_london, b747, changes, field, words,
         plan(dataclasses.replace(zagreb_london, **changes), b747)
     assert error.value.field == field
     assert words in str(error.value)
-    assert error.value.kind == kind
+    assert type(error.value) is kind
     assert str(error.value).startswith(field + ': ')
     assert len(str(error.value)) < 400
 

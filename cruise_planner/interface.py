@@ -1,0 +1,134 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The ROS interface of cruise_planner in one place: names, QoS profiles and error codes.
+
+Every node, topic, service and action name, every QoS profile and every error code a client
+sees is written here and nowhere else; nodes, the recorder, the harness, the demo and the
+benchmarks import them. Importing this module loads no ROS library: the QoS functions import
+rclpy when called, so recording and plotting code can use the names without rclpy.
+
+The planner creates its endpoints with private names (``~/plan_route``): they live under the
+planner node's name, and :func:`planner_endpoint` gives their full names for a planner node of
+any name (the logger's ``planner_node`` parameter uses it, so a renamed planner is still
+recorded).
+"""
+
+import enum
+
+#: The ROS packages of the project: the nodes and their interface definitions.
+PACKAGE = 'cruise_planner'
+MSG_PACKAGE = 'cruise_planner_msgs'
+
+#: Node names.
+PLANNER_NODE = 'cruise_planner'
+LOGGER_NODE = 'cruise_logger'
+
+#: Endpoint names relative to the planner node (created as ``~/<name>``).
+PLAN_ROUTE_SERVICE = 'plan_route'
+PLAN_ROUTE_ACTION = 'plan_route_action'
+TRAJECTORY_TOPIC = 'trajectory'
+HEADING_TOPIC = 'heading'
+SUMMARY_TOPIC = 'summary'
+PATH_TOPIC_PREFIX = 'path'
+
+#: The plan topics the logger can record: short name -> message type (package/msg/Name).
+RECORDABLE_TOPICS = {
+    TRAJECTORY_TOPIC: f'{MSG_PACKAGE}/msg/Trajectory',
+    HEADING_TOPIC: f'{MSG_PACKAGE}/msg/HeadingProfile',
+    SUMMARY_TOPIC: f'{MSG_PACKAGE}/msg/RouteSummary',
+}
+
+#: Message definitions of MSG_PACKAGE a recording embeds, dependencies first.
+RECORDED_MESSAGE_NAMES = ('GeoPoint', 'Trajectory', 'HeadingProfile', 'RouteSummary',
+                          'ModelComparison')
+
+
+def private_name(relative):
+    """Return the name a node creates for an endpoint of its own (``~/<relative>``)."""
+    return f'~/{relative}'
+
+
+def planner_endpoint(relative, planner_node=PLANNER_NODE):
+    """Return the full name of a planner endpoint, e.g. ``/cruise_planner/trajectory``."""
+    return f'/{planner_node.strip("/")}/{relative}'
+
+
+def path_topic(earth_model):
+    """Return the relative name of an Earth model's nav_msgs/Path topic (``path/<model>``)."""
+    return f'{PATH_TOPIC_PREFIX}/{earth_model}'
+
+
+#: Full names for the planner under its default node name.
+PLAN_ROUTE_SERVICE_NAME = planner_endpoint(PLAN_ROUTE_SERVICE)
+PLAN_ROUTE_ACTION_NAME = planner_endpoint(PLAN_ROUTE_ACTION)
+TRAJECTORY_TOPIC_NAME = planner_endpoint(TRAJECTORY_TOPIC)
+HEADING_TOPIC_NAME = planner_endpoint(HEADING_TOPIC)
+SUMMARY_TOPIC_NAME = planner_endpoint(SUMMARY_TOPIC)
+
+
+class ErrorCode(enum.IntEnum):
+    """
+    ``error_code`` of the PlanRoute response and action result (the constants of the .srv).
+
+    The physics core's exceptions name their outcome (``PlanningError.code``, the member
+    name); :func:`error_code_of` is the one mapping from an exception to the number a client
+    receives. A test keeps these values equal to the generated message constants.
+    """
+
+    NONE = 0
+    INVALID_REQUEST = 1
+    INFEASIBLE = 2
+    BUSY = 3
+    CANCELED = 4
+    INTERNAL = 5
+
+
+def error_code_of(error):
+    """Return the ErrorCode for an exception: its outcome's code, INTERNAL for anything else."""
+    name = getattr(type(error), 'code', None)
+    return ErrorCode[name] if name in ErrorCode.__members__ else ErrorCode.INTERNAL
+
+
+# --- QoS ----------------------------------------------------------------------------------
+# Plans are published once per request and must reach subscribers that start later (a logger,
+# a display): reliable, transient local (the publisher keeps the last ``depth`` messages for
+# late joiners), keep-last history; subscribers use the same profile, which matches.
+
+#: Plans kept per plan topic for late subscribers when the node is not told otherwise.
+PLAN_TOPIC_DEPTH = 10
+#: Requests (server side) or responses (client side) a service endpoint holds before taking.
+#: The ROS default (keep-last 10) silently drops the oldest when more than 10 clients call at
+#: once, and every response reaches every client's reader (docs/design-notes.md).
+SERVICE_QUEUE_DEPTH = 1000
+#: A subscriber's queue of plan messages (the logger): deep enough that a burst of plans is
+#: not overwritten before the callbacks take them; late-joining delivery is still bounded by
+#: the publisher's depth.
+PLAN_SUBSCRIPTION_DEPTH = 1000
+
+#: (history, reliability, durability) by name, shared by rclpy profiles and bag metadata.
+_PLAN_TOPIC_POLICIES = ('KEEP_LAST', 'RELIABLE', 'TRANSIENT_LOCAL')
+_SERVICE_POLICIES = ('KEEP_LAST', 'RELIABLE', 'VOLATILE')
+
+
+def _profile(policies, depth):
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+    history, reliability, durability = policies
+    return QoSProfile(history=HistoryPolicy[history], depth=int(depth),
+                      reliability=ReliabilityPolicy[reliability],
+                      durability=DurabilityPolicy[durability])
+
+
+def plan_topic_qos(depth=PLAN_TOPIC_DEPTH):
+    """Return the rclpy QoS profile of the plan topics: reliable, transient local, keep-last."""
+    return _profile(_PLAN_TOPIC_POLICIES, depth)
+
+
+def service_qos(depth=SERVICE_QUEUE_DEPTH):
+    """Return the rclpy QoS profile of the planning service, the action and their clients."""
+    return _profile(_SERVICE_POLICIES, depth)
+
+
+def plan_topic_policies():
+    """Return the plan topics' (history, reliability, durability) policy names, ROS-free."""
+    return _PLAN_TOPIC_POLICIES
