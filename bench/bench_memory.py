@@ -43,7 +43,7 @@ def traced_plan_peak_mb(route_request):
 
     from cruise_planner.config import load_planner_defaults
     from cruise_planner.config import planner_settings
-    from cruise_planner.nodes import convert
+    from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from cruise_planner_msgs.srv import PlanRoute
     from rclpy.serialization import serialize_message

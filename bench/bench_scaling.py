@@ -26,7 +26,7 @@ def run(profile=False):
 
     from cruise_planner.config import load_planner_defaults
     from cruise_planner.config import planner_settings
-    from cruise_planner.nodes import convert
+    from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from cruise_planner.physics import TRAJECTORY_FIELDS
     from cruise_planner.physics.planner import integrate_model

@@ -37,7 +37,7 @@ def run(profile=False):
 
     from cruise_planner.config import load_planner_defaults
     from cruise_planner.config import planner_settings
-    from cruise_planner.nodes import convert
+    from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from rclpy.serialization import deserialize_message
     from rclpy.serialization import serialize_message

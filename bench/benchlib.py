@@ -77,7 +77,7 @@ def default_route_deg():
     """Return ((lat, lon), (lat, lon)) of the default route of config/routes.yaml."""
     from cruise_planner.config import load_routes
     routes, default = load_routes()
-    return routes[default]
+    return routes[default].origin.position_deg, routes[default].destination.position_deg
 
 
 def zagreb_london_request(models=('flat', 'rotating_sphere'), **changes):

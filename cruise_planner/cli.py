@@ -17,11 +17,11 @@ from cruise_planner.config import load_aircraft
 from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
 from cruise_planner.config import planner_settings
+from cruise_planner.conversion.plan_json import plan_to_dict
 from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
 from cruise_planner.physics import RouteRequest
-from cruise_planner.plan_json import plan_to_dict
 
 PROGRAM = 'cruise-planner'
 _POSITION_OPTIONS = ('--origin', '--destination')
@@ -98,7 +98,8 @@ def build_parser():
 
 def request_from_arguments(arguments, defaults, routes, default_route):
     """Build a RouteRequest from parsed arguments, filling gaps from the configured defaults."""
-    origin, destination = routes[defaults.get('default_route', default_route)]
+    route = routes[defaults.get('default_route', default_route)]
+    origin, destination = route.origin.position_deg, route.destination.position_deg
     if arguments.origin is not None:
         origin = arguments.origin
     if arguments.destination is not None:

@@ -6,6 +6,7 @@ Reading the data in ``config/``: aircraft, routes and the planner's default para
 This is the edge where files are read; the physics receives plain values.
 """
 
+from dataclasses import dataclass
 import os
 import re
 
@@ -68,14 +69,37 @@ def parse_dms(text):
     return degrees
 
 
+@dataclass(frozen=True)
+class Place:
+    """A named point (degrees): a route's end, a waypoint."""
+
+    name: str
+    latitude_deg: float
+    longitude_deg: float
+
+    @property
+    def position_deg(self):
+        """Return (latitude_deg, longitude_deg)."""
+        return (self.latitude_deg, self.longitude_deg)
+
+
+@dataclass(frozen=True)
+class NamedRoute:
+    """A route of config/routes.yaml: its name and its two ends."""
+
+    name: str
+    origin: Place
+    destination: Place
+
+
 def load_routes(directory=None):
-    """Named routes: {name: ((lat_deg, lon_deg), (lat_deg, lon_deg))}, and the default name."""
+    """Return the named routes of config/routes.yaml, {name: NamedRoute}, and the default name."""
     data = _read_yaml(os.path.join(directory or config_dir(), 'routes.yaml'))
     routes = {}
     for name, route in data['routes'].items():
-        routes[name] = tuple(
-            (parse_dms(route[end]['latitude']), parse_dms(route[end]['longitude']))
-            for end in ('origin', 'destination'))
+        ends = [Place(str(route[end].get('name', end)), parse_dms(route[end]['latitude']),
+                      parse_dms(route[end]['longitude'])) for end in ('origin', 'destination')]
+        routes[name] = NamedRoute(name, *ends)
     return routes, data['default_route']
 
 

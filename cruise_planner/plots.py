@@ -4,10 +4,11 @@
 Figures of planned flights (matplotlib, PNG files).
 
 Every ``draw_*`` function takes ``models``, a mapping ``{earth_model: Trajectory}`` (or
-``{earth_model: (Trajectory, Summary)}`` as :func:`cruise_planner.plan_json.models_from_dict`
-returns), and an output directory, writes one PNG and returns its path. :func:`draw_all`
-draws the whole set; :func:`plot_command` draws it from a ``cruise-planner plan --json`` file
-or from a bag recorded by the logger node (one set per route_id).
+``{earth_model: (Trajectory, Summary)}`` as
+:func:`cruise_planner.conversion.plan_json.models_from_dict` returns), and an output
+directory, writes one PNG and returns its path. :func:`draw_all` draws the whole set;
+:func:`plot_command` draws it from a ``cruise-planner plan --json`` file or from a bag recorded
+by the logger node (one set per route_id).
 
 Figures are made with matplotlib.figure.Figure (no pyplot, no global backend state: PNGs are
 rendered with the Agg canvas, so no display is needed and drawing is thread-safe).
@@ -158,22 +159,18 @@ def with_place_names(route, tolerance_m=1000.0):
         return route
     try:
         from cruise_planner import config
-        import yaml
-        with open(os.path.join(config.config_dir(), 'routes.yaml'), encoding='utf-8') as stream:
-            entries = yaml.safe_load(stream)['routes']
         routes, _ = config.load_routes()
     except (OSError, KeyError, TypeError, ValueError, ImportError):
         return route
-    for name, ((lat1, lon1), (lat2, lon2)) in routes.items():
-        apart = [geodesy.great_circle_distance_m(a, b, c, d) for a, b, c, d in (
-            (lat1, lon1, route.origin_latitude_deg, route.origin_longitude_deg),
-            (lat2, lon2, route.destination_latitude_deg, route.destination_longitude_deg))]
+    for name, known in routes.items():
+        apart = [geodesy.great_circle_distance_m(*place.position_deg, lat, lon)
+                 for place, lat, lon in (
+                     (known.origin, route.origin_latitude_deg, route.origin_longitude_deg),
+                     (known.destination, route.destination_latitude_deg,
+                      route.destination_longitude_deg))]
         if max(apart) <= tolerance_m:
-            entry = entries.get(name) or {}
-            return replace(route, name=route.name or name,
-                           origin_name=str((entry.get('origin') or {}).get('name', '')),
-                           destination_name=str((entry.get('destination') or {}).get(
-                               'name', '')))
+            return replace(route, name=route.name or name, origin_name=known.origin.name,
+                           destination_name=known.destination.name)
     return route
 
 
@@ -515,7 +512,7 @@ def _wind_text(east, north):
 
 def load_plan_json(path):
     """Read the plot set of a ``cruise-planner plan --json`` file (one set, no prefix)."""
-    from cruise_planner.plan_json import models_from_dict
+    from cruise_planner.conversion.plan_json import models_from_dict
     with open(path, encoding='utf-8') as stream:
         data = json.load(stream)
     if not isinstance(data, dict) or 'models' not in data:

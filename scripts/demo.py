@@ -479,13 +479,10 @@ def route_ends(response, params_file):
     with open(params_file, encoding='utf-8') as stream:
         parameters = yaml.safe_load(stream)['cruise_planner']['ros__parameters']
     name = parameters.get('default_route', 'zagreb_london')
-    routes, _ = config.load_routes()
-    with open(Path(config.config_dir()) / 'routes.yaml', encoding='utf-8') as stream:
-        entry = yaml.safe_load(stream)['routes'][name]
-    (lat1, lon1), (lat2, lon2) = routes[name]
-    route = plots.RouteEnds(lat1, lon1, lat2, lon2, name,
-                            str(entry['origin'].get('name', '')),
-                            str(entry['destination'].get('name', '')))
+    known = config.load_routes()[0][name]
+    (lat1, lon1), (lat2, lon2) = known.origin.position_deg, known.destination.position_deg
+    route = plots.RouteEnds(lat1, lon1, lat2, lon2, name, known.origin.name,
+                            known.destination.name)
     seen = plots.route_from_trajectories(plot_models(response))
     for (lat_a, lon_a), (lat_b, lon_b), end in (
             ((lat1, lon1), (seen.origin_latitude_deg, seen.origin_longitude_deg), 'origin'),

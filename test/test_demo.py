@@ -109,7 +109,8 @@ def _independent_plan(wind_east_mps, route_id):
     """physics.plan of the request the node resolves from zero fields, from config/."""
     defaults = load_planner_defaults()
     routes, _ = load_routes()
-    (lat1, lon1), (lat2, lon2) = routes[defaults['default_route']]
+    route = routes[defaults['default_route']]
+    (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
     aircraft = load_aircraft(defaults['default_aircraft'])
     request = RouteRequest(
         lat1, lon1, lat2, lon2, defaults['default_cruise_altitude_m'], defaults['default_mach'],

@@ -9,9 +9,9 @@ import types
 
 from cruise_planner import plots
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.conversion.plan_json import plan_to_dict
 from cruise_planner.physics import geodesy, plan, PlannerSettings, RouteRequest
 from cruise_planner.physics import TRAJECTORY_FIELDS
-from cruise_planner.plan_json import plan_to_dict
 import numpy as np
 import pytest
 
@@ -29,7 +29,8 @@ def _settings():
 def _request(wind_east_mps=0.0, route_id='zagreb_london'):
     aircraft = load_aircraft('b747')
     routes, default = load_routes()
-    (lat1, lon1), (lat2, lon2) = routes[default]
+    (lat1, lon1), (lat2, lon2) = (routes[default].origin.position_deg,
+                                  routes[default].destination.position_deg)
     return RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, aircraft.reference_mass_kg,
                         'b747', ('flat', 'rotating_sphere'), wind_east_mps=wind_east_mps,
                         sample_interval_s=60.0, route_id=route_id)
@@ -184,7 +185,7 @@ def test_messages_grouped_by_route(calm_plan, wind_plan):
 
 def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
     """A bag written by the logger's own bag writer (no nodes needed), drawn per route_id."""
-    from cruise_planner.nodes import convert, logger_node
+    from cruise_planner.conversion import messages as convert, logger_node
     from cruise_planner.interface import plan_topic_qos
     from rclpy.serialization import serialize_message
     parts = logger_node.BagParts(logger_node.build_typestore(), plan_topic_qos())

@@ -36,8 +36,8 @@ import traceback
 
 from cruise_planner import config
 from cruise_planner import interface
+from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
-from cruise_planner.nodes import convert
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.physics import (
     MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
@@ -243,7 +243,8 @@ class PlannerNode(Node):
     def _snapshot(self):
         """Return the defaults and planner settings of the current parameter values."""
         p = {name: self.get_parameter(name).value for name, _, _ in PARAMETERS}
-        origin, destination = self._routes[p['default_route']]
+        route = self._routes[p['default_route']]
+        origin, destination = route.origin.position_deg, route.destination.position_deg
         defaults = convert.Defaults(
             aircraft=p['default_aircraft'], cruise_altitude_m=p['default_cruise_altitude_m'],
             mach=p['default_mach'], earth_models=tuple(p['default_earth_models']),

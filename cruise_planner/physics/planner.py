@@ -299,7 +299,10 @@ def plan(request, aircraft, settings=PlannerSettings(), progress=None):
             raise Infeasible('cruise_altitude_m, mach, mass_kg', f'{model}: thrust required '
                              f'reaches {summary.max_thrust_fraction:.3f} x thrust available')
         results.append(ModelResult(model, trajectory, summary))
-    comparisons = [compare(results[0], other) for other in results[1:]]
+    # Every pair, in request order (reference first): with flat, sphere and rotating_sphere
+    # that is the seed's comparison of the model without Coriolis with the one with it too.
+    comparisons = [compare(reference, other) for index, reference in enumerate(results)
+                   for other in results[index + 1:]]
     return RoutePlan(request=request, models=results, comparisons=comparisons)
 
 

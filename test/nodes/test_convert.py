@@ -1,14 +1,14 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Tests of cruise_planner.nodes.convert: messages <-> physics types (no ROS graph needed)."""
+"""Tests of cruise_planner.conversion.messages: messages <-> physics types (no ROS graph)."""
 
 import array
 import math
 
 from builtin_interfaces.msg import Time
 from cruise_planner.config import load_aircraft, load_routes
+from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
-from cruise_planner.nodes import convert
 from cruise_planner.physics import plan, PlanningError, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner.physics.errors import Canceled, Infeasible, InvalidRequest
 from cruise_planner.physics.results import Trajectory as PhysicsTrajectory
@@ -33,7 +33,8 @@ def b747():
 
 @pytest.fixture(scope='module')
 def zagreb_london_plan(b747):
-    (lat1, lon1), (lat2, lon2) = load_routes()[0]['zagreb_london']
+    route = load_routes()[0]['zagreb_london']
+    (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
     return plan(RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, b747.reference_mass_kg,
                              'b747', route_id='zl'), b747)
 

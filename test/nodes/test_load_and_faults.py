@@ -31,12 +31,13 @@ import time
 import types
 
 from cruise_planner import config
+from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
-from cruise_planner.nodes import convert
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
+from hypothesis import example
 from hypothesis import given
 from hypothesis import HealthCheck
 from hypothesis import settings
@@ -143,6 +144,14 @@ TEXT_FIELDS = {
     'earth_models': st.lists(st.sampled_from(('flat', 'sphere', 'rotating_sphere')),
                              max_size=3, unique=True),
 }
+#: Requests that plan, run whatever the draw gives (the success side of the fuzz): the default
+#: route, other model sets, a wind, another level and Mach, and Munich - Rome.
+SUCCESS_EXAMPLES = (
+    {}, {'earth_models': ['sphere', 'rotating_sphere']}, {'wind_mps.x': 30.0, 'wind_mps.y': -10.0},
+    {'cruise_altitude_m': 10000.0, 'mach': 0.85, 'integrator': 'adaptive'},
+    {'origin.latitude': 48.354, 'origin.longitude': 11.786, 'destination.latitude': 41.800,
+     'destination.longitude': 12.239, 'earth_models': ['flat']},
+)
 WILD_LISTS = st.lists(st.one_of(st.sampled_from(('flat', 'sphere', 'rotating_sphere')),
                                 WILD_TEXT), max_size=5)
 
@@ -161,6 +170,15 @@ def service_requests(draw):
         else:
             values[name] = draw(WILD_TEXT if name in wild else TEXT_FIELDS[name])
     return values
+
+
+def example_each(cases):
+    """Decorate a hypothesis test with an explicit example for each of cases."""
+    def decorate(test):
+        for case in reversed(cases):
+            test = example(case)(test)
+        return test
+    return decorate
 
 
 def to_message(values, cls=PlanRoute.Request):
@@ -182,7 +200,8 @@ class LocalPlanner:
         """Read the defaults and settings of config/planner.yaml."""
         parameters = config.load_planner_defaults()
         routes, _ = config.load_routes()
-        origin, destination = routes[parameters['default_route']]
+        route = routes[parameters['default_route']]
+        origin, destination = route.origin.position_deg, route.destination.position_deg
         self.defaults = convert.Defaults(
             aircraft=parameters['default_aircraft'],
             cruise_altitude_m=parameters['default_cruise_altitude_m'],
@@ -230,6 +249,7 @@ def test_fuzzed_requests_through_the_service(client, planner):
 
     @SERVICE_FUZZ
     @given(service_requests())
+    @example_each(SUCCESS_EXAMPLES)
     def run(values):
         message = to_message(values)
         expected_code, expected_message = local.outcome(message)

@@ -55,7 +55,8 @@ def reference():
     """Plan Zagreb-London with the physics core directly, as the node's defaults say."""
     defaults = load_planner_defaults()
     aircraft = load_aircraft(defaults['default_aircraft'])
-    (lat1, lon1), (lat2, lon2) = load_routes()[0]['zagreb_london']
+    route = load_routes()[0]['zagreb_london']
+    (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
     request = RouteRequest(lat1, lon1, lat2, lon2, defaults['default_cruise_altitude_m'],
                            defaults['default_mach'], aircraft.reference_mass_kg,
                            aircraft.name, ('flat', 'rotating_sphere'),

@@ -68,7 +68,8 @@ def test_service_against_the_process(client):
     response = client.call(PlanRoute.Request())
     assert response.success, response.message
     aircraft = load_aircraft('b747')
-    (lat1, lon1), (lat2, lon2) = load_routes()[0]['zagreb_london']
+    route = load_routes()[0]['zagreb_london']
+    (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
     step_s = load_planner_defaults()['rk4_max_step_s']
     expected = plan(RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9,
                                  aircraft.reference_mass_kg, 'b747'),

@@ -18,6 +18,7 @@ def b747():
 def zagreb_london(b747):
     """Return the seed's case: Zagreb-London, 11000 m, Mach 0.9, 283175.7 kg, flat + rotating."""
     routes, default = load_routes()
-    (lat1, lon1), (lat2, lon2) = routes[default]
+    (lat1, lon1), (lat2, lon2) = (routes[default].origin.position_deg,
+                                  routes[default].destination.position_deg)
     return RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, b747.reference_mass_kg, 'b747',
                         ('flat', 'rotating_sphere'), route_id='zagreb_london')
