@@ -185,7 +185,8 @@ def test_messages_grouped_by_route(calm_plan, wind_plan):
 
 def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
     """A bag written by the logger's own bag writer (no nodes needed), drawn per route_id."""
-    from cruise_planner.conversion import messages as convert, logger_node
+    from cruise_planner.conversion import messages as convert
+    from cruise_planner.nodes import logger_node
     from cruise_planner.interface import plan_topic_qos
     from rclpy.serialization import serialize_message
     parts = logger_node.BagParts(logger_node.build_typestore(), plan_topic_qos())
