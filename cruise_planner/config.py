@@ -10,15 +10,22 @@ from dataclasses import dataclass
 import os
 import re
 
+from cruise_planner.interface import PACKAGE
 from cruise_planner.physics.aircraft import aircraft_from_mapping
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.share_dirs import package_share_dir
 import yaml
 
 _NAME = re.compile(r'^[a-z0-9_][a-z0-9_.-]{0,63}$')
 
 
 def config_dir():
-    """Return the config directory: $CRUISE_PLANNER_CONFIG_DIR, the source tree's, or the share."""
+    """
+    Return the config directory: $CRUISE_PLANNER_CONFIG_DIR, the source tree's, or the share.
+
+    The installed share directory (``<prefix>/share/cruise_planner/config``) is found with
+    the ament index when it is set, else relative to where this package is installed.
+    """
     override = os.environ.get('CRUISE_PLANNER_CONFIG_DIR')
     if override:
         return override
@@ -26,11 +33,8 @@ def config_dir():
     source_tree = os.path.join(os.path.dirname(here), 'config')
     if os.path.isdir(source_tree):
         return source_tree
-    try:
-        from ament_index_python.packages import get_package_share_directory
-        return os.path.join(get_package_share_directory('cruise_planner'), 'config')
-    except (ImportError, LookupError):
-        return source_tree
+    share = package_share_dir(PACKAGE, 'config')
+    return str(share / 'config') if share is not None else source_tree
 
 
 def _read_yaml(path):

@@ -77,3 +77,19 @@ def test_colcon_builds_both_packages(tmp_path):
     # ROS-style executables (setup.cfg): where `ros2 run` and launch look for them.
     for script in ('planner_node', 'logger_node', 'cruise-planner'):
         assert (package / 'lib' / 'cruise_planner' / script).is_file(), script
+
+    # Without any environment (no AMENT_PREFIX_PATH, nothing sourced), the installed
+    # packages find their config and message definitions in their own install prefixes.
+    probe = ('from cruise_planner.config import config_dir\n'
+             'from cruise_planner.recording.typestore import message_definition_dir\n'
+             'print(config_dir()); print(message_definition_dir())\n')
+    python_path = os.pathsep.join(str(install / name / PY_SITE)
+                                  for name in ('cruise_planner', 'cruise_planner_msgs'))
+    found = subprocess.run([str(VENV / 'bin' / 'python'), '-c', probe], cwd=tmp_path,
+                           env={'PATH': '/usr/bin:/bin', 'HOME': str(tmp_path),
+                                'PYTHONPATH': python_path},
+                           capture_output=True, text=True, timeout=60)
+    assert found.returncode == 0, found.stderr
+    assert found.stdout.split() == [
+        str((package / 'share' / 'cruise_planner' / 'config').resolve()),
+        str((install / 'cruise_planner_msgs' / 'share' / 'cruise_planner_msgs' / 'msg').resolve())]

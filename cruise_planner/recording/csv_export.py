@@ -1,0 +1,85 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+One CSV per recorded trajectory: ``<recording>/csv/<route_id>_<earth_model>.csv``.
+
+A header row of the Trajectory message's float64[] field names (their names carry the units),
+then one row per sample, each value in Python's shortest round-trip repr (it reads back
+exactly). The same route and model again get ``_2``, ``_3`` ... Each file is written to a
+temporary name and renamed, so a CSV is complete or absent.
+"""
+
+import csv
+import io
+import os
+from pathlib import Path
+import re
+
+from cruise_planner import interface
+from rosbags.interfaces import Nodetype
+from rosbags.typesys.store import Typestore
+
+TRAJECTORY_TYPE = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
+CSV_FOLDER = 'csv'
+#: Longest file-name stem taken from a route id or model name [characters].
+MAX_NAME_CHARS = 80
+
+
+def safe_file_stem(text: str) -> str:
+    """Make a route id or model name safe as a file name (letters, digits, ``._-``)."""
+    stem = re.sub(r'[^A-Za-z0-9._-]', '_', text)[:MAX_NAME_CHARS].strip('.')
+    return stem or 'unnamed'
+
+
+def float_sequence_fields(typestore: Typestore, msgtype: str = TRAJECTORY_TYPE) -> list:
+    """Return the names of a message type's float64[] fields, in .msg order."""
+    _, fields = typestore.fielddefs[msgtype]
+    return [name for name, (node, detail) in fields
+            if node == Nodetype.SEQUENCE and detail[0] == (Nodetype.BASE, ('float64', 0))]
+
+
+def trajectory_csv_text(message, columns) -> str:
+    """Return the CSV text of a decoded Trajectory: a header row of columns, rows of samples."""
+    arrays = [getattr(message, name) for name in columns]
+    lengths = {len(array) for array in arrays}
+    if len(lengths) > 1:
+        raise ValueError(f'trajectory arrays differ in length: {sorted(lengths)}')
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator='\n')
+    writer.writerow(columns)
+    for row in zip(*arrays):
+        writer.writerow([repr(float(value)) for value in row])
+    return out.getvalue()
+
+
+class TrajectoryCsvExport:
+    """Writes the CSV of each serialized Trajectory (CDR bytes) it is given; one per run."""
+
+    def __init__(self, typestore: Typestore):
+        """Keep the typestore that decodes the messages; no name is taken yet."""
+        self._typestore = typestore
+        self._columns = float_sequence_fields(typestore)
+        self._taken = set()
+
+    def write(self, recording_dir, data: bytes) -> Path:
+        """
+        Write ``recording_dir/csv/<route_id>_<earth_model>[_n].csv``; return its path.
+
+        Raises OSError (the path in it) or ValueError (arrays of different lengths); a name
+        tried once is not used again in this run.
+        """
+        message = self._typestore.deserialize_cdr(data, TRAJECTORY_TYPE)
+        stem = f'{safe_file_stem(message.route_id)}_{safe_file_stem(message.earth_model)}'
+        folder = Path(recording_dir) / CSV_FOLDER
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / f'{stem}.csv'
+        number = 1
+        while path.exists() or path in self._taken:
+            number += 1
+            path = folder / f'{stem}_{number}.csv'
+        self._taken.add(path)
+        text = trajectory_csv_text(message, self._columns)
+        tmp = folder / f'.{path.name}.tmp'
+        tmp.write_text(text, encoding='utf-8')
+        os.replace(tmp, path)
+        return path
