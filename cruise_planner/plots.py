@@ -559,7 +559,7 @@ def plan_sets_from_messages(trajectories, summaries=()):
 
 def load_bag(path):
     """Read the plot sets of a bag recorded by the logger node (one set per route_id)."""
-    from cruise_planner.bag_reading import read_plan_messages
+    from cruise_planner.recording.bag_reader import read_plan_messages
     messages = read_plan_messages(path)
     trajectories, summaries = _messages_by_kind(messages)
     if not trajectories:

@@ -185,11 +185,12 @@ def test_messages_grouped_by_route(calm_plan, wind_plan):
 
 def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
     """A bag written by the logger's own bag writer (no nodes needed), drawn per route_id."""
+    from cruise_planner import interface
     from cruise_planner.conversion import messages as convert
-    from cruise_planner.nodes import logger_node
-    from cruise_planner.interface import plan_topic_qos
+    from cruise_planner.recording.bag_writer import bag_qos, BagWriter
+    from cruise_planner.recording.typestore import build_typestore
     from rclpy.serialization import serialize_message
-    parts = logger_node.BagParts(logger_node.build_typestore(), plan_topic_qos())
+    bag = BagWriter(tmp_path / 'bag', build_typestore(), [bag_qos(interface.plan_topic_qos())])
     header = convert.make_header()
     stamp = 1
     for route_plan in (calm_plan, wind_plan):
@@ -200,10 +201,10 @@ def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
                     ('trajectory', convert.trajectory_msg(result.trajectory, route_id,
                                                           result.earth_model, header)),
                     ('summary', convert.summary_msg(result.summary, route_id, header))):
-                topic, _, msgtype = logger_node.TOPICS[key]
-                batch.append((topic, msgtype, stamp, serialize_message(msg)))
+                batch.append((interface.planner_endpoint(key), interface.RECORDABLE_TOPICS[key],
+                              stamp, serialize_message(msg)))
                 stamp += 1
-        parts.write(tmp_path / 'bag', batch)
+        bag.write_split(batch)
     files = plots.plot_command(str(tmp_path / 'bag'), str(tmp_path / 'figures'))
     expected = sorted(f'{route_id}_{name}' for route_id in ('zagreb_london', 'zagreb_london_wind')
                       for name in FIGURES)

@@ -1,104 +1,71 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The logger node ``cruise_logger``: records the plan topics to rosbag2 (MCAP) bags and CSV.
+The logger node ``cruise_logger``: records the planner's plan topics into one bag and CSVs.
 
-Subscribes to ``/cruise_planner/trajectory``, ``/cruise_planner/heading`` and
-``/cruise_planner/summary`` with the plan-topic QoS (reliable, transient local: the latest
-plans published before the logger started are received too), as serialized subscriptions:
-the CDR bytes are recorded exactly as they arrived, never re-encoded.
+Subscribes to the ``trajectory``, ``heading`` and ``summary`` topics of the planner node named
+by the ``planner_node`` parameter (names from :mod:`cruise_planner.interface`) with the
+plan-topic QoS (reliable, transient local: plans published before the logger started are
+received too), as serialized subscriptions: the CDR bytes are recorded exactly as received.
 
-Layout of ``output_dir`` (parameter, default ``out/bags/<UTC timestamp>``)::
+``output_dir`` (default ``out/bags/<UTC timestamp>``) is one rosbag2 bag
+(:mod:`cruise_planner.recording.bag_writer`: metadata.yaml and MCAP splits with the message
+definitions embedded), plus ``csv/<route_id>_<earth_model>.csv`` per received trajectory
+(:mod:`cruise_planner.recording.csv_export`). A logger restarted on the same output_dir
+continues its bag: new splits after the earlier ones, which are never rewritten.
 
-    output_dir/
-        part_000001/            a complete rosbag2 bag (metadata.yaml version 9 + one MCAP file
-            metadata.yaml       with the message definitions embedded as MCAP schemas, so
-            part_000001.mcap    ``ros2 bag info``, Foxglove or rosbags decode it without this
-        part_000002/            package), holding one group of messages
-        ...
-        csv/<route_id>_<earth_model>.csv    one per received trajectory (``_2``, ``_3`` ... when
-                                            the same route and model come again)
+Contract:
 
-Design for SIGKILL. rosbags' MCAP writer keeps everything in memory until a 1 MiB chunk fills
-or the file is closed, and writes metadata.yaml only at close, so a bag left open is lost when
-the process is killed. Here no bag stays open: callbacks only queue the bytes; one writer
-thread takes the queued messages of one plan (same header stamp: the planner stamps a plan
-once), writes them into a new bag in ``output_dir/.incomplete-<pid>/``, closes it and renames
-the finished directory into ``output_dir`` (an atomic rename: a part is complete or absent).
-A plan is written as soon as a message of a newer plan arrives, else ``GROUP_LINGER_S``
-(0.05 s) after its first message, so the plan's burst (every model, three topics) lands in one
-part; when the writer lags behind (a burst of plans), all complete plans queued go into one part.
+- One plan (the messages of one header stamp) goes into one split, written once a message of
+  a newer plan arrives, else ``GROUP_LINGER_S`` after its first message; when the writer lags
+  behind, every complete plan queued goes into one split.
+- Callbacks only queue the bytes; one writer thread writes. A SIGKILL loses at most the plan
+  being received (and the split being written at that instant); every split listed before
+  stays readable. SIGINT/SIGTERM: ``close()`` writes everything queued.
+- A disk or permission error (bag or CSV) is logged with the path and errno; the node keeps
+  running. A split that could not be written stays queued and is retried every
+  ``RETRY_INTERVAL_S``, up to ``MAX_PENDING_BYTES`` (beyond that the oldest messages are
+  dropped, with an error); a CSV that could not be written is logged and skipped.
 
-Bound: a SIGKILL loses at most the plan being received at that moment (the newest plan is
-held for ``GROUP_LINGER_S`` after its first message) and the part being written at that instant
-(a part takes ~25-60 ms to write here, mostly rosbags' YAML metadata; Zagreb-London:
-~93 KB MCAP + 2.5 KB metadata.yaml per plan). So between plans nothing is lost; in a burst of
-plans, also those received during the last part write. Every part closed before stays
-readable. (Data handed to the kernel survives a SIGKILL; there is no fsync, so a power loss
-may lose more.)
-
-SIGINT/SIGTERM: spinning stops, ``close()`` lets the writer thread write everything queued and
-joins it: every received message is in a bag.
-
-A disk or permission error (bag or CSV) is logged with the path and errno; the node keeps running.
-A part that could not be written stays queued and is retried every ``RETRY_INTERVAL_S`` (up to
-``MAX_PENDING_BYTES``; beyond that the oldest messages are dropped, with an error); a CSV that
-could not be written is logged and skipped (its trajectory is still in the bag).
-
-``cruise_planner.bag_reading.read_plan_messages(output_dir)`` reads all parts back in order.
+Measurements behind these numbers: docs/design-notes.md, "Recording".
 """
 
-import csv
 import datetime
 import errno
-import io
 import os
 from pathlib import Path
-import re
-import shutil
 import struct
-import sys
 import threading
 import time
 
-from ament_index_python.packages import get_package_share_directory, PackageNotFoundError
 from cruise_planner import interface
 from cruise_planner.interface import plan_topic_qos
 from cruise_planner.nodes.spin import run_node
+from cruise_planner.recording.bag_writer import bag_qos, BagWriteError, BagWriter
+from cruise_planner.recording.csv_export import TrajectoryCsvExport
+from cruise_planner.recording.typestore import build_typestore
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
-from rclpy.exceptions import ParameterException
+from rclpy.exceptions import InvalidTopicNameException, ParameterException
 from rclpy.node import Node
-from rclpy.serialization import deserialize_message
-from rosbags.interfaces import Qos as BagQos
-from rosbags.interfaces import (QosDurability, QosHistory, QosLiveliness, QosReliability,
-                                QosTime)
-from rosbags.rosbag2 import StoragePlugin, Writer
-from rosbags.rosbag2.errors import WriterError
-from rosbags.typesys import get_types_from_msg, get_typestore, Stores
+from rclpy.validate_full_topic_name import validate_full_topic_name
 
 NODE_NAME = interface.LOGGER_NODE
-MSG_PACKAGE = interface.MSG_PACKAGE
-_CLASSES = {interface.TRAJECTORY_TOPIC: Trajectory, interface.HEADING_TOPIC: HeadingProfile,
-            interface.SUMMARY_TOPIC: RouteSummary}
-# Short name -> (topic, rclpy message class, rosbag2 type name).
-TOPICS = {short: (interface.planner_endpoint(short), _CLASSES[short], msgtype)
-          for short, msgtype in interface.RECORDABLE_TOPICS.items()}
-# Definitions registered in the typestore, dependencies first.
-MSG_NAMES = interface.RECORDED_MESSAGE_NAMES
+#: Short topic name -> (rclpy message class, rosbag2 message type).
+TOPIC_TYPES = {
+    short: ({interface.TRAJECTORY_TOPIC: Trajectory, interface.HEADING_TOPIC: HeadingProfile,
+             interface.SUMMARY_TOPIC: RouteSummary}[short], msgtype)
+    for short, msgtype in interface.RECORDABLE_TOPICS.items()}
 SUBSCRIPTION_DEPTH = interface.PLAN_SUBSCRIPTION_DEPTH
-# Time the writer waits after the first queued message, so one plan lands in one part [s].
+# Time the writer waits after the first queued message, so one plan lands in one split [s].
 GROUP_LINGER_S = 0.05
-# Retry interval of a part that could not be written (disk or permission error) [s].
+# Retry interval of a split that could not be written (disk or permission error) [s].
 RETRY_INTERVAL_S = 1.0
 # Largest amount of unwritten message data kept for retrying [bytes].
 MAX_PENDING_BYTES = 256 * 2**20
 # Longest wait in close() for the writer thread to finish [s].
 CLOSE_TIMEOUT_S = 30.0
-PART_PATTERN = re.compile(r'^part_(\d+)$')
 MAX_PATH_CHARS = 4096
-# Longest file-name stem taken from a route id or model name [characters].
-MAX_NAME_CHARS = 80
 
 
 def default_output_dir(now=None):
@@ -108,18 +75,12 @@ def default_output_dir(now=None):
 
 
 def describe_os_error(error):
-    """Describe an OSError (or a rosbags WriterError) in one line with its path and errno."""
+    """Describe an OSError (or a bag error) in one line with its path and errno."""
     if isinstance(error, OSError) and error.errno is not None:
         code = errno.errorcode.get(error.errno, str(error.errno))
         where = error.filename if error.filename is not None else '?'
         return f'{where}: [{code} {error.errno}] {error.strerror}'
     return str(error)
-
-
-def safe_file_stem(text):
-    """Make a route id or model name safe as a file name (letters, digits, ``._-``)."""
-    stem = re.sub(r'[^A-Za-z0-9._-]', '_', text)[:MAX_NAME_CHARS].strip('.')
-    return stem or 'unnamed'
 
 
 def header_stamp(data):
@@ -135,6 +96,11 @@ def header_stamp(data):
     return struct.unpack_from('<iI' if data[1] & 1 else '>iI', data, 4)
 
 
+def topic_names(planner_node=interface.PLANNER_NODE):
+    """Return {short name: full topic name} of the recordable topics of a planner node."""
+    return {short: interface.planner_endpoint(short, planner_node) for short in TOPIC_TYPES}
+
+
 def validate_output_dir(value):
     """Return None if value is an acceptable output_dir, else the reason."""
     if not isinstance(value, str):
@@ -148,17 +114,31 @@ def validate_output_dir(value):
     return None
 
 
-def normalize_topics(values):
+def validate_planner_node(value):
+    """Return None if value names a node whose topics can be subscribed to, else the reason."""
+    if not isinstance(value, str) or not value.strip('/'):
+        return 'must be a node name such as cruise_planner or /fleet/cruise_planner'
+    try:
+        validate_full_topic_name(interface.planner_endpoint(interface.TRAJECTORY_TOPIC, value))
+    except InvalidTopicNameException as error:
+        reason = str(error).splitlines()[0]
+        return f'{value!r} is not a valid node name ({reason})'
+    return None
+
+
+def normalize_topics(values, planner_node=interface.PLANNER_NODE):
     """
     Map topic names (short ``trajectory`` or full ``/cruise_planner/trajectory``) to keys.
 
-    Raises ValueError naming the bad entry and the allowed names.
+    Full names are those of planner_node. Raises ValueError naming the bad entry and the
+    allowed names.
     """
-    allowed = ', '.join(f'{key} ({topic})' for key, (topic, _, _) in TOPICS.items())
-    full = {topic: key for key, (topic, _, _) in TOPICS.items()}
+    names = topic_names(planner_node)
+    allowed = ', '.join(f'{key} ({topic})' for key, topic in names.items())
+    full = {topic: key for key, topic in names.items()}
     keys = []
     for value in values:
-        key = value if value in TOPICS else full.get(value)
+        key = value if value in names else full.get(value)
         if key is None:
             raise ValueError(f'unknown topic {value!r}; allowed: {allowed}')
         if key in keys:
@@ -169,129 +149,8 @@ def normalize_topics(values):
     return keys
 
 
-def build_typestore():
-    """Jazzy typestore plus the cruise_planner_msgs definitions from their installed .msg files."""
-    try:
-        share = Path(get_package_share_directory(MSG_PACKAGE))
-    except (PackageNotFoundError, KeyError, ValueError):
-        share = Path(sys.prefix) / 'share' / MSG_PACKAGE
-    typestore = get_typestore(Stores.ROS2_JAZZY)
-    types = {}
-    for name in MSG_NAMES:
-        text = (share / 'msg' / f'{name}.msg').read_text(encoding='utf-8')
-        types.update(get_types_from_msg(text, f'{MSG_PACKAGE}/msg/{name}'))
-    typestore.register(types)
-    return typestore
-
-
-def bag_qos(profile):
-    """Convert an rclpy QoS profile to rosbags form (the bag's offered_qos_profiles)."""
-    return BagQos(history=QosHistory(int(profile.history)), depth=int(profile.depth),
-                  reliability=QosReliability(int(profile.reliability)),
-                  durability=QosDurability(int(profile.durability)),
-                  deadline=QosTime(0, 0), lifespan=QosTime(0, 0),
-                  liveliness=QosLiveliness.AUTOMATIC, liveliness_lease_duration=QosTime(0, 0),
-                  avoid_ros_namespace_conventions=False)
-
-
-def trajectory_csv_text(msg):
-    """
-    Return the CSV text of a Trajectory: a header row of array names (with units), rows of samples.
-
-    Values are written with Python's shortest round-trip repr, so they read back exactly.
-    """
-    names = [name for name, kind in msg.get_fields_and_field_types().items()
-             if kind == 'sequence<double>']
-    columns = [getattr(msg, name) for name in names]
-    lengths = {len(column) for column in columns}
-    if len(lengths) > 1:
-        raise ValueError(f'trajectory arrays differ in length: {sorted(lengths)}')
-    out = io.StringIO()
-    writer = csv.writer(out, lineterminator='\n')
-    writer.writerow(names)
-    for row in zip(*columns):
-        writer.writerow([repr(float(value)) for value in row])
-    return out.getvalue()
-
-
-class BagParts:
-    """
-    Writes groups of serialized messages as complete rosbag2 bags ("parts") in one directory.
-
-    Plain Python (no ROS): one instance per logger, used by the writer thread only.
-    """
-
-    def __init__(self, typestore, qos_profile):
-        """Keep the typestore (message definitions) and the QoS recorded as offered."""
-        self.typestore = typestore
-        self.offered_qos = [bag_qos(qos_profile)]
-        self._next_index = {}
-
-    def _index(self, output_dir):
-        """Next free part number in output_dir (continues an existing directory's numbering)."""
-        if output_dir not in self._next_index:
-            highest = 0
-            if output_dir.is_dir():
-                for entry in output_dir.iterdir():
-                    match = PART_PATTERN.match(entry.name)
-                    if match:
-                        highest = max(highest, int(match.group(1)))
-            self._next_index[output_dir] = highest + 1
-        return self._next_index[output_dir]
-
-    def write(self, output_dir, messages):
-        """
-        Write messages [(topic, msgtype, timestamp_ns, bytes)] as one new part; its path.
-
-        The bag is written in ``output_dir/.incomplete-<pid>/`` and renamed into output_dir
-        once closed. Raises OSError or WriterError (nothing is left half-written in output_dir).
-        """
-        output_dir = Path(output_dir)
-        staging = output_dir / f'.incomplete-{os.getpid()}'
-        index = self._index(output_dir)
-        while (output_dir / f'part_{index:06d}').exists():
-            index += 1
-        name = f'part_{index:06d}'
-        tmp = staging / name
-        if tmp.exists():
-            shutil.rmtree(tmp)
-        staging.mkdir(parents=True, exist_ok=True)
-        writer = Writer(tmp, version=9, storage_plugin=StoragePlugin.MCAP)
-        writer.set_custom_data('cruise_planner.part', name)
-        writer.open()
-        try:
-            connections = {}
-            for topic, msgtype, timestamp_ns, data in messages:
-                if topic not in connections:
-                    connections[topic] = writer.add_connection(
-                        topic, msgtype, typestore=self.typestore,
-                        offered_qos_profiles=self.offered_qos)
-                writer.write(connections[topic], timestamp_ns, data)
-            writer.close()
-        except BaseException:
-            writer.abort()
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise
-        final = output_dir / name
-        os.rename(tmp, final)
-        self._next_index[output_dir] = index + 1
-        return final
-
-    def used_dirs(self):
-        """Return the output directories parts were written to (or tried)."""
-        return list(self._next_index)
-
-    @staticmethod
-    def remove_staging(output_dir):
-        """Remove this process's (empty) staging directory, if any."""
-        try:
-            (Path(output_dir) / f'.incomplete-{os.getpid()}').rmdir()
-        except OSError:
-            pass
-
-
 class CruiseLogger(Node):
-    """Records the plan topics into rosbag2 (MCAP) bag parts and one CSV per trajectory."""
+    """Records the plan topics into one rosbag2 (MCAP) bag and one CSV per trajectory."""
 
     def __init__(self, **node_options):
         """
@@ -306,20 +165,24 @@ class CruiseLogger(Node):
         self._queued_bytes = 0
         self._stopping = False
         self._subs = {}
-        self._csv_names = set()
-        self.recorded = 0         # messages in closed parts
+        self._bags = {}
+        self.recorded = 0         # messages in written splits
         self.dropped = 0
         self.add_on_set_parameters_callback(self._validate_parameters)
         try:
             self.declare_parameter('output_dir', '', ParameterDescriptor(
                 type=ParameterType.PARAMETER_STRING,
-                description='Directory of the recording (one complete rosbag2 MCAP bag per '
-                            'message group, part_NNNNNN/, and csv/). Empty: '
-                            'out/bags/<UTC timestamp>. Changing it sends later parts there.'))
-            self.declare_parameter('topics', list(TOPICS), ParameterDescriptor(
+                description='The recording: one rosbag2 MCAP bag (metadata.yaml and splits) '
+                            'and csv/. Empty: out/bags/<UTC timestamp>. An existing bag is '
+                            'continued. Changing it sends later splits there.'))
+            self.declare_parameter('planner_node', interface.PLANNER_NODE, ParameterDescriptor(
+                type=ParameterType.PARAMETER_STRING,
+                description='The planner node whose topics are recorded (with its namespace, '
+                            'e.g. /fleet/cruise_planner).'))
+            self.declare_parameter('topics', list(TOPIC_TYPES), ParameterDescriptor(
                 type=ParameterType.PARAMETER_STRING_ARRAY,
                 description='Topics to record: any of trajectory, heading, summary (or their '
-                            'full names /cruise_planner/...), no duplicates, at least one.'))
+                            'full names /<planner_node>/...), no duplicates, at least one.'))
             self.declare_parameter('write_csv', True, ParameterDescriptor(
                 type=ParameterType.PARAMETER_BOOL,
                 description='Also write csv/<route_id>_<earth_model>.csv per trajectory.'))
@@ -328,16 +191,19 @@ class CruiseLogger(Node):
         output_dir = self.get_parameter('output_dir').value or default_output_dir()
         self._output_dir = Path(os.path.abspath(output_dir))
         self._write_csv = self.get_parameter('write_csv').value
+        self._planner_node = self.get_parameter('planner_node').value
         self._typestore = build_typestore()
-        self._parts = BagParts(self._typestore, plan_topic_qos())
-        self._apply_topics(normalize_topics(self.get_parameter('topics').value))
+        self._offered_qos = [bag_qos(plan_topic_qos())]
+        self._csv = TrajectoryCsvExport(self._typestore)
+        self._apply_topics(normalize_topics(self.get_parameter('topics').value,
+                                            self._planner_node))
         self.add_post_set_parameters_callback(self._apply_parameters)
         self._check_output_dir()
         self._thread = threading.Thread(target=self._writer_loop, name='bag_writer', daemon=True)
         self._thread.start()
         self.get_logger().info(
-            f'recording {", ".join(TOPICS[k][0] for k in self._subs)} to '
-            f'{self._output_dir} (csv: {"on" if self._write_csv else "off"})')
+            f'recording {", ".join(self._subs)} to {self._output_dir} '
+            f'(csv: {"on" if self._write_csv else "off"})')
 
     @property
     def output_dir(self):
@@ -347,23 +213,34 @@ class CruiseLogger(Node):
     # Parameters -------------------------------------------------------------------------
 
     def _validate_parameters(self, parameters):
-        """Reject bad output_dir/topics values (at declaration, i.e. start, and on set)."""
-        for parameter in parameters:
+        """Reject bad output_dir/planner_node/topics values (at declaration and on set)."""
+        new = {parameter.name: parameter.value for parameter in parameters}
+        planner_node = new.get('planner_node', self._current('planner_node'))
+        if 'planner_node' in new and 'topics' not in new and self.has_parameter('topics'):
+            new['topics'] = self._current('topics')    # full names must fit the new node
+        for name, value in new.items():
             reason = None
-            if parameter.name == 'output_dir':
-                reason = validate_output_dir(parameter.value)
-            elif parameter.name == 'topics':
+            if name == 'output_dir':
+                reason = validate_output_dir(value)
+            elif name == 'planner_node':
+                reason = validate_planner_node(value)
+            elif name == 'topics' and validate_planner_node(planner_node) is None:
                 try:
-                    normalize_topics(list(parameter.value or []))
+                    normalize_topics(list(value or []), planner_node)
                 except ValueError as error:
                     reason = str(error)
             if reason:
-                return SetParametersResult(successful=False,
-                                           reason=f'{parameter.name}: {reason}')
+                return SetParametersResult(successful=False, reason=f'{name}: {reason}')
         return SetParametersResult(successful=True)
 
+    def _current(self, name):
+        """Return a declared parameter's value (planner_node's default before it is)."""
+        if self.has_parameter(name):
+            return self.get_parameter(name).value
+        return interface.PLANNER_NODE if name == 'planner_node' else None
+
     def _apply_parameters(self, parameters):
-        """Apply accepted new values: output_dir for later parts, topics, write_csv."""
+        """Apply accepted new values: output_dir for later splits, topics, write_csv."""
         for parameter in parameters:
             if parameter.name == 'output_dir':
                 with self._lock:
@@ -371,19 +248,25 @@ class CruiseLogger(Node):
                                                             or default_output_dir()))
                 self.get_logger().info(f'recording to {self._output_dir} from now on')
                 self._check_output_dir()
-            elif parameter.name == 'topics':
-                self._apply_topics(normalize_topics(list(parameter.value)))
             elif parameter.name == 'write_csv':
                 self._write_csv = parameter.value
+            elif parameter.name == 'planner_node':
+                self._planner_node = parameter.value
+        if any(p.name in ('topics', 'planner_node') for p in parameters):
+            keys = normalize_topics(self.get_parameter('topics').value, self._planner_node)
+            self._apply_topics(keys)
+            self.get_logger().info(f'recording {", ".join(self._subs)} from now on')
 
     def _apply_topics(self, keys):
-        """Subscribe to the topics named by keys, unsubscribe from the others."""
-        for key in [k for k in self._subs if k not in keys]:
-            self.destroy_subscription(self._subs.pop(key))
-        for key in keys:
-            if key not in self._subs:
-                topic, msg_class, msgtype = TOPICS[key]
-                self._subs[key] = self.create_subscription(
+        """Subscribe to the planner's topics named by keys, unsubscribe from the others."""
+        names = topic_names(self._planner_node)
+        wanted = {names[key]: key for key in keys}
+        for topic in [t for t in self._subs if t not in wanted]:
+            self.destroy_subscription(self._subs.pop(topic))
+        for topic, key in wanted.items():
+            if topic not in self._subs:
+                msg_class, msgtype = TOPIC_TYPES[key]
+                self._subs[topic] = self.create_subscription(
                     msg_class, topic,
                     lambda data, topic=topic, msgtype=msgtype: self._on_message(
                         topic, msgtype, data),
@@ -421,7 +304,7 @@ class CruiseLogger(Node):
 
         A group is one plan (the queued messages with its header stamp). A plan is taken as
         complete once a message of a newer plan has arrived; then every complete plan queued
-        is written together (one part per plan normally, larger parts when the writer lags
+        is written together (one split per plan normally, larger splits when the writer lags
         behind). The newest plan is written when its first message is GROUP_LINGER_S old, or
         at close.
         """
@@ -450,7 +333,7 @@ class CruiseLogger(Node):
             return group
 
     def _writer_loop(self):
-        """Writer thread: write queued groups as parts until close() and the queue is empty."""
+        """Writer thread: write queued groups as splits until close() and the queue is empty."""
         failing = False
         while True:
             with self._lock:
@@ -472,22 +355,45 @@ class CruiseLogger(Node):
                     return
                 self._lock.wait(RETRY_INTERVAL_S)
 
+    def _bag(self, output_dir):
+        if output_dir not in self._bags:
+            self._bags[output_dir] = BagWriter(output_dir, self._typestore, self._offered_qos)
+        return self._bags[output_dir]
+
     def _write_batch(self, output_dir, batch, report=True):
-        """Write one part and the CSVs of its trajectories; False if the part failed."""
+        """Write one split and the CSVs of its trajectories; False if the split failed."""
+        bag = self._bag(output_dir)
         try:
-            self._parts.write(output_dir, [m[:4] for m in batch])
-        except (OSError, WriterError) as error:
+            bag.write_split([m[:4] for m in batch])
+        except (OSError, BagWriteError) as error:
             if report:
                 self.get_logger().error(
-                    f'cannot write bag part in {output_dir}: {describe_os_error(error)}; '
+                    f'cannot write bag split in {output_dir}: {describe_os_error(error)}; '
                     f'{len(batch)} message(s) kept, retrying every {RETRY_INTERVAL_S} s')
             return False
+        finally:
+            self._log_notes(bag)
         self.recorded += len(batch)
         if self._write_csv:
-            for topic, _, _, data, *_ in batch:
-                if topic == TOPICS['trajectory'][0]:
+            trajectory_type = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
+            for _, msgtype, _, data, *_ in batch:
+                if msgtype == trajectory_type:
                     self._write_trajectory_csv(output_dir, data)
         return True
+
+    def _log_notes(self, bag):
+        for note in bag.notes:
+            self.get_logger().warning(note)
+        bag.notes.clear()
+
+    def _write_trajectory_csv(self, output_dir, data):
+        try:
+            self._csv.write(output_dir, data)
+        except OSError as error:
+            self.get_logger().error(f'cannot write CSV in {output_dir}: '
+                                    f'{describe_os_error(error)} (the trajectory is in the bag)')
+        except ValueError as error:
+            self.get_logger().error(f'cannot write CSV in {output_dir}: {error}')
 
     def _requeue(self, batch):
         """Put a failed batch back in front of the queue; drop the oldest beyond the cap."""
@@ -508,37 +414,18 @@ class CruiseLogger(Node):
                 f'{len(self._queue)} received message(s) could not be written to '
                 f'{self._output_dir} and are lost')
 
-    def _write_trajectory_csv(self, output_dir, data):
-        """Write csv/<route_id>_<earth_model>[_n].csv for one serialized Trajectory."""
-        path = None
-        try:
-            msg = deserialize_message(data, Trajectory)
-            stem = f'{safe_file_stem(msg.route_id)}_{safe_file_stem(msg.earth_model)}'
-            csv_dir = Path(output_dir) / 'csv'
-            csv_dir.mkdir(parents=True, exist_ok=True)
-            path = csv_dir / f'{stem}.csv'
-            number = 1
-            while path.exists() or path in self._csv_names:
-                number += 1
-                path = csv_dir / f'{stem}_{number}.csv'
-            self._csv_names.add(path)
-            tmp = csv_dir / f'.{path.name}.tmp'
-            tmp.write_text(trajectory_csv_text(msg), encoding='utf-8')
-            os.replace(tmp, path)
-        except OSError as error:
-            self.get_logger().error(f'cannot write CSV {path or output_dir}: '
-                                    f'{describe_os_error(error)} (the trajectory is in the bag)')
-        except ValueError as error:
-            self.get_logger().error(f'cannot write CSV {path}: {error}')
-
     def close(self):
         """Write every queued message, stop the writer thread (called after spinning stops)."""
         with self._lock:
             self._stopping = True
             self._lock.notify_all()
         self._thread.join(timeout=CLOSE_TIMEOUT_S)
-        for output_dir in self._parts.used_dirs():
-            BagParts.remove_staging(output_dir)
+        for bag in self._bags.values():
+            try:
+                bag.close()
+            except OSError as error:
+                self.get_logger().error(f'cannot write {bag.directory}/metadata.yaml: '
+                                        f'{describe_os_error(error)}')
         self.get_logger().info(f'closed: {self.recorded} message(s) recorded in '
                                f'{self._output_dir}, {self.dropped} dropped')
 

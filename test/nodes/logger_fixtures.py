@@ -23,12 +23,16 @@ VENV_BIN = ROOT / '.venv' / 'bin'
 PYTHON = VENV_BIN / 'python'
 TOPICS = ('/cruise_planner/trajectory', '/cruise_planner/heading', '/cruise_planner/summary')
 
-# Run by `python -I` (no PYTHONPATH, no working directory on sys.path): reads every part of a
-# recording with rosbags and only the definitions stored in the bags, prints JSON lines.
+# Run by `python -I` (no PYTHONPATH, no working directory on sys.path): reads a recording as
+# one bag with rosbags' AnyReader, and each split listed in its metadata.yaml with the `mcap`
+# reader, decoding with only the definitions stored in the files; prints one JSON line.
 ISOLATED_READER = r"""
 import json, sys
 from pathlib import Path
 import numpy as np
+import yaml
+from mcap.reader import make_reader
+from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 
 def plain(value):
@@ -37,6 +41,8 @@ def plain(value):
     if hasattr(value, '__dataclass_fields__'):
         return {k: plain(getattr(value, k)) for k in value.__dataclass_fields__
                 if k != '__msgtype__'}
+    if hasattr(value, '__slots__') and not isinstance(value, (str, bytes)):
+        return {k: plain(getattr(value, k)) for k in value.__slots__}
     if isinstance(value, (list, tuple)):
         return [plain(v) for v in value]
     if isinstance(value, np.generic):
@@ -44,14 +50,21 @@ def plain(value):
     return value
 
 root = Path(sys.argv[1])
-parts = sorted(p for p in root.iterdir()
-               if not p.name.startswith('.') and (p / 'metadata.yaml').is_file())
-out = {'parts': [p.name for p in parts], 'messages': [], 'storage': []}
-with AnyReader(parts) as reader:
+info = yaml.safe_load((root / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+out = {'metadata': info, 'splits': info['relative_file_paths'],
+       'mcap_files': sorted(p.name for p in root.glob('*.mcap')),
+       'messages': [], 'storage': [], 'mcap_messages': []}
+with AnyReader([root]) as reader:
     for c in reader.connections:
         out['storage'].append([c.topic, c.msgtype, c.msgdef.format.name, c.digest])
     for c, t, raw in reader.messages():
         out['messages'].append([c.topic, t, plain(reader.deserialize(raw, c.msgtype))])
+for name in info['relative_file_paths']:
+    with open(root / name, 'rb') as stream:
+        mcap = make_reader(stream, decoder_factories=[DecoderFactory()])
+        for schema, channel, message, decoded in mcap.iter_decoded_messages():
+            out['mcap_messages'].append([name, channel.topic, message.log_time,
+                                         schema.encoding, plain(decoded)])
 out['imported'] = sorted(m for m in sys.modules if m.split('.')[0] in
                          ('cruise_planner', 'cruise_planner_msgs', 'rclpy'))
 print(json.dumps(out))
@@ -223,36 +236,38 @@ def fingerprint(topic, plain):
 
 
 def read_bag_isolated(output_dir):
-    """Read a recording in a `python -I` child that imports neither ROS nor this package."""
+    """
+    Read a recording in a `python -I` child that imports neither ROS nor this package.
+
+    Checks that the `mcap` reader decodes every listed split to the same messages as rosbags.
+    """
     env = {'PATH': os.environ.get('PATH', ''), 'HOME': os.environ.get('HOME', '/tmp')}
     done = subprocess.run([str(PYTHON), '-I', '-c', ISOLATED_READER, str(output_dir)],
                           env=env, cwd='/', capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     result = json.loads(done.stdout.strip().splitlines()[-1])
     assert result['imported'] == [], result['imported']
+    assert {encoding for *_, encoding, _ in result['mcap_messages']} <= {'ros2msg'}
+    mcap = [[topic, stamp, msg] for _, topic, stamp, _, msg in result['mcap_messages']]
+    differences = field_differences(result['messages'], mcap)
+    assert not differences, f'the mcap reader decodes differently: {differences}'
     return result
 
 
 def recorded_count(output_dir):
-    """Count the messages in the finished parts of a recording (from their metadata.yaml)."""
+    """Count the messages a recording's metadata.yaml lists (0 before the first split)."""
     import yaml
-    total = 0
-    root = Path(output_dir)
-    if not root.is_dir():
+    meta = Path(output_dir) / 'metadata.yaml'
+    if not meta.is_file():
         return 0
-    for part in root.iterdir():
-        meta = part / 'metadata.yaml'
-        if not part.name.startswith('.') and meta.is_file():
-            info = yaml.safe_load(meta.read_text())['rosbag2_bagfile_information']
-            total += info['message_count']
-    return total
+    return yaml.safe_load(meta.read_text())['rosbag2_bagfile_information']['message_count']
 
 
 class PlanClient:
     """In-process rclpy node: subscribes to the plan topics (before any plan) and calls plans."""
 
-    def __init__(self, domain_id):
-        """Start an rclpy context on domain_id with the subscriber and the service client."""
+    def __init__(self, domain_id, planner_node='cruise_planner'):
+        """Start an rclpy context on domain_id: subscriber and client of planner_node's."""
         import rclpy
         from rclpy.context import Context
         from rclpy.executors import SingleThreadedExecutor
@@ -267,12 +282,14 @@ class PlanClient:
         rclpy.init(context=self.context, domain_id=domain_id,
                    signal_handler_options=SignalHandlerOptions.NO)
         self.node = rclpy.create_node('logger_test_client', context=self.context)
-        self.received = {topic: [] for topic in TOPICS}
+        self.topics = tuple(f'/{planner_node}/{short}'
+                            for short in ('trajectory', 'heading', 'summary'))
+        self.received = {topic: [] for topic in self.topics}
         self._lock = threading.Lock()
-        for topic, kind in zip(TOPICS, (Trajectory, HeadingProfile, RouteSummary)):
+        for topic, kind in zip(self.topics, (Trajectory, HeadingProfile, RouteSummary)):
             self.node.create_subscription(kind, topic, lambda m, t=topic: self._on(t, m),
                                           plan_topic_qos())
-        self.client = self.node.create_client(PlanRoute, '/cruise_planner/plan_route')
+        self.client = self.node.create_client(PlanRoute, f'/{planner_node}/plan_route')
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._thread = threading.Thread(target=self._spin, daemon=True)
@@ -302,13 +319,13 @@ class PlanClient:
         assert self.client.wait_for_service(timeout_sec=60.0), 'no plan_route service'
         from cruise_planner.nodes.service_handshake import handshake
         handshake(self.client, wait_until_done)
-        before = {topic: self.count(topic) for topic in TOPICS}
+        before = {topic: self.count(topic) for topic in self.topics}
         future = self.client.call_async(self.PlanRoute.Request())
         wait_for(future.done, timeout, message='the plan_route response')
         response = future.result()
         assert response.success, response.message
         models = len(response.trajectories)
-        wait_for(lambda: all(self.count(t) >= before[t] + models for t in TOPICS), 10.0,
+        wait_for(lambda: all(self.count(t) >= before[t] + models for t in self.topics), 10.0,
                  message='the plan messages at the test subscriber')
         return response
 

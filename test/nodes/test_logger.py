@@ -4,9 +4,10 @@
 Logger node tests: the planner and the logger as separate processes.
 
 The module runs on its own ROS_DOMAIN_ID (conftest's ``ros_domain``, localhost discovery).
-The bag is read back in a ``python -I`` child process with rosbags and only the definitions
-stored in the bag (no import of cruise_planner, cruise_planner_msgs or rclpy there), and
-compared field by field with what a test subscriber received.
+The bag is read back in a ``python -I`` child process with rosbags (the directory as one bag)
+and the ``mcap`` reader (each split), with only the definitions stored in the bag (no import
+of cruise_planner, cruise_planner_msgs or rclpy there), and compared field by field with what
+a test subscriber received.
 """
 
 import csv
@@ -60,14 +61,25 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
     # The late-joining logger records the earlier plan (transient local).
     lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0,
                 message='the plan published before the logger started, on disk')
-    for _ in range(3):
+    for plans in range(2, 5):
         client.plan()
-    time.sleep(0.5)                                # let the logger receive the last messages
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6 * plans, 20.0,
+                    message=f'plan {plans} on disk')
     assert logger.stop(signal.SIGTERM) == 0, logger.output()
     assert 'Traceback' not in logger.output()
 
     bag = lf.read_bag_isolated(output_dir)
-    assert bag['parts'], 'no bag part written'
+    # One bag: one metadata.yaml whose split list is every MCAP file there, one per plan.
+    assert bag['splits'] == bag['mcap_files'] == [f'rec_{i}.mcap' for i in range(4)], bag
+    stamps_of_split = {}
+    for split, _, _, _, msg in bag['mcap_messages']:
+        stamps_of_split.setdefault(split, set()).add(json.dumps(msg['header']['stamp']))
+    assert all(len(stamps) == 1 for stamps in stamps_of_split.values()), stamps_of_split
+    assert [p.name for p in output_dir.rglob('metadata.yaml')] == ['metadata.yaml']
+    assert bag['metadata']['ros_distro'] == 'jazzy'
+    assert bag['metadata']['message_count'] == len(bag['messages']) == 24
+    assert [f['path'] for f in bag['metadata']['files']] == bag['splits']
+    assert [f['message_count'] for f in bag['metadata']['files']] == [6, 6, 6, 6]
     for topic, msgtype, fmt, digest in bag['storage']:
         assert fmt == 'MSG' and digest.startswith('RIHS01_'), (topic, fmt, digest)
     for topic in lf.TOPICS:
@@ -99,7 +111,7 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
 
 @pytest.mark.timeout(60)
 def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, tmp_path):
-    """Each part is a rosbag2 v9 MCAP bag; its type hashes equal rosidl's (ros2 bag play)."""
+    """The bag is rosbag2 v9 MCAP; its type hashes equal rosidl's (what ros2 bag play checks)."""
     import yaml
     output_dir = tmp_path / 'rec'
     procs.planner()
@@ -108,19 +120,22 @@ def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, t
     _wait_logger_ready(logger)
     lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
     share = lf.ROOT / '.venv' / 'share' / 'cruise_planner_msgs' / 'msg'
-    for part in sorted(output_dir.glob('part_*')):
-        info = yaml.safe_load((part / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
-        assert info['version'] == 9 and info['storage_identifier'] == 'mcap'
-        for path in info['relative_file_paths']:
-            assert (part / path).read_bytes()[:8] == b'\x89MCAP0\r\n'
-        for entry in info['topics_with_message_count']:
-            meta = entry['topic_metadata']
-            assert meta['serialization_format'] == 'cdr'
-            assert meta['offered_qos_profiles'][0]['durability'] == 'transient_local'
-            name = meta['type'].rsplit('/', 1)[1]
-            description = json.loads((share / f'{name}.json').read_text())
-            hashes = {h['type_name']: h['hash_string'] for h in description['type_hashes']}
-            assert meta['type_description_hash'] == hashes[meta['type']]
+    info = yaml.safe_load((output_dir / 'metadata.yaml').read_text())
+    info = info['rosbag2_bagfile_information']
+    assert info['version'] == 9 and info['storage_identifier'] == 'mcap'
+    assert info['ros_distro'] == 'jazzy'
+    for path in info['relative_file_paths']:
+        assert (output_dir / path).read_bytes()[:8] == b'\x89MCAP0\r\n'
+    assert {e['topic_metadata']['name']: e['message_count']
+            for e in info['topics_with_message_count']} == dict.fromkeys(lf.TOPICS, 2)
+    for entry in info['topics_with_message_count']:
+        meta = entry['topic_metadata']
+        assert meta['serialization_format'] == 'cdr'
+        assert meta['offered_qos_profiles'][0]['durability'] == 'transient_local'
+        name = meta['type'].rsplit('/', 1)[1]
+        description = json.loads((share / f'{name}.json').read_text())
+        hashes = {h['type_name']: h['hash_string'] for h in description['type_hashes']}
+        assert meta['type_description_hash'] == hashes[meta['type']]
     assert logger.stop(signal.SIGINT) == 0
 
 
@@ -134,7 +149,7 @@ def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, clien
     client.plan()
     logger = procs.logger(bad_dir)
     _wait_logger_ready(logger)
-    lf.wait_for(lambda: 'cannot write bag part' in logger.output(), 20.0,
+    lf.wait_for(lambda: 'cannot write bag split' in logger.output(), 20.0,
                 message='the write error in the log')
     text = logger.output()
     assert str(blocker) in text and 'ENOTDIR' in text, text
@@ -178,6 +193,8 @@ def test_csv_error_does_not_stop_the_bag(procs, client, tmp_path):
     ("output_dir:=' padded '", ['output_dir', 'white space']),
     ('write_csv:=maybe', ['write_csv', 'BOOL']),
     ('output_dir:=7', ['output_dir', 'STRING']),
+    ("planner_node:='fleet planner'", ['planner_node', 'not a valid node name']),
+    ('planner_node:=/', ['planner_node', 'node name']),
 ])
 def test_bad_parameters_at_start_exit_2(procs, tmp_path, argument, words):
     """A bad parameter value at start: exit code 2 and one clear error line."""
@@ -190,6 +207,37 @@ def test_bad_parameters_at_start_exit_2(procs, tmp_path, argument, words):
     for word in words:
         assert word in error_lines[0], error_lines[0]
     assert 'Traceback' not in text
+
+
+@pytest.mark.timeout(90)
+def test_a_planner_under_another_node_name_is_recorded(procs, ros_domain, tmp_path):
+    """planner_node names the planner whose topics are recorded; a bad value is refused."""
+    output_dir = tmp_path / 'rec'
+    procs.start('planner', [lf.VENV_BIN / 'planner_node', '--ros-args',
+                            '-r', '__node:=fleet_planner'])
+    logger = procs.logger(output_dir, '-p', 'planner_node:=fleet_planner')
+    _wait_logger_ready(logger)
+    fleet = lf.PlanClient(ros_domain, planner_node='fleet_planner')
+    try:
+        fleet.plan()
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan')
+        for value, words in (('a b', 'not a valid node name'), ('', 'node name')):
+            result = _set_parameter(fleet, 'planner_node', value)
+            assert not result.successful and words in result.reason, result.reason
+        result = _set_parameter(fleet, 'topics', ['/cruise_planner/heading'])
+        assert not result.successful and 'fleet_planner' in result.reason, result.reason
+        result = _set_parameter(fleet, 'planner_node', 'cruise_planner')
+        assert result.successful, result.reason
+        lf.wait_for(lambda: 'recording /cruise_planner/trajectory' in logger.output(), 10.0,
+                    message='the logger subscribed to the planner under its new name')
+        assert logger.stop(signal.SIGTERM) == 0, logger.output()
+    finally:
+        fleet.close()
+    bag = lf.read_bag_isolated(output_dir)
+    assert sorted({t for t, _, _ in bag['messages']}) == sorted(fleet.topics)
+    for topic in fleet.topics:
+        recorded = [m for t, _, m in bag['messages'] if t == topic]
+        assert not lf.field_differences(fleet.plain(topic), recorded), topic
 
 
 def _set_parameter(client, name, value):
@@ -292,6 +340,7 @@ def test_close_writes_every_queued_message(ros_domain, tmp_path):
     from rclpy.parameter import Parameter
     from rclpy.signals import SignalHandlerOptions
     from cruise_planner.nodes import logger_node
+    from cruise_planner.recording.typestore import build_typestore
     output_dir = tmp_path / 'rec'
     context = rclpy.Context()
     rclpy.init(context=context, domain_id=ros_domain,
@@ -300,11 +349,12 @@ def test_close_writes_every_queued_message(ros_domain, tmp_path):
         node = logger_node.CruiseLogger(context=context, parameter_overrides=[
             Parameter('output_dir', value=str(output_dir))])
         try:
-            typestore = logger_node.build_typestore()
+            typestore = build_typestore()
             header = typestore.types['std_msgs/msg/Header']
             stamp = typestore.types['builtin_interfaces/msg/Time']
             for plan in range(5):
-                for key, (topic, _, msgtype) in logger_node.TOPICS.items():
+                for key, topic in logger_node.topic_names().items():
+                    msgtype = logger_node.TOPIC_TYPES[key][1]
                     values = {'route_id': 'r', 'earth_model': 'flat',
                               'header': header(stamp=stamp(sec=1000 + plan, nanosec=0),
                                                frame_id='enu')}
@@ -318,5 +368,6 @@ def test_close_writes_every_queued_message(ros_domain, tmp_path):
     bag = lf.read_bag_isolated(output_dir)
     assert [m['header']['stamp']['sec'] for t, _, m in bag['messages'] if t == TRAJECTORY] == \
         list(range(1000, 1005))
+    assert bag['splits'] == bag['mcap_files']
     assert len(list((output_dir / 'csv').glob('r_flat*.csv'))) == 5
     assert not list(output_dir.glob('.incomplete-*'))

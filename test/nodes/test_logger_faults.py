@@ -4,8 +4,9 @@
 Logger faults: SIGKILL between and during plans, restart.
 
 The module runs on its own ROS_DOMAIN_ID (conftest's ``ros_domain``, localhost discovery).
-The planner and the loggers run as separate processes; bags are read back in a ``python -I``
-child with rosbags and the definitions stored in the bags only.
+The planner and the loggers run as separate processes; the bag is read back in a ``python -I``
+child with rosbags and the mcap reader and the definitions stored in the bag only. A logger
+restarted on the same output_dir continues the bag (new splits, the earlier ones untouched).
 """
 
 import hashlib
@@ -61,14 +62,14 @@ def _recorded(bag):
     return [lf.fingerprint(topic, msg) for topic, _, msg in bag['messages']]
 
 
-def _part_digests(output_dir):
-    return {p.relative_to(output_dir).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in Path(output_dir).glob('part_*/*')}
+def _split_digests(output_dir):
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in Path(output_dir).glob('*.mcap')}
 
 
 @pytest.mark.timeout(120)
 def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
-    """SIGKILL between plans: the earlier bag is intact; the restart records the latest plan."""
+    """SIGKILL between plans: the bag is intact; the restart continues it with the kept plans."""
     output_dir = tmp_path / 'rec'
     procs.planner()
     first = _start_logger(procs, output_dir, 'logger1')
@@ -83,7 +84,8 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     sent = set().union(*plans.values())
     before = lf.read_bag_isolated(output_dir)
     assert sorted(_recorded(before)) == sorted(sent)      # nothing lost, nothing twice
-    digests = _part_digests(output_dir)
+    assert before['splits'] == before['mcap_files']     # between plans: every split listed
+    digests = _split_digests(output_dir)
 
     # Restart into the same directory: transient local delivers the kept plans again.
     second = _start_logger(procs, output_dir, 'logger2')
@@ -95,10 +97,14 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     time.sleep(0.3)
     assert second.stop(signal.SIGTERM) == 0, second.output()
 
-    after_digests = _part_digests(output_dir)
-    assert {k: after_digests[k] for k in digests} == digests   # earlier parts untouched
+    after_digests = _split_digests(output_dir)
+    assert {k: after_digests[k] for k in digests} == digests   # earlier splits untouched
     after = lf.read_bag_isolated(output_dir)
-    assert set(before['parts']) < set(after['parts'])
+    # The same bag, continued: the earlier splits first, then the restarted logger's.
+    assert after['splits'][:len(before['splits'])] == before['splits']
+    assert len(after['splits']) > len(before['splits'])
+    assert after['splits'] == after['mcap_files']
+    assert after['metadata']['message_count'] == len(after['messages']) == 30
     recorded = _recorded(after)
     for fingerprint in latest:
         assert recorded.count(fingerprint) == 2, 'latest plan not recorded again on restart'
@@ -107,7 +113,7 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
 
 @pytest.mark.timeout(120)
 def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, client, tmp_path):
-    """SIGKILL right after plans: parts on disk stay readable; only the newest plan may be lost."""
+    """SIGKILL right after plans: the bag stays one bag; only the newest plan may be lost."""
     output_dir = tmp_path / 'rec'
     procs.planner()
     client.plan()
@@ -127,7 +133,10 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
                     message='the three plans recorded before the kill')
         client.plan()              # ... and the kill while this plan is being received
         logger.kill()
-        bag = lf.read_bag_isolated(output_dir)   # every part readable
+        bag = lf.read_bag_isolated(output_dir)   # one bag, every listed split readable
+        # At most the split renamed in at the kill is not listed yet (the next logger lists it).
+        unlisted = set(bag['mcap_files']) - set(bag['splits'])
+        assert set(bag['splits']) <= set(bag['mcap_files']) and len(unlisted) <= 1, bag
         recorded = set(_recorded(bag))
         plans = _plans(client)
         newest = max(plans)
@@ -136,9 +145,10 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
                 assert messages <= recorded, (
                     f'plan {sorted(plans).index(stamp) + 1} of {len(plans)} lost by SIGKILL in '
                     f'round {round_}: {len(messages - recorded)} of {len(messages)} messages '
-                    f'missing; parts {bag["parts"]}\n{logger.output()}')
+                    f'missing; splits {bag["splits"]}\n{logger.output()}')
         print(f'round {round_}: {len(plans[newest] & recorded)} of {len(plans[newest])} '
               'messages of the plan being received at the kill were on disk')
-    # What a kill leaves besides the parts: at most the unfinished part of each killed logger.
+    # What a kill leaves besides the bag: at most the unfinished split of the last killed
+    # logger (the restarted one removed the first one's when it wrote).
     leftovers = [p for p in output_dir.iterdir() if p.name.startswith('.incomplete-')]
-    assert len(leftovers) <= 2 and all(len(list(p.iterdir())) <= 1 for p in leftovers)
+    assert len(leftovers) <= 1 and all(len(list(p.iterdir())) <= 1 for p in leftovers)
