@@ -10,9 +10,9 @@ import sys
 import time
 
 from cruise_planner import plots
-from cruise_planner.bag_reading import read_plan_messages
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.recording.bag_reader import read_plan_messages
 import numpy as np
 import pytest
 
