@@ -340,7 +340,7 @@ def plot_models(response):
 
 def expected_csvs(responses):
     """CSV file names the logger writes for the responses' trajectories."""
-    from cruise_planner.nodes.logger_node import safe_file_stem
+    from cruise_planner.recording.csv_export import safe_file_stem
     return sorted(f'{safe_file_stem(t.route_id)}_{safe_file_stem(t.earth_model)}.csv'
                   for response in responses.values() for t in response.trajectories)
 
