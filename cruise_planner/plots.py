@@ -1,14 +1,14 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Figures of planned flights (matplotlib, PNG files).
+Figures of planned flights (matplotlib, PNG files): drawing only.
 
 Every ``draw_*`` function takes ``models``, a mapping ``{earth_model: Trajectory}`` (or
-``{earth_model: (Trajectory, Summary)}`` as
-:func:`cruise_planner.conversion.plan_json.models_from_dict` returns), and an output
-directory, writes one PNG and returns its path. :func:`draw_all` draws the whole set;
-:func:`plot_command` draws it from a ``cruise-planner plan --json`` file or from a bag recorded
-by the logger node (one set per route_id).
+``{earth_model: (Trajectory, Summary)}``: ``conversion.plot_data.split_models``), and an
+output directory, writes one PNG and returns its path. :func:`draw_all` draws the
+whole set; :func:`plot_command` draws every plot set of a ``cruise-planner plan --json`` file
+or of a bag recorded by the logger node, as :mod:`cruise_planner.conversion.plot_data` reads
+them (one set per route_id).
 
 Figures are made with matplotlib.figure.Figure (no pyplot, no global backend state: PNGs are
 rendered with the Agg canvas, so no display is needed and drawing is thread-safe).
@@ -16,15 +16,12 @@ The great circle drawn for reference is computed here from the route's end point
 physics geodesy helpers, independently of the planner's guidance. No map tiles, no downloads.
 """
 
-from dataclasses import dataclass, replace
-import json
 import math
 import os
 
-from cruise_planner import interface
+from cruise_planner.conversion.plot_data import load_source, route_from_trajectories
+from cruise_planner.conversion.plot_data import split_models, with_place_names
 from cruise_planner.physics import geodesy
-from cruise_planner.physics.earth import EARTH_RADIUS_M
-from cruise_planner.physics.results import Summary, Trajectory, TRAJECTORY_FIELDS
 from matplotlib.figure import Figure
 from matplotlib.ticker import ScalarFormatter
 import numpy as np
@@ -43,136 +40,7 @@ _FALLBACK_COLORS = ('#7570b3', '#e7298a', '#66a61e', '#a6761d')
 _GREAT_CIRCLE_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
 
 
-@dataclass(frozen=True)
-class RouteEnds:
-    """Origin and destination of a route (degrees); optional names of the route and ends."""
-
-    origin_latitude_deg: float
-    origin_longitude_deg: float
-    destination_latitude_deg: float
-    destination_longitude_deg: float
-    name: str = ''
-    origin_name: str = ''
-    destination_name: str = ''
-
-
-# --- inputs ---------------------------------------------------------------------------------
-
-def _split(models):
-    """({name: Trajectory}, {name: Summary or None}) from either accepted form of models."""
-    trajectories, summaries = {}, {}
-    for name, value in models.items():
-        if isinstance(value, (tuple, list)):
-            trajectories[name], summaries[name] = value[0], value[1]
-        elif hasattr(value, 'trajectory'):  # a ModelResult
-            trajectories[name], summaries[name] = value.trajectory, value.summary
-        else:
-            trajectories[name], summaries[name] = value, None
-    if not trajectories:
-        raise ValueError('no models to draw')
-    for name, trajectory in trajectories.items():
-        if len(trajectory) < 2:
-            raise ValueError(f'model {name!r}: trajectory has {len(trajectory)} samples, '
-                             'need at least 2')
-    return trajectories, summaries
-
-
-def trajectory_from_message(message):
-    """Convert a cruise_planner_msgs/Trajectory (rclpy or decoded from a bag) to a Trajectory."""
-    return Trajectory(**{name: np.asarray(getattr(message, name), dtype=float).copy()
-                         for name in TRAJECTORY_FIELDS})
-
-
-def summary_from_message(message):
-    """Convert a cruise_planner_msgs/RouteSummary (rclpy or from a bag) to a Summary."""
-    arrival = message.arrival
-    return Summary(
-        earth_model=str(message.earth_model), aircraft=str(message.aircraft),
-        cruise_altitude_m=float(message.cruise_altitude_m), mach=float(message.mach),
-        initial_mass_kg=float(message.initial_mass_kg),
-        flight_time_s=float(message.flight_time_s),
-        fuel_burned_kg=float(message.fuel_burned_kg),
-        ground_distance_m=float(message.ground_distance_m),
-        great_circle_distance_m=float(message.great_circle_distance_m),
-        geodesic_distance_m=float(message.geodesic_distance_m),
-        arrival_latitude_deg=float(arrival.latitude),
-        arrival_longitude_deg=float(arrival.longitude),
-        arrival_altitude_m=float(arrival.altitude),
-        arrival_miss_m=float(message.arrival_miss_m),
-        max_abs_cross_track_m=float(message.max_abs_cross_track_m),
-        mean_bank_angle_rad=float(message.mean_bank_angle_rad),
-        max_abs_bank_angle_rad=float(message.max_abs_bank_angle_rad),
-        mean_lift_coefficient=float(message.mean_lift_coefficient),
-        mean_drag_coefficient=float(message.mean_drag_coefficient),
-        mean_airspeed_mps=float(message.mean_airspeed_mps),
-        mean_ground_speed_mps=float(message.mean_ground_speed_mps),
-        max_thrust_fraction=float(message.max_thrust_fraction),
-        integrator=str(message.integrator), step_count=int(message.step_count),
-        compute_time_s=float(message.compute_time_s))
-
-
-def route_from_request(request, name=''):
-    """Return the ends of a RouteRequest or of its JSON mapping (plan_json.route_to_dict)."""
-    get = request.get if isinstance(request, dict) else (lambda key: getattr(request, key))
-    return RouteEnds(float(get('origin_latitude_deg')), float(get('origin_longitude_deg')),
-                     float(get('destination_latitude_deg')),
-                     float(get('destination_longitude_deg')),
-                     name or str(get('route_id') or ''))
-
-
-def route_from_trajectories(models, name=''):
-    """
-    Reconstruct the route's ends from the trajectories alone (e.g. from a bag).
-
-    The origin is the first sample; every model starts on the great-circle course, so the
-    destination lies along that initial course at the route's length (the distance to go
-    at departure, or the summary's great-circle distance), on the sphere.
-    """
-    trajectories, summaries = _split(models)
-    model = next(iter(trajectories))
-    trajectory = trajectories[model]
-    lat0 = math.radians(float(trajectory.latitude_deg[0]))
-    lon0 = math.radians(float(trajectory.longitude_deg[0]))
-    summary = summaries[model]
-    length_m = (summary.great_circle_distance_m if summary is not None
-                else float(trajectory.distance_to_go_m[0]))
-    course = float(trajectory.course_rad[0])
-    angle = length_m / EARTH_RADIUS_M
-    east = np.array([-math.sin(lon0), math.cos(lon0), 0.0])
-    north = np.array([-math.sin(lat0) * math.cos(lon0), -math.sin(lat0) * math.sin(lon0),
-                      math.cos(lat0)])
-    direction = math.sin(course) * east + math.cos(course) * north
-    point = math.cos(angle) * geodesy.unit_vector(lat0, lon0) + math.sin(angle) * direction
-    return RouteEnds(math.degrees(lat0), math.degrees(lon0),
-                     math.degrees(math.asin(max(-1.0, min(1.0, point[2])))),
-                     math.degrees(math.atan2(point[1], point[0])), name)
-
-
-def with_place_names(route, tolerance_m=1000.0):
-    """
-    Return route with the names of its ends from config/routes.yaml, where they match.
-
-    A configured route whose origin and destination both lie within tolerance_m of route's
-    gives the names (e.g. Zagreb, London). Names already set, or no match: route unchanged.
-    """
-    if route.origin_name or route.destination_name:
-        return route
-    try:
-        from cruise_planner import config
-        routes, _ = config.load_routes()
-    except (OSError, KeyError, TypeError, ValueError, ImportError):
-        return route
-    for name, known in routes.items():
-        apart = [geodesy.great_circle_distance_m(*place.position_deg, lat, lon)
-                 for place, lat, lon in (
-                     (known.origin, route.origin_latitude_deg, route.origin_longitude_deg),
-                     (known.destination, route.destination_latitude_deg,
-                      route.destination_longitude_deg))]
-        if max(apart) <= tolerance_m:
-            return replace(route, name=route.name or name, origin_name=known.origin.name,
-                           destination_name=known.destination.name)
-    return route
-
+# --- geometry drawn for reference ----------------------------------------------------------
 
 def great_circle_deg(route, count=361):
     """Latitudes and longitudes (deg) of count points on the great circle of a route."""
@@ -230,7 +98,7 @@ def _finish_axes(ax):
 
 def coefficients_figure(models, title=''):
     """Figure of the lift and drag coefficients along the path, one line per model."""
-    trajectories, _ = _split(models)
+    trajectories, _ = split_models(models)
     fig = Figure(figsize=(9.0, 6.4), layout='constrained')
     ax_cl, ax_cd = fig.subplots(2, 1, sharex=True)
     for index, (name, trajectory) in enumerate(trajectories.items()):
@@ -252,7 +120,7 @@ def coefficients_figure(models, title=''):
 
 def angles_figure(models, title=''):
     """Figure of the flight-path, course (and heading) and bank angles along the path."""
-    trajectories, _ = _split(models)
+    trajectories, _ = split_models(models)
     fig = Figure(figsize=(9.0, 8.4), layout='constrained')
     ax_gamma, ax_course, ax_bank = fig.subplots(3, 1, sharex=True)
     for index, (name, trajectory) in enumerate(trajectories.items()):
@@ -340,7 +208,7 @@ def _ground_track_axes(ax, trajectories, summaries, route, legend_size=9):
 
 def ground_track_figure(models, route, title=''):
     """Figure of each model's ground track (lon/lat) against the route's great circle."""
-    trajectories, summaries = _split(models)
+    trajectories, summaries = split_models(models)
     fig = Figure(figsize=(9.0, 6.6), layout='constrained')
     ax = fig.subplots()
     _ground_track_axes(ax, trajectories, summaries, route)
@@ -386,7 +254,7 @@ def cross_track_figure(models, title=''):
     model on its own scale, in metres when it stays within 1 km, so that a model that holds
     the great circle is readable too.
     """
-    trajectories, _ = _split(models)
+    trajectories, _ = split_models(models)
     indexed = {name: (i, t) for i, (name, t) in enumerate(trajectories.items())}
     count = len(trajectories)
     fig = Figure(figsize=(9.0, 3.0 + 2.3 * count), layout='constrained')
@@ -414,7 +282,7 @@ def overview_figure(models, route, title=''):
     The right-hand bottom panel shows the models that stay within 1 km of the great circle,
     in metres; it is left out when there are none.
     """
-    trajectories, summaries = _split(models)
+    trajectories, summaries = split_models(models)
     indexed = {name: (i, t) for i, (name, t) in enumerate(trajectories.items())}
     close = {name: value for name, value in indexed.items()
              if _cross_track_unit(value[1])[2] == 'm'}
@@ -492,108 +360,7 @@ def draw_all(models, out_dir, prefix='', route=None, title=''):
             draw_overview(models, out_dir, route, prefix, title)]
 
 
-# --- sources: JSON and bags -----------------------------------------------------------------
-
-@dataclass
-class PlotSet:
-    """One plan to draw: models {name: (Trajectory, Summary or None)}, route, file prefix."""
-
-    prefix: str
-    models: dict
-    route: RouteEnds
-    title: str = ''
-
-
-def _wind_text(east, north):
-    if not east and not north:
-        return 'no wind'
-    return f'wind {math.hypot(east, north):.0f} m/s toward ({east:+.0f} E, {north:+.0f} N)'
-
-
-def load_plan_json(path):
-    """Read the plot set of a ``cruise-planner plan --json`` file (one set, no prefix)."""
-    from cruise_planner.conversion.plan_json import models_from_dict
-    with open(path, encoding='utf-8') as stream:
-        data = json.load(stream)
-    if not isinstance(data, dict) or 'models' not in data:
-        raise ValueError(f'{path}: not the JSON form of a plan (no "models" key)')
-    models = models_from_dict(data)
-    request = data.get('route')
-    if request:
-        route = route_from_request(request)
-        wind = _wind_text(request.get('wind_east_mps', 0.0), request.get('wind_north_mps', 0.0))
-        title = f'{route.name} ({wind})' if route.name else wind
-    else:
-        route = route_from_trajectories(models)
-        title = ''
-    return [PlotSet('', models, route, title)]
-
-
-def plan_sets_from_messages(trajectories, summaries=()):
-    """
-    Group decoded Trajectory and RouteSummary messages into plot sets, one per route_id.
-
-    Messages are taken in order; a later plan of the same route_id and model replaces an
-    earlier one. Each set's prefix is '<route_id>_'.
-    """
-    groups = {}
-    for message in trajectories:
-        groups.setdefault(str(message.route_id), {})[str(message.earth_model)] = [
-            trajectory_from_message(message), None]
-    for message in summaries:
-        entry = groups.get(str(message.route_id), {}).get(str(message.earth_model))
-        if entry is not None:
-            entry[1] = summary_from_message(message)
-    sets = []
-    for route_id, models in groups.items():
-        models = {name: tuple(value) for name, value in models.items()}
-        title = route_id
-        summary = next((value[1] for value in models.values() if value[1] is not None), None)
-        if summary is not None:
-            title += (f', {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
-                      f'Mach {summary.mach:g}')
-        sets.append(PlotSet(f'{route_id}_', models, route_from_trajectories(models, route_id),
-                            title))
-    return sets
-
-
-def load_bag(path):
-    """Read the plot sets of a bag recorded by the logger node (one set per route_id)."""
-    from cruise_planner.recording.bag_reader import read_plan_messages
-    messages = read_plan_messages(path)
-    trajectories, summaries = _messages_by_kind(messages)
-    if not trajectories:
-        raise ValueError(f'{path}: the bag holds no Trajectory messages')
-    return plan_sets_from_messages(trajectories, summaries)
-
-
-def _messages_by_kind(messages):
-    """(trajectories, summaries) from what read_plan_messages returns."""
-    if isinstance(messages, dict):
-        trajectories = messages.get(interface.TRAJECTORY_TOPIC_NAME,
-                                    messages.get(interface.TRAJECTORY_TOPIC, []))
-        summaries = messages.get(interface.SUMMARY_TOPIC_NAME,
-                                 messages.get(interface.SUMMARY_TOPIC, []))
-        return list(trajectories), list(summaries)
-    trajectories, summaries = [], []
-    for item in messages:
-        message = item[-1] if isinstance(item, tuple) else item
-        message = getattr(message, 'message', message)
-        if hasattr(message, 'lift_coefficient'):
-            trajectories.append(message)
-        elif hasattr(message, 'fuel_burned_kg'):
-            summaries.append(message)
-    return trajectories, summaries
-
-
-def load_source(path):
-    """Read the plot sets of a plan JSON file or of a recorded bag (directory or .mcap)."""
-    if not os.path.exists(path):
-        raise FileNotFoundError(f'{path}: no such file or directory')
-    if os.path.isfile(path) and not path.endswith('.mcap'):
-        return load_plan_json(path)
-    return load_bag(path)
-
+# --- a whole source -------------------------------------------------------------------------
 
 def plot_command(source_path, out_dir):
     """Draw every figure of a plan JSON file or a bag into out_dir; return the files."""

@@ -1,6 +1,6 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Figures (cruise_planner.plots): drawn from a real plan, a JSON round trip and a bag."""
+"""Figures (cruise_planner.plots) and their data (conversion.plot_data): plan, JSON, bag."""
 
 import json
 import math
@@ -9,6 +9,7 @@ import types
 
 from cruise_planner import plots
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.conversion import plot_data
 from cruise_planner.conversion.plan_json import plan_to_dict
 from cruise_planner.physics import geodesy, plan, PlannerSettings, RouteRequest
 from cruise_planner.physics import TRAJECTORY_FIELDS
@@ -65,7 +66,7 @@ def assert_png(path, min_bytes=20000):
 
 def test_draw_all_from_a_plan(calm_plan, tmp_path):
     files = plots.draw_all(_models(calm_plan), str(tmp_path),
-                           route=plots.route_from_request(calm_plan.request), title='test')
+                           route=plot_data.route_from_request(calm_plan.request), title='test')
     assert [p.rsplit('/', 1)[-1] for p in files] == list(FIGURES)
     for path in files:
         assert_png(path)
@@ -80,7 +81,7 @@ def test_wind_prefix_and_plain_trajectories(wind_plan, tmp_path):
 
 
 def test_great_circle_line_matches_geodesy(calm_plan):
-    route = plots.route_from_request(calm_plan.request)
+    route = plot_data.route_from_request(calm_plan.request)
     fig = plots.ground_track_figure(_models(calm_plan), route)
     (line,) = [ln for ln in fig.axes[0].get_lines() if ln.get_gid() == 'great_circle']
     lon = np.radians(line.get_xdata())
@@ -108,7 +109,7 @@ def test_great_circle_line_matches_geodesy(calm_plan):
 def test_route_reconstructed_from_trajectories(calm_plan):
     request = calm_plan.request
     for models in (_models(calm_plan), {m.earth_model: m.trajectory for m in calm_plan.models}):
-        route = plots.route_from_trajectories(models)
+        route = plot_data.route_from_trajectories(models)
         miss = geodesy.great_circle_distance_m(route.destination_latitude_deg,
                                                route.destination_longitude_deg,
                                                request.destination_latitude_deg,
@@ -140,9 +141,9 @@ def test_figures_are_readable(calm_plan):
 def test_json_round_trip(calm_plan, tmp_path):
     source = tmp_path / 'plan.json'
     source.write_text(json.dumps(plan_to_dict(calm_plan)), encoding='utf-8')
-    (plot_set,) = plots.load_source(str(source))
+    (plot_set,) = plot_data.load_source(str(source))
     assert plot_set.prefix == ''
-    assert plot_set.route == plots.route_from_request(calm_plan.request)
+    assert plot_set.route == plot_data.route_from_request(calm_plan.request)
     assert set(plot_set.models) == {'flat', 'rotating_sphere'}
     for result in calm_plan.models:
         trajectory, summary = plot_set.models[result.earth_model]
@@ -158,11 +159,11 @@ def test_json_round_trip(calm_plan, tmp_path):
 
 def test_bad_sources(tmp_path):
     with pytest.raises(FileNotFoundError):
-        plots.load_source(str(tmp_path / 'missing.json'))
+        plot_data.load_source(str(tmp_path / 'missing.json'))
     bad = tmp_path / 'bad.json'
     bad.write_text('{"route": {}}', encoding='utf-8')
     with pytest.raises(ValueError, match='models'):
-        plots.load_source(str(bad))
+        plot_data.load_source(str(bad))
 
 
 def _fake_message(trajectory, route_id, model):
@@ -176,7 +177,7 @@ def test_messages_grouped_by_route(calm_plan, wind_plan):
     for route_id, route_plan in (('a', calm_plan), ('b', wind_plan)):
         messages += [_fake_message(m.trajectory, route_id, m.earth_model)
                      for m in route_plan.models]
-    sets = plots.plan_sets_from_messages(messages)
+    sets = plot_data.plan_sets_from_messages(messages)
     assert [s.prefix for s in sets] == ['a_', 'b_']
     flat_a, summary = sets[0].models['flat']
     assert summary is None
@@ -211,7 +212,7 @@ def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
     assert sorted(p.name for p in (tmp_path / 'figures').iterdir()) == expected
     for path in files:
         assert_png(path)
-    sets = {s.prefix: s for s in plots.load_source(str(tmp_path / 'bag'))}
+    sets = {s.prefix: s for s in plot_data.load_source(str(tmp_path / 'bag'))}
     trajectory, summary = sets['zagreb_london_wind_'].models['rotating_sphere']
     expected_result = wind_plan.model('rotating_sphere')
     for name in TRAJECTORY_FIELDS:
@@ -221,7 +222,7 @@ def test_plot_command_on_a_recorded_bag(calm_plan, wind_plan, tmp_path):
 
 
 def test_place_names_from_the_configured_routes(calm_plan):
-    route = plots.with_place_names(plots.route_from_request(calm_plan.request))
+    route = plot_data.with_place_names(plot_data.route_from_request(calm_plan.request))
     assert (route.origin_name, route.destination_name) == ('Zagreb', 'London')
-    elsewhere = plots.RouteEnds(10.0, 20.0, 11.0, 25.0)
-    assert plots.with_place_names(elsewhere) == elsewhere
+    elsewhere = plot_data.RouteEnds(10.0, 20.0, 11.0, 25.0)
+    assert plot_data.with_place_names(elsewhere) == elsewhere
