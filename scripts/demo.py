@@ -331,8 +331,9 @@ def message_to_dict(message):
 
 def plot_models(response):
     """{earth_model: (Trajectory, Summary)} of a PlanRoute response, for plots.draw_all."""
-    from cruise_planner import plots
-    return {t.earth_model: (plots.trajectory_from_message(t), plots.summary_from_message(s))
+    from cruise_planner.conversion import plot_data
+    return {t.earth_model: (plot_data.trajectory_from_message(t),
+                            plot_data.summary_from_message(s))
             for t, s in zip(response.trajectories, response.summaries)}
 
 
@@ -366,9 +367,9 @@ def wait_recorded(bag_dir, responses, processes, timeout_s=RECORD_TIMEOUT_S):
 def check_bag(bag_dir, responses):
     """Read the bag back; check it holds each response's trajectories and summaries exactly."""
     import numpy as np
-    from cruise_planner import plots
+    from cruise_planner.conversion import plot_data
     from cruise_planner.physics import TRAJECTORY_FIELDS
-    sets = {s.prefix[:-1]: s for s in plots.load_bag(str(bag_dir))}
+    sets = {s.prefix[:-1]: s for s in plot_data.load_bag(str(bag_dir))}
     for route_id, response in responses.items():
         if route_id not in sets:
             raise DemoError(f'the bag in {bag_dir} has no plan {route_id!r} '
@@ -471,19 +472,20 @@ def route_ends(response, params_file):
 
     The demo's requests leave origin and destination at zero, so the node plans its
     ``default_route``. The ends are checked against those reconstructed from the response's
-    trajectories (plots.route_from_trajectories): more than 1 km apart is an error.
+    trajectories (plot_data.route_from_trajectories): more than 1 km apart is an error.
     """
     import yaml
-    from cruise_planner import config, plots
+    from cruise_planner import config
+    from cruise_planner.conversion import plot_data
     from cruise_planner.physics import geodesy
     with open(params_file, encoding='utf-8') as stream:
         parameters = yaml.safe_load(stream)['cruise_planner']['ros__parameters']
     name = parameters.get('default_route', 'zagreb_london')
     known = config.load_routes()[0][name]
     (lat1, lon1), (lat2, lon2) = known.origin.position_deg, known.destination.position_deg
-    route = plots.RouteEnds(lat1, lon1, lat2, lon2, name, known.origin.name,
-                            known.destination.name)
-    seen = plots.route_from_trajectories(plot_models(response))
+    route = plot_data.RouteEnds(lat1, lon1, lat2, lon2, name, known.origin.name,
+                                known.destination.name)
+    seen = plot_data.route_from_trajectories(plot_models(response))
     for (lat_a, lon_a), (lat_b, lon_b), end in (
             ((lat1, lon1), (seen.origin_latitude_deg, seen.origin_longitude_deg), 'origin'),
             ((lat2, lon2), (seen.destination_latitude_deg, seen.destination_longitude_deg),
