@@ -19,7 +19,7 @@ import time
 import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
-           'bench_service', 'bench_memory', 'bench_batch')
+           'bench_service', 'bench_memory', 'bench_batch', 'bench_recording')
 
 
 def machine():
@@ -149,6 +149,15 @@ def table_rows(r):
         single('7', '  import floor (fresh interpreter)', m['import_floor_rss_mb'], 'MB')
         single('7', '  traced Python peak, plan+fill+serialize',
                m['traced_python_peak_mb']['plan_fill_serialize'], 'MB')
+    g = r['bench_recording']
+    figure('R', 'bag split of one plan (6 messages), first splits', g['split_ms_first'], 'ms')
+    figure('R', f'  the same with {g["splits_in_bag"]} splits in the bag',
+           g['split_ms_at_size'], 'ms')
+    figure('R', '  metadata.yaml rewrite alone at that size', g['metadata_rewrite_ms_at_size'],
+           'ms')
+    single('R', '  bytes per split, metadata bytes per split',
+           f'{g["split_bytes"]:,}, {g["metadata_bytes_per_split"]:.0f}', '')
+    figure('R', 'CSV of one trajectory', g['csv_ms_per_trajectory'], 'ms')
     return rows
 
 
