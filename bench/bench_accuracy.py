@@ -53,11 +53,11 @@ def errors(lat_deg, lon_deg, alt_m, time_s, fuel_kg, reference):
 def run(profile=False):
     """Measure; return the results dict."""
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.physics import plan
     import seed_method
     aircraft = benchlib.aircraft()
-    settings = planner_settings(load_planner_defaults())
+    settings = PlannerSettings.from_parameters(load_planner_defaults())
     request = benchlib.zagreb_london_request(MODELS)
     ours = plan(request, aircraft, settings)
     coarse = plan(request, aircraft, dataclasses.replace(settings, rk4_max_step_s=30.0))

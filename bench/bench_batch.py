@@ -88,10 +88,10 @@ _WORKER = {}
 def _worker_init():
     """Initialise a worker: aircraft, settings, and one plan (loads the compiled kernels)."""
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.physics import plan
     _WORKER['aircraft'] = benchlib.aircraft()
-    _WORKER['settings'] = planner_settings(load_planner_defaults())
+    _WORKER['settings'] = PlannerSettings.from_parameters(load_planner_defaults())
     _WORKER['plan'] = plan
     plan(benchlib.zagreb_london_request(), _WORKER['aircraft'], _WORKER['settings'])
 

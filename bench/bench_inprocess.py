@@ -20,10 +20,10 @@ def run(profile=False):
     import time
 
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.physics import plan
     aircraft = benchlib.aircraft()
-    settings = planner_settings(load_planner_defaults())
+    settings = PlannerSettings.from_parameters(load_planner_defaults())
     requests = {name: benchlib.zagreb_london_request(models) for name, models in CASES}
     for request in requests.values():
         for _ in range(5):

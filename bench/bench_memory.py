@@ -42,13 +42,13 @@ def traced_plan_peak_mb(route_request):
     import tracemalloc
 
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from cruise_planner_msgs.srv import PlanRoute
     from rclpy.serialization import serialize_message
     aircraft = benchlib.aircraft()
-    settings = planner_settings(load_planner_defaults())
+    settings = PlannerSettings.from_parameters(load_planner_defaults())
     header = convert.make_header(frame_id='route_enu')
     tracemalloc.start()
     route_plan = plan(route_request, aircraft, settings)

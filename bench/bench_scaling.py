@@ -25,7 +25,7 @@ def run(profile=False):
     import time
 
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from cruise_planner.physics import TRAJECTORY_FIELDS
@@ -33,7 +33,7 @@ def run(profile=False):
     import numpy as np
     from rclpy.serialization import serialize_message
     aircraft = benchlib.aircraft()
-    settings = planner_settings(load_planner_defaults())
+    settings = PlannerSettings.from_parameters(load_planner_defaults())
     routes = benchlib.scaling_routes()
     requests = {name: benchlib.route_request(o, d, mass_kg=aircraft.maximum_takeoff_mass_kg,
                                              route_id=name, **benchlib.SCALING_CRUISE)

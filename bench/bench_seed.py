@@ -43,7 +43,7 @@ aircraft = benchlib.aircraft()
 request = benchlib.zagreb_london_request()
 out = {}
 for model in request.earth_models:
-    p = kernel_parameters(request, aircraft, model, PlannerSettings())
+    p = kernel_parameters(request, aircraft, model, benchlib.settings())
     y0 = initial_state(request, p)
     durations = []
     for _ in range(int(sys.argv[2])):
@@ -69,12 +69,12 @@ def run(profile=False):
     import time
 
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.physics import plan
     from cruise_planner.physics.planner import integrate_model
     import seed_method
     aircraft = benchlib.aircraft()
-    settings = planner_settings(load_planner_defaults())
+    settings = PlannerSettings.from_parameters(load_planner_defaults())
     requests = {'flat': benchlib.zagreb_london_request(('flat',)),
                 'rotating_sphere': benchlib.zagreb_london_request(('rotating_sphere',)),
                 'both': benchlib.zagreb_london_request(MODELS)}

@@ -36,7 +36,7 @@ def run(profile=False):
     import time
 
     from cruise_planner.config import load_planner_defaults
-    from cruise_planner.config import planner_settings
+    from cruise_planner.physics import PlannerSettings
     from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from rclpy.serialization import deserialize_message
@@ -52,7 +52,7 @@ def run(profile=False):
         client.wait_ready(node)
         ready_s = time.monotonic() - started
         aircraft = benchlib.aircraft()
-        settings = planner_settings(load_planner_defaults())
+        settings = PlannerSettings.from_parameters(load_planner_defaults())
         cases = {}
         for name, models in (('flat', ['flat']), ('rotating_sphere', ['rotating_sphere']),
                              ('both', [])):

@@ -73,6 +73,14 @@ def aircraft():
     return load_aircraft('b747')
 
 
+@functools.lru_cache(maxsize=None)
+def settings():
+    """Return the planner settings of config/planner.yaml (read once per process)."""
+    from cruise_planner.config import load_planner_defaults
+    from cruise_planner.physics import PlannerSettings
+    return PlannerSettings.from_parameters(load_planner_defaults())
+
+
 def default_route_deg():
     """Return ((lat, lon), (lat, lon)) of the default route of config/routes.yaml."""
     from cruise_planner.config import load_routes
@@ -86,7 +94,8 @@ def zagreb_london_request(models=('flat', 'rotating_sphere'), **changes):
     (lat1, lon1), (lat2, lon2) = default_route_deg()
     fields = {'cruise_altitude_m': 11000.0, 'mach': 0.9,
               'mass_kg': aircraft().reference_mass_kg, 'aircraft': 'b747',
-              'earth_models': tuple(models), 'route_id': 'zagreb_london'}
+              'earth_models': tuple(models), 'sample_interval_s': 30.0, 'integrator': 'rk4',
+              'route_id': 'zagreb_london'}
     fields.update(changes)
     return RouteRequest(lat1, lon1, lat2, lon2, **fields)
 
@@ -96,7 +105,7 @@ def route_request(origin, destination, models=('flat', 'rotating_sphere'), **cha
     from cruise_planner.physics import RouteRequest
     fields = {'cruise_altitude_m': 11000.0, 'mach': 0.9,
               'mass_kg': aircraft().reference_mass_kg, 'aircraft': 'b747',
-              'earth_models': tuple(models)}
+              'earth_models': tuple(models), 'sample_interval_s': 30.0, 'integrator': 'rk4'}
     fields.update(changes)
     return RouteRequest(origin[0], origin[1], destination[0], destination[1], **fields)
 

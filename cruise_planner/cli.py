@@ -16,12 +16,14 @@ import sys
 from cruise_planner.config import load_aircraft
 from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
-from cruise_planner.config import planner_settings
 from cruise_planner.conversion.plan_json import plan_to_dict
 from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
+from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
-from cruise_planner.physics import RouteRequest
+from cruise_planner.resolver import RequestDefaults
+from cruise_planner.resolver import RequestInputs
+from cruise_planner.resolver import resolve_request
 
 PROGRAM = 'cruise-planner'
 _POSITION_OPTIONS = ('--origin', '--destination')
@@ -96,33 +98,15 @@ def build_parser():
     return parser
 
 
-def request_from_arguments(arguments, defaults, routes, default_route):
-    """Build a RouteRequest from parsed arguments, filling gaps from the configured defaults."""
-    route = routes[defaults.get('default_route', default_route)]
-    origin, destination = route.origin.position_deg, route.destination.position_deg
-    if arguments.origin is not None:
-        origin = arguments.origin
-    if arguments.destination is not None:
-        destination = arguments.destination
-    aircraft_name = arguments.aircraft or defaults['default_aircraft']
-    route_id = arguments.route_id
-    if route_id is None:
-        route_id = (defaults.get('default_route', default_route)
-                    if arguments.origin is None and arguments.destination is None else 'route')
-    return RouteRequest(
-        origin_latitude_deg=origin[0], origin_longitude_deg=origin[1],
-        destination_latitude_deg=destination[0], destination_longitude_deg=destination[1],
-        cruise_altitude_m=(arguments.altitude_m if arguments.altitude_m is not None
-                           else float(defaults['default_cruise_altitude_m'])),
-        mach=arguments.mach if arguments.mach is not None else float(defaults['default_mach']),
-        mass_kg=arguments.mass_kg if arguments.mass_kg is not None else math.nan,
-        aircraft=aircraft_name,
-        earth_models=arguments.models or tuple(defaults['default_earth_models']),
-        wind_east_mps=arguments.wind_east_mps, wind_north_mps=arguments.wind_north_mps,
-        sample_interval_s=(arguments.sample_interval_s if arguments.sample_interval_s is not None
-                           else float(defaults['default_sample_interval_s'])),
-        integrator=arguments.integrator or defaults['default_integrator'],
-        route_id=route_id)
+def inputs_from_arguments(arguments) -> RequestInputs:
+    """Return the RequestInputs of parsed ``plan`` arguments (an option not given is None)."""
+    return RequestInputs(
+        route_id=arguments.route_id, origin_deg=arguments.origin,
+        destination_deg=arguments.destination, cruise_altitude_m=arguments.altitude_m,
+        mach=arguments.mach, mass_kg=arguments.mass_kg, aircraft=arguments.aircraft,
+        earth_models=arguments.models, wind_east_mps=arguments.wind_east_mps,
+        wind_north_mps=arguments.wind_north_mps, sample_interval_s=arguments.sample_interval_s,
+        integrator=arguments.integrator)
 
 
 def format_table(route_plan):
@@ -150,24 +134,17 @@ def format_table(route_plan):
 
 
 def _run_plan(arguments):
-    defaults = load_planner_defaults()
-    routes, default_route = load_routes()
-    request = request_from_arguments(arguments, defaults, routes, default_route)
-    aircraft = load_aircraft(request.aircraft)
-    if math.isnan(request.mass_kg) and arguments.mass_kg is None:
-        request = _with_mass(request, aircraft.reference_mass_kg)
-    route_plan = plan(request, aircraft, planner_settings(defaults))
+    parameters = load_planner_defaults()
+    defaults = RequestDefaults.from_parameters(parameters, load_routes()[0])
+    request, aircraft = resolve_request(inputs_from_arguments(arguments), defaults,
+                                        load_aircraft)
+    route_plan = plan(request, aircraft, PlannerSettings.from_parameters(parameters))
     if arguments.json:
         json.dump(plan_to_dict(route_plan), sys.stdout, allow_nan=False)
         sys.stdout.write('\n')
     else:
         print(format_table(route_plan))
     return 0
-
-
-def _with_mass(request, mass_kg):
-    from dataclasses import replace
-    return replace(request, mass_kg=mass_kg)
 
 
 def _run_plot(arguments):

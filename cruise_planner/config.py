@@ -107,11 +107,3 @@ def load_planner_defaults(directory=None):
     """Return the planner node's ros__parameters from config/planner.yaml, as a dict."""
     data = _read_yaml(os.path.join(directory or config_dir(), 'planner.yaml'))
     return dict(data['cruise_planner']['ros__parameters'])
-
-
-def planner_settings(parameters):
-    """Build PlannerSettings from planner parameters (as load_planner_defaults returns)."""
-    from cruise_planner.physics.planner import PlannerSettings
-    return PlannerSettings(max_samples=int(parameters['max_samples']),
-                           rk4_max_step_s=float(parameters['rk4_max_step_s']),
-                           bank_limit_deg=float(parameters['bank_limit_deg']))

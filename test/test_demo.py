@@ -117,9 +117,7 @@ def _independent_plan(wind_east_mps, route_id):
         aircraft.reference_mass_kg, aircraft.name, tuple(defaults['default_earth_models']),
         wind_east_mps=wind_east_mps, sample_interval_s=SAMPLE_INTERVAL_S,
         integrator=defaults['default_integrator'], route_id=route_id)
-    settings = PlannerSettings(max_samples=defaults['max_samples'],
-                               rk4_max_step_s=defaults['rk4_max_step_s'],
-                               bank_limit_deg=defaults['bank_limit_deg'])
+    settings = PlannerSettings.from_parameters(defaults)
     return plan(request, aircraft, settings)
 
 

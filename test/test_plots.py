@@ -21,9 +21,7 @@ FIGURES = plots.FIGURE_NAMES
 
 def _settings():
     defaults = load_planner_defaults()
-    return PlannerSettings(max_samples=int(defaults['max_samples']),
-                           rk4_max_step_s=float(defaults['rk4_max_step_s']),
-                           bank_limit_deg=float(defaults['bank_limit_deg']))
+    return PlannerSettings.from_parameters(defaults)
 
 
 def _request(wind_east_mps=0.0, route_id='zagreb_london'):
@@ -33,7 +31,7 @@ def _request(wind_east_mps=0.0, route_id='zagreb_london'):
                                   routes[default].destination.position_deg)
     return RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, aircraft.reference_mass_kg,
                         'b747', ('flat', 'rotating_sphere'), wind_east_mps=wind_east_mps,
-                        sample_interval_s=60.0, route_id=route_id)
+                        sample_interval_s=60.0, route_id=route_id, integrator='rk4')
 
 
 @pytest.fixture(scope='module')

@@ -3,35 +3,24 @@
 """
 Conversion between cruise_planner_msgs messages and the physics core's plain types.
 
-No node and no I/O here: a PlanRoute request (service request or action goal, they have the
-same fields) becomes a :class:`RouteRequest` with the node's defaults resolved, and a
-:class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary / ModelComparison
-messages and one nav_msgs/Path per model.
+No node and no I/O here. A PlanRoute request (service request or action goal: the same
+fields) becomes :class:`~cruise_planner.resolver.RequestInputs` (zero or empty means "not
+given"); a :class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary /
+ModelComparison messages and one nav_msgs/Path per model.
 
-Defaults (the interface's convention): a zero number or an empty string/list means the node's
-default; origin and destination both at (0, 0) mean the default route; mass 0 means the
-aircraft's reference mass. Anything else, NaN and negative values included, is passed through
-unchanged, so that the physics validation (the one place for range checks) names the field.
-
-float64[] fields are filled with ``array.array('d', ndarray.tobytes())``: rosidl's setter
-accepts an array.array without a per-element check. Measured here for 64 000 samples: 0.06 ms,
-against 3.7 ms for ``array.array('d', ndarray)`` (element-wise iteration); a numpy array
-itself is rejected by the setter (not a Sequence).
-
-nav_msgs/Path is the exception to "build a message object": one PoseStamped object per sample
-cost ~25 us in rclpy (over half the service time of a Zagreb-London plan), so
-:func:`path_cdr` writes the serialised form (CDR, as rclpy.serialization.serialize_message
-gives it) directly for ``Publisher.publish(bytes)``; a test keeps it equal to
-:func:`path_msg`, the readable reference.
+Two fast paths, each tested equal to the readable form: float64[] fields are filled from
+``ndarray.tobytes()`` through ``array.array('d', ...)``, and nav_msgs/Path is written as CDR
+bytes (:func:`path_cdr`, equal to serialising :func:`path_msg`) for ``publish(bytes)``; why
+and what they save is in docs/design-notes.md.
 """
 
 import array
-from dataclasses import dataclass
 import struct
 
 from builtin_interfaces.msg import Time
 from cruise_planner.interface import ErrorCode
-from cruise_planner.physics import RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.physics import TRAJECTORY_FIELDS
+from cruise_planner.resolver import RequestInputs
 from cruise_planner_msgs.msg import (
     GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
 from geometry_msgs.msg import PoseStamped
@@ -47,21 +36,6 @@ HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad',
 _SUMMARY_SPECIAL = ('header', 'route_id', 'arrival')
 
 
-@dataclass(frozen=True)
-class Defaults:
-    """The node's defaults for a request's zero/empty fields (SI units, degrees)."""
-
-    aircraft: str
-    cruise_altitude_m: float
-    mach: float
-    earth_models: tuple
-    integrator: str
-    sample_interval_s: float
-    route_id: str
-    origin_deg: tuple
-    destination_deg: tuple
-
-
 def float_array(values):
     """Return a float64[] field value (array.array of type 'd') from an array or sequence."""
     return array.array('d', np.ascontiguousarray(values, dtype=np.float64).tobytes())
@@ -72,42 +46,29 @@ def _is_default_route(request):
             and request.destination.latitude == 0.0 and request.destination.longitude == 0.0)
 
 
-def aircraft_name(request, defaults):
-    """Return the aircraft a request names, or the default one for an empty name."""
-    return request.aircraft if request.aircraft != '' else defaults.aircraft
-
-
-def to_route_request(request, defaults, aircraft):
+def to_inputs(request) -> RequestInputs:
     """
-    Convert a PlanRoute request or goal message to a RouteRequest, defaults resolved.
+    Return the RequestInputs of a PlanRoute request or goal message (they have the same fields).
 
-    ``aircraft`` is the Aircraft of :func:`aircraft_name` (its reference mass is the default
-    mass). Values are not range-checked here: physics.validate_request does that.
+    The interface's convention: a zero number or an empty string/list is "not given" (None);
+    origin and destination both at (0, 0) are the default route. Anything else, NaN and
+    negative values included, passes unchanged to the validation, which names the field.
     """
-    if _is_default_route(request):
-        (lat1, lon1), (lat2, lon2) = defaults.origin_deg, defaults.destination_deg
-        default_id = defaults.route_id
-    else:
-        lat1, lon1 = request.origin.latitude, request.origin.longitude
-        lat2, lon2 = request.destination.latitude, request.destination.longitude
-        default_id = 'route'
-    models = tuple(request.earth_models) if len(request.earth_models) else tuple(
-        defaults.earth_models)
+    def given(value):
+        return None if value == 0.0 or value == '' else value
 
-    def default_if_zero(value, default):
-        return default if value == 0.0 else float(value)
-    return RouteRequest(
-        origin_latitude_deg=float(lat1), origin_longitude_deg=float(lon1),
-        destination_latitude_deg=float(lat2), destination_longitude_deg=float(lon2),
-        cruise_altitude_m=default_if_zero(request.cruise_altitude_m, defaults.cruise_altitude_m),
-        mach=default_if_zero(request.mach, defaults.mach),
-        mass_kg=default_if_zero(request.mass_kg, aircraft.reference_mass_kg),
-        aircraft=aircraft.name, earth_models=models,
+    own_route = not _is_default_route(request)
+    return RequestInputs(
+        route_id=given(request.route_id),
+        origin_deg=((request.origin.latitude, request.origin.longitude) if own_route else None),
+        destination_deg=((request.destination.latitude, request.destination.longitude)
+                         if own_route else None),
+        cruise_altitude_m=given(request.cruise_altitude_m), mach=given(request.mach),
+        mass_kg=given(request.mass_kg), aircraft=given(request.aircraft),
+        earth_models=tuple(request.earth_models) if len(request.earth_models) else None,
         wind_east_mps=float(request.wind_mps.x), wind_north_mps=float(request.wind_mps.y),
-        sample_interval_s=default_if_zero(request.sample_interval_s,
-                                          defaults.sample_interval_s),
-        integrator=request.integrator if request.integrator != '' else defaults.integrator,
-        route_id=request.route_id if request.route_id != '' else default_id)
+        sample_interval_s=given(request.sample_interval_s),
+        integrator=given(request.integrator))
 
 
 def make_header(stamp=None, frame_id=''):

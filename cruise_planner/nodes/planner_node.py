@@ -44,6 +44,7 @@ from cruise_planner.physics import (
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.request import (
     INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S)
+from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_request
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
@@ -84,39 +85,39 @@ def _text(description, read_only=False):
     return ParameterDescriptor(description=description, read_only=read_only)
 
 
-#: (name, default value, descriptor). The defaults equal config/planner.yaml (a test checks).
+#: (name, descriptor) of every parameter; the default values are config/planner.yaml's.
 PARAMETERS = (
-    ('default_aircraft', 'b747', _text(
+    ('default_aircraft', _text(
         'Aircraft for requests with an empty aircraft: a name in config/aircraft/')),
-    ('default_cruise_altitude_m', 11000.0, _float(
+    ('default_cruise_altitude_m', _float(
         'Cruise altitude for requests with cruise_altitude_m = 0 [m]', 1.0, MAX_ALTITUDE_M)),
-    ('default_mach', 0.9, _float('Cruise Mach number for requests with mach = 0 [-]', 0.1, 1.0)),
-    ('default_earth_models', ['flat', 'rotating_sphere'], _text(
+    ('default_mach', _float('Cruise Mach number for requests with mach = 0 [-]', 0.1, 1.0)),
+    ('default_earth_models', _text(
         'Earth models for requests with empty earth_models: each of '
         f'{", ".join(MODEL_NAMES)} at most once')),
-    ('default_integrator', 'rk4', _text(
+    ('default_integrator', _text(
         f'Integrator for requests with an empty integrator: one of {", ".join(INTEGRATORS)}')),
-    ('default_sample_interval_s', 30.0, _float(
+    ('default_sample_interval_s', _float(
         'Output sample interval for requests with sample_interval_s = 0 [s]',
         MIN_SAMPLE_INTERVAL_S, MAX_SAMPLE_INTERVAL_S)),
-    ('default_route', 'zagreb_london', _text(
+    ('default_route', _text(
         'Route (a name in config/routes.yaml) for requests with origin and destination '
         'both at (0, 0)')),
-    ('max_samples', 100000, _int(
+    ('max_samples', _int(
         'Cap on samples per trajectory; requests that would exceed it are INVALID_REQUEST',
         100, 1000000)),
-    ('max_concurrent_requests', 4, _int(
+    ('max_concurrent_requests', _int(
         'Plans computed at once (service and action together); more are answered BUSY',
         1, MAX_CONCURRENT_LIMIT)),
-    ('rk4_max_step_s', 30.0, _float('Largest RK4 step [s] (the step divides the sample '
-                                    'interval)', 0.01, 600.0)),
-    ('bank_limit_deg', 25.0, _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
-    ('history_depth', 10, _int(
+    ('rk4_max_step_s', _float('Largest RK4 step [s] (the step divides the sample '
+                              'interval)', 0.01, 600.0)),
+    ('bank_limit_deg', _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
+    ('history_depth', _int(
         'Plans kept per topic for late subscribers (transient local keep-last depth)',
         1, 1000, read_only=True)),
-    ('path_frame_id', 'route_enu', _text(
+    ('path_frame_id', _text(
         'frame_id of the published headers: the local ENU frame at the route origin')),
-    ('path_max_poses', 2000, _int(
+    ('path_max_poses', _int(
         'Most poses per published nav_msgs/Path (evenly thinned, ends kept); 0 = every '
         'sample', 0, 1000000)),
 )
@@ -159,9 +160,10 @@ class PlannerNode(Node):
         self._publish_lock = threading.Lock()
         self._closing = threading.Event()
         self.add_on_set_parameters_callback(self._check_parameters)
-        for name, value, descriptor in PARAMETERS:
+        defaults = config.load_planner_defaults()
+        for name, descriptor in PARAMETERS:
             try:
-                self.declare_parameter(name, value, descriptor)
+                self.declare_parameter(name, defaults[name], descriptor)
             except ParameterException as error:
                 raise ValueError(f'invalid parameter {name!r}: {error}') from None
             except TypeError as error:
@@ -202,8 +204,7 @@ class PlannerNode(Node):
         started = time.perf_counter()
         defaults, settings = self._snapshot()
         try:
-            aircraft = self._aircraft(defaults.aircraft)
-            request = convert.to_route_request(PlanRoute.Request(), defaults, aircraft)
+            request, aircraft = resolve_request(RequestInputs(), defaults, self._aircraft)
             plan(request, aircraft, settings)
         except PlanningError as error:
             raise ValueError(f'the default parameters do not give a valid plan: {error}') \
@@ -242,19 +243,9 @@ class PlannerNode(Node):
 
     def _snapshot(self):
         """Return the defaults and planner settings of the current parameter values."""
-        p = {name: self.get_parameter(name).value for name, _, _ in PARAMETERS}
-        route = self._routes[p['default_route']]
-        origin, destination = route.origin.position_deg, route.destination.position_deg
-        defaults = convert.Defaults(
-            aircraft=p['default_aircraft'], cruise_altitude_m=p['default_cruise_altitude_m'],
-            mach=p['default_mach'], earth_models=tuple(p['default_earth_models']),
-            integrator=p['default_integrator'],
-            sample_interval_s=p['default_sample_interval_s'], route_id=p['default_route'],
-            origin_deg=origin, destination_deg=destination)
-        settings = PlannerSettings(max_samples=p['max_samples'],
-                                   rk4_max_step_s=p['rk4_max_step_s'],
-                                   bank_limit_deg=p['bank_limit_deg'])
-        return defaults, settings
+        values = {name: self.get_parameter(name).value for name, _ in PARAMETERS}
+        return (RequestDefaults.from_parameters(values, self._routes),
+                PlannerSettings.from_parameters(values))
 
     def _aircraft(self, name):
         with self._aircraft_lock:
@@ -313,8 +304,8 @@ class PlannerNode(Node):
     def _plan_into(self, request, result, progress_factory):
         defaults, settings = self._snapshot()
         try:
-            aircraft = self._aircraft(convert.aircraft_name(request, defaults))
-            route = convert.to_route_request(request, defaults, aircraft)
+            route, aircraft = resolve_request(convert.to_inputs(request), defaults,
+                                              self._aircraft)
             progress = (progress_factory or self._service_progress)(route)
             route_plan = plan(route, aircraft, settings, progress=progress)
         except PlanningError as error:

@@ -11,9 +11,11 @@ compares the models. Nothing here reads files or knows about ROS.
 from dataclasses import dataclass
 import math
 import time
+from typing import Callable, Mapping, Optional
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
+from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.earth import EARTH_RATE_RADPS
@@ -22,6 +24,7 @@ from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import integrate_adaptive
 from cruise_planner.physics.integrate import integrate_rk4
+from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.results import Comparison
 from cruise_planner.physics.results import ModelResult
@@ -35,12 +38,17 @@ import numpy as np
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """Numerical and guidance settings (the node's parameters map onto these)."""
+    """
+    Numerical and guidance settings of a plan.
 
-    max_samples: int = 100000
-    rk4_max_step_s: float = 30.0
+    The first three are planner parameters (config/planner.yaml): build them with
+    :meth:`from_parameters`. The rest are the guidance's design constants.
+    """
+
+    max_samples: int
+    rk4_max_step_s: float
+    bank_limit_deg: float
     adaptive_rtol: float = 1e-10
-    bank_limit_deg: float = 25.0
     # Soft on purpose: the feed-forward of the hold laws holds the references exactly, the
     # feedback only removes integration error; soft loops leave less of it for RK4 to chase
     # (Zagreb-London at 30 s steps: 11 mm from DOP853 at rtol 1e-12, bank within 2e-7 rad).
@@ -50,6 +58,13 @@ class PlannerSettings:
     tau_course_s: float = 60.0
     track_capture_length_m: float = 60000.0
     gamma_limit_deg: float = 3.0
+
+    @classmethod
+    def from_parameters(cls, parameters: Mapping) -> 'PlannerSettings':
+        """Return the settings of planner parameters (a mapping of config/planner.yaml keys)."""
+        return cls(max_samples=int(parameters['max_samples']),
+                   rk4_max_step_s=float(parameters['rk4_max_step_s']),
+                   bank_limit_deg=float(parameters['bank_limit_deg']))
 
 
 def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH_RATE_RADPS,
@@ -264,7 +279,8 @@ def compare(reference, other):
         max_bank_difference_rad=float(np.max(np.abs(bank_o - bank_r))))
 
 
-def plan(request, aircraft, settings=PlannerSettings(), progress=None):
+def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
+         progress: Optional[Callable[[str, float, float, float], bool]] = None) -> RoutePlan:
     """
     Plan a route for every requested Earth model.
 

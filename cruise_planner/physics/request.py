@@ -9,8 +9,8 @@ ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the
 """
 
 from dataclasses import dataclass
-from dataclasses import field
 import math
+from typing import Tuple
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics.aerodynamics import drag_coefficient
@@ -35,7 +35,11 @@ MAX_SAMPLE_INTERVAL_S = 3600.0
 
 @dataclass(frozen=True)
 class RouteRequest:
-    """One planning request, fully specified (defaults are resolved by the caller)."""
+    """
+    One planning request, fully specified: ``cruise_planner.resolver`` fills the defaults.
+
+    Only what is absent by nature has a value here: no wind, and the generic route id.
+    """
 
     origin_latitude_deg: float
     origin_longitude_deg: float
@@ -45,12 +49,12 @@ class RouteRequest:
     mach: float
     mass_kg: float
     aircraft: str
-    earth_models: tuple = ('flat', 'rotating_sphere')
+    earth_models: Tuple[str, ...]
+    sample_interval_s: float
+    integrator: str
     wind_east_mps: float = 0.0
     wind_north_mps: float = 0.0
-    sample_interval_s: float = 30.0
-    integrator: str = 'rk4'
-    route_id: str = field(default='route')
+    route_id: str = 'route'
 
 
 def _finite(name, value):

@@ -6,12 +6,14 @@ import array
 import math
 
 from builtin_interfaces.msg import Time
-from cruise_planner.config import load_aircraft, load_routes
+from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
-from cruise_planner.physics import plan, PlanningError, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.physics import (
+    plan, PlannerSettings, PlanningError, RouteRequest, TRAJECTORY_FIELDS)
 from cruise_planner.physics.errors import Canceled, Infeasible, InvalidRequest
 from cruise_planner.physics.results import Trajectory as PhysicsTrajectory
+from cruise_planner.resolver import RequestDefaults, resolve_request
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
@@ -20,10 +22,15 @@ import numpy as np
 import pytest
 from rclpy.serialization import deserialize_message, serialize_message
 
-DEFAULTS = convert.Defaults(
+DEFAULTS = RequestDefaults(
     aircraft='b747', cruise_altitude_m=11000.0, mach=0.9,
     earth_models=('flat', 'rotating_sphere'), integrator='rk4', sample_interval_s=30.0,
     route_id='zagreb_london', origin_deg=(45.0, 15.0), destination_deg=(51.0, 0.0))
+
+
+def resolved(message, b747):
+    """Resolve a request message against DEFAULTS, as the node does."""
+    return resolve_request(convert.to_inputs(message), DEFAULTS, lambda name: b747)[0]
 
 
 @pytest.fixture(scope='module')
@@ -36,7 +43,8 @@ def zagreb_london_plan(b747):
     route = load_routes()[0]['zagreb_london']
     (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
     return plan(RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, b747.reference_mass_kg,
-                             'b747', route_id='zl'), b747)
+                             'b747', ('flat', 'rotating_sphere'), 30.0, 'rk4', route_id='zl'),
+                b747, PlannerSettings.from_parameters(load_planner_defaults()))
 
 
 def float_arrays(msg_class):
@@ -57,9 +65,9 @@ def test_goal_and_result_have_the_fields_of_request_and_response():
 
 
 def test_empty_request_takes_every_default(b747):
-    route = convert.to_route_request(PlanRoute.Request(), DEFAULTS, b747)
+    route = resolved(PlanRoute.Request(), b747)
     assert route == RouteRequest(45.0, 15.0, 51.0, 0.0, 11000.0, 0.9, b747.reference_mass_kg,
-                                 'b747', ('flat', 'rotating_sphere'), 0.0, 0.0, 30.0, 'rk4',
+                                 'b747', ('flat', 'rotating_sphere'), 30.0, 'rk4', 0.0, 0.0,
                                  'zagreb_london')
 
 
@@ -69,7 +77,7 @@ def test_given_values_and_bad_values_pass_through(b747):
                                 sample_interval_s=1e-6, integrator='euler')
     request.origin.latitude = 10.0      # only one end given: (0, 0) is a real destination
     request.wind_mps.x, request.wind_mps.y, request.wind_mps.z = 3.0, -4.0, 99.0
-    route = convert.to_route_request(request, DEFAULTS, b747)
+    route = resolved(request, b747)
     assert (route.origin_latitude_deg, route.origin_longitude_deg) == (10.0, 0.0)
     assert (route.destination_latitude_deg, route.destination_longitude_deg) == (0.0, 0.0)
     assert (route.cruise_altitude_m, route.mach) == (-1.0, -0.5)
@@ -80,8 +88,14 @@ def test_given_values_and_bad_values_pass_through(b747):
 
 
 def test_aircraft_name_defaults_only_when_empty():
-    assert convert.aircraft_name(PlanRoute.Request(), DEFAULTS) == 'b747'
-    assert convert.aircraft_name(PlanRoute.Request(aircraft='x'), DEFAULTS) == 'x'
+    assert convert.to_inputs(PlanRoute.Request()).aircraft is None
+    assert convert.to_inputs(PlanRoute.Request(aircraft='x')).aircraft == 'x'
+    named = []
+    resolve_request(convert.to_inputs(PlanRoute.Request(aircraft='x')), DEFAULTS,
+                    lambda name: named.append(name) or load_aircraft('b747'))
+    resolve_request(convert.to_inputs(PlanRoute.Request()), DEFAULTS,
+                    lambda name: named.append(name) or load_aircraft('b747'))
+    assert named == ['x', 'b747']
 
 
 def test_error_codes_follow_the_exception_type():

@@ -34,7 +34,9 @@ from cruise_planner import config
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
 from cruise_planner.physics import plan
+from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
+from cruise_planner.resolver import RequestDefaults, resolve_request
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 from hypothesis import example
@@ -199,27 +201,14 @@ class LocalPlanner:
     def __init__(self):
         """Read the defaults and settings of config/planner.yaml."""
         parameters = config.load_planner_defaults()
-        routes, _ = config.load_routes()
-        route = routes[parameters['default_route']]
-        origin, destination = route.origin.position_deg, route.destination.position_deg
-        self.defaults = convert.Defaults(
-            aircraft=parameters['default_aircraft'],
-            cruise_altitude_m=parameters['default_cruise_altitude_m'],
-            mach=parameters['default_mach'],
-            earth_models=tuple(parameters['default_earth_models']),
-            integrator=parameters['default_integrator'],
-            sample_interval_s=parameters['default_sample_interval_s'],
-            route_id=parameters['default_route'], origin_deg=origin,
-            destination_deg=destination)
-        self.settings = config.planner_settings(parameters)
+        self.defaults = RequestDefaults.from_parameters(parameters, config.load_routes()[0])
+        self.settings = PlannerSettings.from_parameters(parameters)
 
     def outcome(self, message):
         """Return (error code, message) the node should answer, (NONE, '') for a success."""
-        defaults = self.defaults
         try:
-            name = message.aircraft if message.aircraft != '' else defaults.aircraft
-            aircraft = config.load_aircraft(name)
-            request = convert.to_route_request(message, defaults, aircraft)
+            request, aircraft = resolve_request(convert.to_inputs(message), self.defaults,
+                                                config.load_aircraft)
             plan(request, aircraft, self.settings)
         except PlanningError as error:
             return error_code_of(error), str(error)

@@ -62,9 +62,7 @@ def reference():
                            aircraft.name, ('flat', 'rotating_sphere'),
                            sample_interval_s=defaults['default_sample_interval_s'],
                            integrator=defaults['default_integrator'], route_id='zagreb_london')
-    settings = PlannerSettings(max_samples=defaults['max_samples'],
-                               rk4_max_step_s=defaults['rk4_max_step_s'],
-                               bank_limit_deg=defaults['bank_limit_deg'])
+    settings = PlannerSettings.from_parameters(defaults)
     return plan(request, aircraft, settings)
 
 
@@ -78,8 +76,13 @@ def assert_summary_equal(msg, summary):
         summary.arrival_latitude_deg, summary.arrival_longitude_deg, summary.arrival_altitude_m)
 
 
-def test_declared_defaults_equal_config_planner_yaml():
-    declared = {name: value for name, value, _ in PARAMETERS}
+def test_without_a_params_file_the_node_takes_config_planner_yaml(ros_context):
+    """Every parameter of planner.yaml is declared, with the file's value, and no other."""
+    node = PlannerNode(context=ros_context)
+    try:
+        declared = {name: node.get_parameter(name).value for name, _ in PARAMETERS}
+    finally:
+        node.destroy_node()
     assert declared == load_planner_defaults()
 
 

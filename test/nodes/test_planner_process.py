@@ -70,10 +70,10 @@ def test_service_against_the_process(client):
     aircraft = load_aircraft('b747')
     route = load_routes()[0]['zagreb_london']
     (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
-    step_s = load_planner_defaults()['rk4_max_step_s']
     expected = plan(RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9,
-                                 aircraft.reference_mass_kg, 'b747'),
-                    aircraft, PlannerSettings(rk4_max_step_s=step_s))
+                                 aircraft.reference_mass_kg, 'b747', ('flat', 'rotating_sphere'),
+                                 30.0, 'rk4'),
+                    aircraft, PlannerSettings.from_parameters(load_planner_defaults()))
     for msg, model in zip(response.summaries, expected.models):
         assert msg.earth_model == model.earth_model
         assert (msg.flight_time_s, msg.fuel_burned_kg, msg.arrival_miss_m) == (

@@ -16,19 +16,18 @@ import subprocess
 import sys
 
 from cruise_planner.physics import plan
-from cruise_planner.physics import PlannerSettings
 import numpy as np
 import pytest
 
 
 @pytest.mark.parametrize('wind', [(0.0, 0.0), (35.0, -15.0)])
-def test_rk4_equals_dop853(zagreb_london, b747, wind):
+def test_rk4_equals_dop853(zagreb_london, b747, wind, settings):
     request = dataclasses.replace(
         zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'),
         wind_east_mps=wind[0], wind_north_mps=wind[1])
-    fast = plan(request, b747)
+    fast = plan(request, b747, settings)
     reference = plan(dataclasses.replace(request, integrator='adaptive'), b747,
-                     PlannerSettings(adaptive_rtol=1e-12))
+                     dataclasses.replace(settings, adaptive_rtol=1e-12))
     for f, r in zip(fast.models, reference.models):
         ft, rt = f.trajectory, r.trajectory
         assert len(ft) == len(rt)
@@ -45,7 +44,7 @@ def test_rk4_equals_dop853(zagreb_london, b747, wind):
 _INTERPRETED = r"""
 import json, sys
 import numpy as np
-from cruise_planner.config import load_aircraft
+from cruise_planner.config import load_aircraft, load_planner_defaults
 from cruise_planner.physics import RouteRequest, PlannerSettings
 from cruise_planner.physics.planner import kernel_parameters, initial_state
 from cruise_planner.physics import layout as L
@@ -53,7 +52,8 @@ from cruise_planner.physics.guidance import evaluate
 request = RouteRequest(**json.loads(sys.argv[1]))
 out = []
 for model in request.earth_models:
-    p = kernel_parameters(request, load_aircraft('b747'), model, PlannerSettings())
+    p = kernel_parameters(request, load_aircraft('b747'), model,
+                          PlannerSettings.from_parameters(load_planner_defaults()))
     y = initial_state(request, p)
     y[L.LATITUDE] += 0.01; y[L.COURSE] += 0.02; y[L.GAMMA] = 0.001; y[L.ALTITUDE] += 30
     dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)

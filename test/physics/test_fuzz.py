@@ -18,6 +18,7 @@ import math
 import time
 
 from cruise_planner.config import load_aircraft
+from cruise_planner.config import load_planner_defaults
 from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
@@ -37,7 +38,8 @@ import pytest
 
 #: Cap on samples per trajectory in the fuzzed plans: bounds the time of any one example.
 MAX_SAMPLES = 20000
-SETTINGS = PlannerSettings(max_samples=MAX_SAMPLES)
+SETTINGS = dataclasses.replace(PlannerSettings.from_parameters(load_planner_defaults()),
+                               max_samples=MAX_SAMPLES)
 ARRIVAL_TOLERANCE_M = 1000.0
 FUZZ = settings(max_examples=400, derandomize=True, database=None, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
@@ -89,13 +91,13 @@ WILD['earth_models'] = st.one_of(
 #: integrators, both hemispheres.
 FLYABLE = (
     RouteRequest(45.814, 15.978, 51.510, -0.118, 11000.0, 0.9, 283175.7, 'b747',
-                 ('flat', 'sphere', 'rotating_sphere'), route_id='zagreb_london'),
+                 ('flat', 'sphere', 'rotating_sphere'), 30.0, 'rk4', route_id='zagreb_london'),
     RouteRequest(-33.94, 151.17, -37.67, 144.84, 10000.0, 0.8, 300000.0, 'b747',
-                 ('rotating_sphere',), wind_east_mps=-30.0, wind_north_mps=12.0),
+                 ('rotating_sphere',), 30.0, 'rk4', wind_east_mps=-30.0, wind_north_mps=12.0),
     RouteRequest(40.64, -73.78, 51.47, -0.45, 12000.0, 0.85, 380000.0, 'b747',
                  ('sphere', 'flat'), integrator='adaptive', sample_interval_s=120.0),
     RouteRequest(1.36, 103.99, 25.25, 55.36, 11500.0, 0.86, 390000.0, 'b747',
-                 ('flat', 'rotating_sphere'), wind_east_mps=25.0, sample_interval_s=7.5),
+                 ('flat', 'rotating_sphere'), 7.5, 'rk4', wind_east_mps=25.0),
 )
 
 
@@ -179,7 +181,8 @@ def check_plan(request, result):
 def warm():
     """Compile the kernels once before the timed fuzzing."""
     aircraft = load_aircraft('b747')
-    plan(RouteRequest(45.8, 16.0, 51.5, -0.1, 11000.0, 0.9, 283175.7, 'b747'), aircraft)
+    plan(RouteRequest(45.8, 16.0, 51.5, -0.1, 11000.0, 0.9, 283175.7, 'b747',
+                      ('flat', 'rotating_sphere'), 30.0, 'rk4'), aircraft, SETTINGS)
 
 
 @pytest.mark.timeout(150)
@@ -223,7 +226,7 @@ def test_a_plan_never_burns_more_fuel_than_the_aircraft_carries(warm):
     # Found by test_plan_fuzz_mostly_sensible_requests: 1 m altitude, Mach 0.5, 12 400 km.
     request = RouteRequest(1.4, -155.28, 67.33, -31.91, 1.0, 0.5, 377139.2, 'b747',
                            ('rotating_sphere',), wind_east_mps=-79.08, wind_north_mps=-53.41,
-                           sample_interval_s=440.9)
+                           sample_interval_s=440.9, integrator='rk4')
     try:
         result = plan(request, aircraft, SETTINGS)
     except PlanningError as error:

@@ -69,9 +69,9 @@ CASES = [
 
 @pytest.mark.parametrize('changes, field, words, kind', CASES,
                          ids=[f'{c[1]}-{i}' for i, c in enumerate(CASES)])
-def test_bad_request_names_the_field(zagreb_london, b747, changes, field, words, kind):
+def test_bad_request_names_the_field(zagreb_london, b747, changes, field, words, kind, settings):
     with pytest.raises(PlanningError) as error:
-        plan(dataclasses.replace(zagreb_london, **changes), b747)
+        plan(dataclasses.replace(zagreb_london, **changes), b747, settings)
     assert error.value.field == field
     assert words in str(error.value)
     assert type(error.value) is kind

@@ -1,0 +1,111 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The one way from what a caller asked for to a physics request.
+
+The command line, the planner node (service and action) and a batch row each turn their input
+into :class:`RequestInputs`, in which ``None`` means "not given". :func:`resolve_request` fills
+every gap from :class:`RequestDefaults` (the planner parameters of ``config/planner.yaml``, or
+the node's current values of them) and looks the aircraft up, giving a fully specified
+:class:`~cruise_planner.physics.request.RouteRequest`. Nothing is range-checked here: values
+are passed through unchanged, so that ``physics.validate_request``, the one place for range
+checks, names the field.
+"""
+
+from dataclasses import dataclass
+from typing import Callable, Mapping, Optional, Tuple
+
+from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.request import RouteRequest
+
+#: route_id of a request that names its own ends but no id.
+CUSTOM_ROUTE_ID = 'route'
+
+Position = Tuple[float, float]
+
+
+@dataclass(frozen=True)
+class RequestInputs:
+    """What a caller asked for, in SI units and degrees; None for what it leaves to defaults."""
+
+    route_id: Optional[str] = None
+    origin_deg: Optional[Position] = None
+    destination_deg: Optional[Position] = None
+    cruise_altitude_m: Optional[float] = None
+    mach: Optional[float] = None
+    mass_kg: Optional[float] = None
+    aircraft: Optional[str] = None
+    earth_models: Optional[Tuple[str, ...]] = None
+    wind_east_mps: float = 0.0
+    wind_north_mps: float = 0.0
+    sample_interval_s: Optional[float] = None
+    integrator: Optional[str] = None
+
+
+@dataclass(frozen=True)
+class RequestDefaults:
+    """The values a request's gaps take: the planner parameters and the default route's ends."""
+
+    aircraft: str
+    cruise_altitude_m: float
+    mach: float
+    earth_models: Tuple[str, ...]
+    integrator: str
+    sample_interval_s: float
+    route_id: str
+    origin_deg: Position
+    destination_deg: Position
+
+    @classmethod
+    def from_parameters(cls, parameters: Mapping, routes: Mapping) -> 'RequestDefaults':
+        """
+        Build the defaults from planner parameters (the ``default_*`` keys of planner.yaml).
+
+        ``routes`` maps route names to routes with ``origin`` and ``destination`` places
+        (``config.load_routes``); the one named by ``default_route`` gives the default ends and
+        its name the default route id.
+        """
+        route = routes[parameters['default_route']]
+        return cls(aircraft=str(parameters['default_aircraft']),
+                   cruise_altitude_m=float(parameters['default_cruise_altitude_m']),
+                   mach=float(parameters['default_mach']),
+                   earth_models=tuple(parameters['default_earth_models']),
+                   integrator=str(parameters['default_integrator']),
+                   sample_interval_s=float(parameters['default_sample_interval_s']),
+                   route_id=str(parameters['default_route']),
+                   origin_deg=tuple(route.origin.position_deg),
+                   destination_deg=tuple(route.destination.position_deg))
+
+
+def _given(value, default):
+    return default if value is None else value
+
+
+def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
+                    aircraft_named: Callable[[str], Aircraft]) -> Tuple[RouteRequest, Aircraft]:
+    """
+    Fill the gaps of ``inputs`` from ``defaults``; return the RouteRequest and its Aircraft.
+
+    A missing end of the route is the default route's end; a request that gives neither
+    flies the default route and takes its name as route id. ``aircraft_named(name)`` returns
+    the Aircraft of a name or raises InvalidRequest naming ``aircraft``; the mass defaults to
+    that aircraft's reference mass.
+    """
+    aircraft = aircraft_named(_given(inputs.aircraft, defaults.aircraft))
+    origin = _given(inputs.origin_deg, defaults.origin_deg)
+    destination = _given(inputs.destination_deg, defaults.destination_deg)
+    own_route = inputs.origin_deg is not None or inputs.destination_deg is not None
+    route_id = _given(inputs.route_id, CUSTOM_ROUTE_ID if own_route else defaults.route_id)
+    request = RouteRequest(
+        origin_latitude_deg=origin[0], origin_longitude_deg=origin[1],
+        destination_latitude_deg=destination[0], destination_longitude_deg=destination[1],
+        cruise_altitude_m=_given(inputs.cruise_altitude_m, defaults.cruise_altitude_m),
+        mach=_given(inputs.mach, defaults.mach),
+        mass_kg=_given(inputs.mass_kg, aircraft.reference_mass_kg),
+        aircraft=aircraft.name,
+        earth_models=tuple(_given(inputs.earth_models, defaults.earth_models)),
+        sample_interval_s=_given(inputs.sample_interval_s, defaults.sample_interval_s),
+        integrator=_given(inputs.integrator, defaults.integrator),
+        wind_east_mps=inputs.wind_east_mps, wind_north_mps=inputs.wind_north_mps,
+        route_id=route_id)
+    return request, aircraft
