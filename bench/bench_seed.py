@@ -43,12 +43,12 @@ aircraft = benchlib.aircraft()
 request = benchlib.zagreb_london_request()
 out = {}
 for model in request.earth_models:
-    p = kernel_parameters(request, aircraft, model, benchlib.settings())
+    p, tables = kernel_parameters(request, aircraft, model, benchlib.settings())
     y0 = initial_state(request, p)
     durations = []
     for _ in range(int(sys.argv[2])):
         started = time.perf_counter()
-        integrate_rk4(y0, p, 1.0, 1.0, 100000)
+        integrate_rk4(y0, p, tables, 1.0, 1.0, 100000)
         durations.append(time.perf_counter() - started)
     out[model] = durations
 print(json.dumps(out))

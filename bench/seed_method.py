@@ -40,7 +40,7 @@ def make_derivative(params):
     """
     Return (derivative, distance_to_go) for one model's parameter array (kernel layout).
 
-    ``derivative(y)`` takes the 10 state values as a tuple and returns their 10 time
+    ``derivative(y)`` takes the 11 state values as a tuple and returns their 11 time
     derivatives (layout.STATE order); ``distance_to_go(y)`` is the arrival event function.
     """
     p = [float(v) for v in params]
@@ -89,7 +89,7 @@ def make_derivative(params):
         return route_length - along_cross(y[3], y[4], y[8], y[9])[0]
 
     def derivative(y):
-        speed, gamma, course, lon, lat, altitude, _, mass, east, north = y
+        speed, gamma, course, lon, lat, altitude, _, mass, east, north, _ = y
         cg, sg = math.cos(gamma), math.sin(gamma)
         cc, sc = math.cos(course), math.sin(course)
         # ISA at the geometric altitude.
@@ -206,7 +206,7 @@ def make_derivative(params):
             d_east, d_north = 0.0, 0.0
         return (f_t + grav_t, (f_n + grav_n) / speed, (f_l + grav_l) / ground_speed,
                 ground_speed * sc / (r * math.cos(lat)), ground_speed * cc / r, speed * sg,
-                ground_speed, -fuel_flow, d_east, d_north)
+                ground_speed, -fuel_flow, d_east, d_north, 1.0)
 
     return derivative, distance_to_go
 
@@ -270,7 +270,7 @@ def seed_flight(request, aircraft, model, settings):
     """
     from cruise_planner.physics.planner import initial_state
     from cruise_planner.physics.planner import kernel_parameters
-    params = kernel_parameters(request, aircraft, model, settings)
+    params, _ = kernel_parameters(request, aircraft, model, settings)
     y0 = initial_state(request, params)
     flight_time_s, arrival, history, steps = fly(params, y0)
     longitude = (arrival[L.LONGITUDE] + math.pi) % (2.0 * math.pi) - math.pi

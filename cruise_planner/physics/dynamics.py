@@ -4,7 +4,7 @@
 Point-mass equations of motion, one function per Earth model (numba kernels).
 
 All models share the state of ``layout`` (ground speed V, flight-path angle gamma, course
-psi from north clockwise, longitude, latitude, altitude h, distance s, mass m) and take the
+psi from north clockwise, longitude, latitude, altitude h, distance s, mass m, time) and take the
 specific aerodynamic-plus-thrust force in the ground-velocity frame: f_t along the velocity,
 f_n normal to it in the vertical plane (up), f_l horizontal to the right. Each function
 returns the *non-aerodynamic* accelerations (a_t, a_n, a_l) of its model, so that
@@ -128,6 +128,7 @@ def state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt):
     dydt[L.ALTITUDE] = speed * sg
     dydt[L.DISTANCE] = ground_speed
     dydt[L.MASS] = -fuel_flow
+    dydt[L.TIME] = 1.0
     if int(p[L.P_MODEL]) == L.MODEL_FLAT:
         dydt[L.FLAT_EAST] = ground_speed * math.sin(course)
         dydt[L.FLAT_NORTH] = ground_speed * math.cos(course)

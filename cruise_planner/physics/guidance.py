@@ -27,14 +27,14 @@ Path geometry, in each model's own geometry:
 import math
 
 from cruise_planner.physics import layout as L
-from cruise_planner.physics.aerodynamics import drag_coefficient
 from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
-from cruise_planner.physics.aerodynamics import trim_alpha_elevator
-from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.air import air_at
 from cruise_planner.physics.dynamics import model_accelerations
 from cruise_planner.physics.dynamics import state_derivative
-from cruise_planner.physics.propulsion import fuel_flow_kgps
-from cruise_planner.physics.propulsion import thrust_available_n
+from cruise_planner.physics.performance import drag_coefficient_at
+from cruise_planner.physics.performance import fuel_flow_at
+from cruise_planner.physics.performance import thrust_available_at
+from cruise_planner.physics.performance import trim_at
 from numba import njit
 
 
@@ -45,7 +45,7 @@ def wrap_angle_rad(angle_rad):
 
 
 @njit(cache=True, error_model='numpy')
-def path_geometry(y, p):
+def path_geometry(y, p, tables):
     """
     Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
 
@@ -82,13 +82,13 @@ def path_geometry(y, p):
 
 
 @njit(cache=True, error_model='numpy')
-def distance_to_go_m(y, p):
+def distance_to_go_m(y, p, tables):
     """Route length minus the along-track distance flown (m), the arrival event function."""
-    return p[L.P_ROUTE_LENGTH] - path_geometry(y, p)[1]
+    return p[L.P_ROUTE_LENGTH] - path_geometry(y, p, tables)[1]
 
 
 @njit(cache=True, error_model='numpy')
-def evaluate(y, p, dydt, aux):
+def evaluate(y, p, tables, dydt, aux):
     """
     Guidance, aerodynamics, propulsion and equations of motion at one state.
 
@@ -98,8 +98,7 @@ def evaluate(y, p, dydt, aux):
     altitude, mass = y[L.ALTITUDE], y[L.MASS]
     cg, sg = math.cos(gamma), math.sin(gamma)
     cc, sc = math.cos(course), math.sin(course)
-    _, _, density, sound_speed = isa_state(altitude)
-    wind_e, wind_n = p[L.P_WIND_EAST], p[L.P_WIND_NORTH]
+    temperature, _, density, sound_speed, wind_e, wind_n = air_at(y, p, tables)
 
     # Ground-velocity frame (east, north, up): along, normal-up, right.
     t_e, t_n, t_u = cg * sc, cg * cc, sg
@@ -115,7 +114,7 @@ def evaluate(y, p, dydt, aux):
     ar_n = a_u * an_e - a_e * an_u
     ar_u = a_e * an_n - a_n * an_e
 
-    cross, along, path_course, path_rate = path_geometry(y, p)
+    cross, along, path_course, path_rate = path_geometry(y, p, tables)
     grav_t, grav_n, grav_l = model_accelerations(y, p)
 
     if p[L.P_CONTROLS] == 0.0:
@@ -154,18 +153,18 @@ def evaluate(y, p, dydt, aux):
         bank = p[L.P_FIXED_BANK]
 
     q = dynamic_pressure_pa(density, airspeed)
+    mach = airspeed / sound_speed
     lift = mass * lift_per_mass
     cl = lift / (q * p[L.P_AREA])
-    cd = drag_coefficient(cl, p[L.P_CD_MIN], p[L.P_INDUCED], p[L.P_CL_MIN_DRAG])
+    cd = drag_coefficient_at(cl, mach, p)
     drag = q * p[L.P_AREA] * cd
     if p[L.P_CONTROLS] == 0.0:
         thrust = mass * tangential + drag
-        fuel_flow = fuel_flow_kgps(thrust, p[L.P_TSFC])
+        fuel_flow = fuel_flow_at(thrust, mach, altitude, p)
     else:
         thrust = math.nan
         fuel_flow = 0.0
-    alpha, elevator = trim_alpha_elevator(cl, p[L.P_CL0], p[L.P_CL_ALPHA], p[L.P_CL_DELTA],
-                                          p[L.P_CM0], p[L.P_CM_ALPHA], p[L.P_CM_DELTA])
+    alpha, elevator = trim_at(cl, p)
 
     # Force actually produced, back in the ground-velocity frame.
     cb, sb = math.cos(bank), math.sin(bank)
@@ -178,7 +177,7 @@ def evaluate(y, p, dydt, aux):
     state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt)
 
     aux[L.AUX_AIRSPEED] = airspeed
-    aux[L.AUX_MACH] = airspeed / sound_speed
+    aux[L.AUX_MACH] = mach
     aux[L.AUX_HEADING] = math.atan2(a_e, a_n) % (2.0 * math.pi)
     aux[L.AUX_BANK] = bank
     aux[L.AUX_ALPHA] = alpha
@@ -186,10 +185,13 @@ def evaluate(y, p, dydt, aux):
     aux[L.AUX_CL] = cl
     aux[L.AUX_CD] = cd
     aux[L.AUX_THRUST] = thrust
-    aux[L.AUX_THRUST_AVAILABLE] = thrust_available_n(density, p[L.P_STATIC_THRUST], p[L.P_LAPSE])
+    aux[L.AUX_THRUST_AVAILABLE] = thrust_available_at(density, mach, altitude, p)
     aux[L.AUX_FUEL_FLOW] = fuel_flow
     aux[L.AUX_CROSS_TRACK] = cross
     aux[L.AUX_ALONG_TRACK] = along
     aux[L.AUX_TO_GO] = p[L.P_ROUTE_LENGTH] - along
     aux[L.AUX_LIFT] = lift
     aux[L.AUX_DRAG] = drag
+    aux[L.AUX_WIND_EAST] = wind_e
+    aux[L.AUX_WIND_NORTH] = wind_n
+    aux[L.AUX_TEMPERATURE] = temperature

@@ -26,28 +26,28 @@ from cruise_planner.physics.guidance import evaluate
 from numba import njit
 import numpy as np
 
-ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3])
+ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-6])
 ARRIVAL_TOLERANCE_M = 1e-6
 
 
 @njit(cache=True, error_model='numpy')
-def _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, out):
-    evaluate(y, p, k1, aux)
+def _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, out):
+    evaluate(y, p, tables, k1, aux)
     for i in range(L.STATE_SIZE):
         stage[i] = y[i] + 0.5 * h * k1[i]
-    evaluate(stage, p, k2, aux)
+    evaluate(stage, p, tables, k2, aux)
     for i in range(L.STATE_SIZE):
         stage[i] = y[i] + 0.5 * h * k2[i]
-    evaluate(stage, p, k3, aux)
+    evaluate(stage, p, tables, k3, aux)
     for i in range(L.STATE_SIZE):
         stage[i] = y[i] + h * k3[i]
-    evaluate(stage, p, k4, aux)
+    evaluate(stage, p, tables, k4, aux)
     for i in range(L.STATE_SIZE):
         out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
-def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
+def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
     """
     Advance y (in place) by up to sample_count samples, writing each into samples.
 
@@ -63,12 +63,12 @@ def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
     aux = np.empty(L.AUX_SIZE)
     trial = np.empty(L.STATE_SIZE)
     steps = 0
-    to_go_before = distance_to_go_m(y, p)
+    to_go_before = distance_to_go_m(y, p, tables)
     for written in range(sample_count):
         for whole_steps in range(steps_per_sample):
-            _rk4_step(y, p, step_s, k1, k2, k3, k4, stage, aux, trial)
+            _rk4_step(y, p, tables, step_s, k1, k2, k3, k4, stage, aux, trial)
             steps += 1
-            to_go_after = distance_to_go_m(trial, p)
+            to_go_after = distance_to_go_m(trial, p, tables)
             if to_go_after > 0.0:
                 y[:] = trial
                 to_go_before = to_go_after
@@ -78,9 +78,9 @@ def rk4_advance(y, p, step_s, steps_per_sample, sample_count, samples):
             f_lo, f_hi = to_go_before, to_go_after
             h = step_s * f_lo / (f_lo - f_hi)
             for _ in range(30):
-                _rk4_step(y, p, h, k1, k2, k3, k4, stage, aux, trial)
+                _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, trial)
                 steps += 1
-                f_h = distance_to_go_m(trial, p)
+                f_h = distance_to_go_m(trial, p, tables)
                 if abs(f_h) < ARRIVAL_TOLERANCE_M:
                     break
                 if f_h > 0.0:
@@ -99,7 +99,7 @@ def _steps_per_sample(sample_interval_s, max_step_s):
     return max(1, int(np.ceil(sample_interval_s / max_step_s - 1e-9)))
 
 
-def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
+def integrate_rk4(y0, params, tables, sample_interval_s, max_step_s, max_samples,
                   progress=None, chunk_samples=None):
     """
     Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
@@ -124,7 +124,7 @@ def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
                              ' before reaching the destination')
         buffer = np.empty((count, L.STATE_SIZE))
         written, arrived, chunk_steps, arrival_offset_s = rk4_advance(
-            y, params, step_s, steps_per_sample, count, buffer)
+            y, params, tables, step_s, steps_per_sample, count, buffer)
         steps += chunk_steps
         chunks.append(buffer[:written])
         total += written
@@ -138,36 +138,36 @@ def integrate_rk4(y0, params, sample_interval_s, max_step_s, max_samples,
     return times, states, steps
 
 
-def _rhs(t, y, params):
+def _rhs(t, y, params, tables):
     dydt = np.empty(L.STATE_SIZE)
     aux = np.empty(L.AUX_SIZE)
-    evaluate(y, params, dydt, aux)
+    evaluate(y, params, tables, dydt, aux)
     return dydt
 
 
-def integrate_adaptive(y0, params, sample_interval_s, max_time_s, max_samples, rtol=1e-10,
-                       atol=ADAPTIVE_ATOL, progress=None):
+def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_samples,
+                       rtol=1e-10, atol=ADAPTIVE_ATOL, progress=None):
     """Integrate with scipy's DOP853 to the arrival event; resample at the sample interval."""
     # Imported here: scipy.integrate costs a planner process ~23 MB and 0.16 s at start, for
     # an integrator most requests never use (numba itself loads the scipy core).
     from scipy.integrate import solve_ivp
 
-    def arrival(t, y, p):
-        return distance_to_go_m(y, p)
+    def arrival(t, y, p, tables):
+        return distance_to_go_m(y, p, tables)
     arrival.terminal = True
     arrival.direction = -1.0
 
     calls = [0]
 
-    def rhs(t, y, p):
+    def rhs(t, y, p, tables):
         calls[0] += 1
         if progress is not None and calls[0] % 500 == 0 and not progress(t, y):
             raise Canceled()
-        return _rhs(t, y, p)
+        return _rhs(t, y, p, tables)
 
     solution = solve_ivp(rhs, (0.0, max_time_s), np.asarray(y0, dtype=float), method='DOP853',
                          rtol=rtol, atol=atol, events=arrival, dense_output=True,
-                         args=(params,))
+                         args=(params, tables))
     if solution.status != 1 or len(solution.t_events[0]) == 0:
         raise Infeasible('destination', 'not reached within the time limit of '
                          f'{max_time_s:.0f} s ({solution.message})')
@@ -184,3 +184,20 @@ def integrate_adaptive(y0, params, sample_interval_s, max_time_s, max_samples, r
     states = solution.sol(times).T.copy()
     states[-1] = solution.y_events[0][0]
     return times, states, int(solution.t.size - 1)
+
+
+def _rk4_method(y0, params, tables, sample_interval_s, max_time_s, settings, progress):
+    return integrate_rk4(y0, params, tables, sample_interval_s, settings.rk4_max_step_s,
+                         settings.max_samples, progress=progress)
+
+
+def _adaptive_method(y0, params, tables, sample_interval_s, max_time_s, settings, progress):
+    return integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s,
+                              settings.max_samples, rtol=settings.adaptive_rtol,
+                              progress=progress)
+
+
+#: The integrators by request name, each called as (y0, params, tables, sample_interval_s,
+#: max_time_s, settings, progress) -> (times_s, states, step_count); the validation checks a
+#: request's name against these keys once.
+INTEGRATORS = {'rk4': _rk4_method, 'adaptive': _adaptive_method}

@@ -22,8 +22,7 @@ from cruise_planner.physics.earth import EARTH_RATE_RADPS
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.integrate import integrate_adaptive
-from cruise_planner.physics.integrate import integrate_rk4
+from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.results import Comparison
@@ -69,7 +68,11 @@ class PlannerSettings:
 
 def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH_RATE_RADPS,
                       gravity_model=None, centripetal=False):
-    """Pack a request, an aircraft and an Earth model into the kernel's parameter array."""
+    """
+    Pack a request, an aircraft and an Earth model into the kernel's arrays: (params, tables).
+
+    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table.
+    """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
     lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
@@ -120,7 +123,8 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_TRACK_LENGTH] = settings.track_capture_length_m
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
-    return p
+    p[L.P_AIRCRAFT_MODEL] = L.AIRCRAFT_SEED
+    return p, L.NO_TABLES
 
 
 def initial_state(request, params):
@@ -151,34 +155,35 @@ def time_limit_s(request, params):
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
-def evaluate_states(states, params):
+def evaluate_states(states, params, tables):
     """Auxiliary outputs (see layout.AUX_*) at each state row: shape (n, AUX_SIZE)."""
     aux = np.empty((states.shape[0], L.AUX_SIZE))
     dydt = np.empty(L.STATE_SIZE)
     for row in range(states.shape[0]):
-        evaluate(states[row], params, dydt, aux[row])
+        evaluate(states[row], params, tables, dydt, aux[row])
     return aux
 
 
-def integrate_model(request, aircraft, model, settings, progress=None, params=None):
-    """Integrate one Earth model: returns (times_s, states, params, step_count)."""
-    if params is None:
-        params = kernel_parameters(request, aircraft, model, settings)
+def integrate_model(request, aircraft, model, settings, progress=None, arrays=None):
+    """
+    Integrate one Earth model: returns (times_s, states, arrays, step_count).
+
+    ``arrays`` is the (params, tables) pair of :func:`kernel_parameters`, made here when not
+    given.
+    """
+    if arrays is None:
+        arrays = kernel_parameters(request, aircraft, model, settings)
+    params, tables = arrays
     y0 = initial_state(request, params)
-    if request.integrator == 'adaptive':
-        times, states, steps = integrate_adaptive(
-            y0, params, request.sample_interval_s, time_limit_s(request, params),
-            settings.max_samples, rtol=settings.adaptive_rtol, progress=progress)
-    else:
-        times, states, steps = integrate_rk4(
-            y0, params, request.sample_interval_s, settings.rk4_max_step_s,
-            settings.max_samples, progress=progress)
-    return times, states, params, steps
+    method = INTEGRATORS[request.integrator]
+    times, states, steps = method(y0, params, tables, request.sample_interval_s,
+                                  time_limit_s(request, params), settings, progress)
+    return times, states, arrays, steps
 
 
-def build_trajectory(request, times, states, params):
+def build_trajectory(request, times, states, arrays):
     """Turn a state history into the published time series (geographic truth for all)."""
-    aux = evaluate_states(states, params)
+    aux = evaluate_states(states, *arrays)
     lat = states[:, L.LATITUDE]
     lon = states[:, L.LONGITUDE]
     lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
@@ -296,9 +301,9 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         callback = None
         if progress is not None:
             callback = _model_progress(progress, model, request, aircraft, settings)
-        times, states, params, steps = integrate_model(request, aircraft, model, settings,
+        times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
                                                        progress=callback)
-        trajectory = build_trajectory(request, times, states, params)
+        trajectory = build_trajectory(request, times, states, arrays)
         if not np.isfinite(np.concatenate([getattr(trajectory, name)
                                            for name in TRAJECTORY_FIELDS])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '

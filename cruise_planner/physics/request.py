@@ -21,10 +21,10 @@ from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.gravity import normal_gravity_mps2
+from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.propulsion import thrust_available_n
 
-INTEGRATORS = ('rk4', 'adaptive')
 MAX_ROUTE_ID_LENGTH = 256
 MIN_ROUTE_LENGTH_M = 1000.0
 MIN_ANTIPODE_CLEARANCE_M = 10000.0

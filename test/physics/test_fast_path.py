@@ -52,12 +52,12 @@ from cruise_planner.physics.guidance import evaluate
 request = RouteRequest(**json.loads(sys.argv[1]))
 out = []
 for model in request.earth_models:
-    p = kernel_parameters(request, load_aircraft('b747'), model,
-                          PlannerSettings.from_parameters(load_planner_defaults()))
+    p, tables = kernel_parameters(request, load_aircraft('b747'), model,
+                                  PlannerSettings.from_parameters(load_planner_defaults()))
     y = initial_state(request, p)
     y[L.LATITUDE] += 0.01; y[L.COURSE] += 0.02; y[L.GAMMA] = 0.001; y[L.ALTITUDE] += 30
     dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)
-    evaluate(y, p, dydt, aux)
+    evaluate(y, p, tables, dydt, aux)
     out.append(np.concatenate([dydt, aux]).tolist())
 print(json.dumps(out))
 """

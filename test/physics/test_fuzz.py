@@ -67,7 +67,7 @@ SENSIBLE = {
     'aircraft': st.just('b747'),
     'earth_models': st.lists(st.sampled_from(MODEL_NAMES), min_size=1, max_size=3,
                              unique=True).map(tuple),
-    'integrator': st.sampled_from(INTEGRATORS),
+    'integrator': st.sampled_from(tuple(INTEGRATORS)),
     'route_id': st.text(st.characters(min_codepoint=32, max_codepoint=126), max_size=40),
 }
 

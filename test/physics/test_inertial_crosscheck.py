@@ -89,7 +89,7 @@ def earth_fixed_end_point(earth_rate, centripetal):
     y0[L.SPEED], y0[L.GAMMA], y0[L.COURSE] = s['speed'], s['gamma'], s['course']
     y0[L.LATITUDE], y0[L.LONGITUDE], y0[L.ALTITUDE], y0[L.MASS] = s['lat'], s['lon'], s['h'], 3e5
     y = solve_ivp(_rhs, (0.0, DURATION_S), y0, method='DOP853', rtol=1e-13, atol=1e-9,
-                  args=(p,)).y[:, -1]
+                  args=(p, L.NO_TABLES)).y[:, -1]
     return y[L.LATITUDE], y[L.LONGITUDE], y[L.ALTITUDE]
 
 

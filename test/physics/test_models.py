@@ -15,10 +15,10 @@ def test_rotating_sphere_with_zero_rate_equals_sphere(zagreb_london, b747, setti
     request = dataclasses.replace(zagreb_london, earth_models=('sphere',))
     results = []
     for model, rate in (('sphere', 7.2921159e-5), ('rotating_sphere', 0.0)):
-        params = planner_module.kernel_parameters(request, b747, model, settings,
+        arrays = planner_module.kernel_parameters(request, b747, model, settings,
                                                   earth_rate_radps=rate)
         results.append(planner_module.integrate_model(request, b747, model, settings,
-                                                      params=params))
+                                                      arrays=arrays))
     (t_s, y_s, _, _), (t_r, y_r, _, _) = results
     assert t_s == pytest.approx(t_r, abs=1e-9)
     assert np.max(np.abs(y_s - y_r)) < 1e-9
