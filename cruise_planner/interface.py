@@ -97,9 +97,8 @@ def error_code_of(error):
 
 #: Plans kept per plan topic for late subscribers when the node is not told otherwise.
 PLAN_TOPIC_DEPTH = 10
-#: Requests (server side) or responses (client side) a service endpoint holds before taking.
-#: The ROS default (keep-last 10) silently drops the oldest when more than 10 clients call at
-#: once, and every response reaches every client's reader (docs/design-notes.md).
+#: Requests (server side) or responses (client side) a service endpoint holds before taking;
+#: the ROS default of 10 drops some when many clients call at once (docs/design-notes.md).
 SERVICE_QUEUE_DEPTH = 1000
 #: A subscriber's queue of plan messages (the logger): deep enough that a burst of plans is
 #: not overwritten before the callbacks take them; late-joining delivery is still bounded by

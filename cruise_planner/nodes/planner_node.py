@@ -11,7 +11,7 @@ Interfaces (``~`` is ``/cruise_planner``):
   cancelling stops the integration at the next chunk of samples;
 - topics ``~/trajectory``, ``~/heading``, ``~/summary`` (one message per requested model per
   plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
-  (qos.plan_topic_qos) so that late subscribers get the latest plans.
+  (``interface.plan_topic_qos``) so that late subscribers get the latest plans.
 
 Concurrency: the service and the action share one reentrant callback group, so under the
 MultiThreadedExecutor of spin.run_node a long plan does not block a short one (the compiled
@@ -21,10 +21,10 @@ cap, so a BUSY answer (and parameter services, cancel requests) never waits for 
 
 Robustness: every exception inside a callback becomes success=false with INTERNAL and is
 logged; nothing propagates into the executor. The service and the action's services queue up
-to qos.SERVICE_QUEUE_DEPTH requests (the ROS default of 10 dropped requests under 16 clients).
-Parameters are range-checked by their descriptors and checked for meaning (known aircraft,
-route, models, integrator) by an on-set callback, at start (bad values: exit code 2) and when
-set at run time (rejected with a reason, the old value kept).
+to ``interface.SERVICE_QUEUE_DEPTH`` requests. Parameters (declared with the values of
+config/planner.yaml) are range-checked by their descriptors and checked for meaning (known
+aircraft, route, models, integrator) by an on-set callback, at start (bad values: exit code 2)
+and when set at run time (rejected with a reason, the old value kept).
 """
 
 import gc
@@ -442,10 +442,9 @@ def main(args=None):
     Run the ``planner_node`` entry point: spin until SIGINT/SIGTERM, then end the process.
 
     Once the node is destroyed and rclpy is shut down (spin.run_node), the process ends with
-    ``os._exit(code)`` after flushing: a normal interpreter exit then spends another 0.5 s
-    (idle machine) to 2 s (loaded) tearing down numba/llvmlite/scipy, enough to miss
-    "stops within a couple of seconds" (measured here). Do not call this from Python code
-    that must go on; use ``run_node(PlannerNode)`` there.
+    ``os._exit(code)`` after flushing, which skips the slow interpreter teardown of
+    numba/llvmlite/scipy (docs/design-notes.md). Do not call this from Python code that must
+    go on; use ``run_node(PlannerNode)`` there.
     """
     code = run_node(PlannerNode, args=args, threads=MAX_CONCURRENT_LIMIT + SPARE_THREADS)
     gc.collect()

@@ -3,10 +3,8 @@
 """
 Running a node until SIGINT or SIGTERM, cleanly, every time.
 
-rclpy 7.1.6's own signal handling missed signals under background job control and a
-KeyboardInterrupt inside spin crashed at destroy_node in some runs on this platform
-(shared/notes/ros-jazzy-on-pip.md). So rclpy's handlers are off, Python handlers set a flag,
-and the executor spins in short slices until the flag is set.
+rclpy's own signal handlers are off; the flag of ``stop_signals`` ends the spinning, which
+goes in short slices (why: docs/design-notes.md, "Nodes").
 """
 
 import sys

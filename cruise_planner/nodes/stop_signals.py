@@ -3,12 +3,9 @@
 """
 A process-wide stop flag set by SIGINT and SIGTERM, installable before any heavy import.
 
-A node process spends its first seconds importing numpy, scipy, numba and rclpy and loading
-compiled kernels. A SIGINT in that window was lost (a process started with SIGINT ignored, as
-a shell does for background jobs, keeps it ignored until Python handlers are installed), and
-the node then ran until killed. The console entry points install these handlers first of all
-(``cruise_planner.nodes.entry``); ``spin.run_node`` reads the same flag, so a signal that
-arrives during start-up stops the node as soon as it exists. Only the standard library here.
+The console entry points (``cruise_planner.nodes.entry``) install these handlers first of
+all, so a signal during the seconds of start-up is not lost (docs/design-notes.md, "Nodes");
+``spin.run_node`` reads the same flag. Only the standard library here.
 """
 
 import signal
