@@ -23,7 +23,6 @@ def run(profile=False):
     import time
 
     from cruise_planner import interface
-    from cruise_planner.config import load_planner_defaults, planner_settings
     from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
     from cruise_planner.recording.bag_writer import bag_qos, BagWriter
@@ -31,8 +30,7 @@ def run(profile=False):
     from cruise_planner.recording.typestore import build_typestore
     from rclpy.serialization import serialize_message
 
-    route_plan = plan(benchlib.zagreb_london_request(), benchlib.aircraft(),
-                      planner_settings(load_planner_defaults()))
+    route_plan = plan(benchlib.zagreb_london_request(), benchlib.aircraft(), benchlib.settings())
     header = convert.make_header()
     group = []
     for result in route_plan.models:

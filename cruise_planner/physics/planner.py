@@ -11,17 +11,19 @@ compares the models. Nothing here reads files or knows about ROS.
 from dataclasses import dataclass
 import math
 import time
+from typing import Callable, Mapping, Optional
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
+from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.earth import EARTH_RATE_RADPS
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.integrate import integrate_adaptive
-from cruise_planner.physics.integrate import integrate_rk4
+from cruise_planner.physics.integrate import INTEGRATORS
+from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.results import Comparison
 from cruise_planner.physics.results import ModelResult
@@ -35,12 +37,17 @@ import numpy as np
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """Numerical and guidance settings (the node's parameters map onto these)."""
+    """
+    Numerical and guidance settings of a plan.
 
-    max_samples: int = 100000
-    rk4_max_step_s: float = 30.0
+    The first three are planner parameters (config/planner.yaml): build them with
+    :meth:`from_parameters`. The rest are the guidance's design constants.
+    """
+
+    max_samples: int
+    rk4_max_step_s: float
+    bank_limit_deg: float
     adaptive_rtol: float = 1e-10
-    bank_limit_deg: float = 25.0
     # Soft on purpose: the feed-forward of the hold laws holds the references exactly, the
     # feedback only removes integration error; soft loops leave less of it for RK4 to chase
     # (Zagreb-London at 30 s steps: 11 mm from DOP853 at rtol 1e-12, bank within 2e-7 rad).
@@ -51,10 +58,21 @@ class PlannerSettings:
     track_capture_length_m: float = 60000.0
     gamma_limit_deg: float = 3.0
 
+    @classmethod
+    def from_parameters(cls, parameters: Mapping) -> 'PlannerSettings':
+        """Return the settings of planner parameters (a mapping of config/planner.yaml keys)."""
+        return cls(max_samples=int(parameters['max_samples']),
+                   rk4_max_step_s=float(parameters['rk4_max_step_s']),
+                   bank_limit_deg=float(parameters['bank_limit_deg']))
+
 
 def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH_RATE_RADPS,
                       gravity_model=None, centripetal=False):
-    """Pack a request, an aircraft and an Earth model into the kernel's parameter array."""
+    """
+    Pack a request, an aircraft and an Earth model into the kernel's arrays: (params, tables).
+
+    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table.
+    """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
     lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
@@ -105,7 +123,8 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_TRACK_LENGTH] = settings.track_capture_length_m
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
-    return p
+    p[L.P_AIRCRAFT_MODEL] = L.AIRCRAFT_SEED
+    return p, L.NO_TABLES
 
 
 def initial_state(request, params):
@@ -136,34 +155,35 @@ def time_limit_s(request, params):
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
-def evaluate_states(states, params):
+def evaluate_states(states, params, tables):
     """Auxiliary outputs (see layout.AUX_*) at each state row: shape (n, AUX_SIZE)."""
     aux = np.empty((states.shape[0], L.AUX_SIZE))
     dydt = np.empty(L.STATE_SIZE)
     for row in range(states.shape[0]):
-        evaluate(states[row], params, dydt, aux[row])
+        evaluate(states[row], params, tables, dydt, aux[row])
     return aux
 
 
-def integrate_model(request, aircraft, model, settings, progress=None, params=None):
-    """Integrate one Earth model: returns (times_s, states, params, step_count)."""
-    if params is None:
-        params = kernel_parameters(request, aircraft, model, settings)
+def integrate_model(request, aircraft, model, settings, progress=None, arrays=None):
+    """
+    Integrate one Earth model: returns (times_s, states, arrays, step_count).
+
+    ``arrays`` is the (params, tables) pair of :func:`kernel_parameters`, made here when not
+    given.
+    """
+    if arrays is None:
+        arrays = kernel_parameters(request, aircraft, model, settings)
+    params, tables = arrays
     y0 = initial_state(request, params)
-    if request.integrator == 'adaptive':
-        times, states, steps = integrate_adaptive(
-            y0, params, request.sample_interval_s, time_limit_s(request, params),
-            settings.max_samples, rtol=settings.adaptive_rtol, progress=progress)
-    else:
-        times, states, steps = integrate_rk4(
-            y0, params, request.sample_interval_s, settings.rk4_max_step_s,
-            settings.max_samples, progress=progress)
-    return times, states, params, steps
+    method = INTEGRATORS[request.integrator]
+    times, states, steps = method(y0, params, tables, request.sample_interval_s,
+                                  time_limit_s(request, params), settings, progress)
+    return times, states, arrays, steps
 
 
-def build_trajectory(request, times, states, params):
+def build_trajectory(request, times, states, arrays):
     """Turn a state history into the published time series (geographic truth for all)."""
-    aux = evaluate_states(states, params)
+    aux = evaluate_states(states, *arrays)
     lat = states[:, L.LATITUDE]
     lon = states[:, L.LONGITUDE]
     lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
@@ -264,7 +284,8 @@ def compare(reference, other):
         max_bank_difference_rad=float(np.max(np.abs(bank_o - bank_r))))
 
 
-def plan(request, aircraft, settings=PlannerSettings(), progress=None):
+def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
+         progress: Optional[Callable[[str, float, float, float], bool]] = None) -> RoutePlan:
     """
     Plan a route for every requested Earth model.
 
@@ -280,9 +301,9 @@ def plan(request, aircraft, settings=PlannerSettings(), progress=None):
         callback = None
         if progress is not None:
             callback = _model_progress(progress, model, request, aircraft, settings)
-        times, states, params, steps = integrate_model(request, aircraft, model, settings,
+        times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
                                                        progress=callback)
-        trajectory = build_trajectory(request, times, states, params)
+        trajectory = build_trajectory(request, times, states, arrays)
         if not np.isfinite(np.concatenate([getattr(trajectory, name)
                                            for name in TRAJECTORY_FIELDS])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '
