@@ -33,7 +33,8 @@ import re
 import shutil
 from typing import Iterable, Sequence, Tuple
 
-from rosbags.interfaces import Qos
+from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
+                                QosTime)
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.errors import WriterError
 from rosbags.typesys.store import Typestore
@@ -57,8 +58,6 @@ class BagWriteError(Exception):
 
 def bag_qos(profile) -> Qos:
     """Convert an rclpy QoS profile (or one with the same attributes) to rosbags' form."""
-    from rosbags.interfaces import (QosDurability, QosHistory, QosLiveliness, QosReliability,
-                                    QosTime)
     return Qos(history=QosHistory(int(profile.history)), depth=int(profile.depth),
                reliability=QosReliability(int(profile.reliability)),
                durability=QosDurability(int(profile.durability)),
@@ -164,7 +163,10 @@ class BagWriter:
         return final
 
     def _write_rosbags(self, path, messages):
-        writer = Writer(path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
+        try:
+            writer = Writer(path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
+        except WriterError as error:
+            raise BagWriteError(f'{path}: {error}') from None
         try:
             writer.open()
             connections = {}
