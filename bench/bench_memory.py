@@ -106,18 +106,14 @@ def run(profile=False):
     """Measure; return the results dict."""
     import time
 
+    from cruise_planner_msgs.srv import PlanRoute
     import psutil
     name, origin, destination = benchlib.scaling_routes()[-1]
-    domain_id, lock = benchlib.claim_domain_id()
-    node = benchlib.PlannerNodeProcess(benchlib.ros_environment(domain_id),
-                                       benchlib.OUT_DIR / 'logs' / 'planner_memory.log')
-    client = sampler = None
-    try:
-        client = benchlib.ServiceClient(domain_id, 'bench_memory_client')
-        client.wait_ready(node)
+    with benchlib.planner_session('planner_memory.log', 'bench_memory_client') as (
+            node, client, _):
         time.sleep(1.0)
         idle_rss = psutil.Process(node.pid).memory_info().rss
-        request = client.request_type()
+        request = PlanRoute.Request()
         request.route_id = name
         (request.origin.latitude, request.origin.longitude) = origin
         (request.destination.latitude, request.destination.longitude) = destination
@@ -126,47 +122,43 @@ def run(profile=False):
         request.mach = benchlib.SCALING_CRUISE['mach']
         request.sample_interval_s = 1.0
         sampler = RssSampler(node.pid)
-        peaks, durations, samples, after = [], [], [], []
-        for _ in range(REPEATS):
-            sampler.reset()
-            started = time.perf_counter()
-            response = client.call(request)
-            durations.append(time.perf_counter() - started)
-            time.sleep(0.2)   # the node frees its copies after the answer
-            peak, count = sampler.peak()
-            after.append(psutil.Process(node.pid).memory_info().rss)
-            samples.append(count)
-            peaks.append(peak)
-            if not response.success:
-                raise RuntimeError(f'{name}: {response.message}')
-        samples_per_model = [len(t.time_s) for t in response.trajectories]
-        del response
-        results = {
-            'route': name, 'length_km': benchlib.great_circle_km(origin, destination),
-            'sample_interval_s': 1.0, 'samples_per_model': samples_per_model,
-            'idle_rss_mb': idle_rss / 1e6,
-            'peak_rss_mb': benchlib.scaled(benchlib.stats(peaks), 1e-6),
-            'rss_samples_per_call': samples,
-            'rss_after_call_mb': [v / 1e6 for v in after],
-            'round_trip_s': benchlib.stats(durations),
-        }
-        results['peak_over_idle_mb'] = results['peak_rss_mb']['max'] - results['idle_rss_mb']
-        if profile or not benchlib.target_met('7', results['peak_rss_mb']['median']):
-            results['import_floor_rss_mb'] = import_floor_mb()
-            local = benchlib.route_request(origin, destination, sample_interval_s=1.0,
-                                           mass_kg=request.mass_kg, route_id=name,
-                                           **benchlib.SCALING_CRUISE)
-            plan_mb, total_mb = traced_plan_peak_mb(local)
-            results['traced_python_peak_mb'] = {'plan': plan_mb,
-                                                'plan_fill_serialize': total_mb}
-        return results
-    finally:
-        if sampler is not None:
+        try:
+            peaks, durations, samples, after = [], [], [], []
+            for _ in range(REPEATS):
+                sampler.reset()
+                started = time.perf_counter()
+                response = client.call(request, 120.0)
+                durations.append(time.perf_counter() - started)
+                time.sleep(0.2)   # the node frees its copies after the answer
+                peak, count = sampler.peak()
+                after.append(psutil.Process(node.pid).memory_info().rss)
+                samples.append(count)
+                peaks.append(peak)
+                if not response.success:
+                    raise RuntimeError(f'{name}: {response.message}')
+        finally:
             sampler.close()
-        if client is not None:
-            client.close()
-        node.stop()
-        lock.close()
+    samples_per_model = [len(t.time_s) for t in response.trajectories]
+    del response
+    results = {
+        'route': name, 'length_km': benchlib.great_circle_km(origin, destination),
+        'sample_interval_s': 1.0, 'samples_per_model': samples_per_model,
+        'idle_rss_mb': idle_rss / 1e6,
+        'peak_rss_mb': benchlib.scaled(benchlib.stats(peaks), 1e-6),
+        'rss_samples_per_call': samples,
+        'rss_after_call_mb': [v / 1e6 for v in after],
+        'round_trip_s': benchlib.stats(durations),
+    }
+    results['peak_over_idle_mb'] = results['peak_rss_mb']['max'] - results['idle_rss_mb']
+    if profile or not benchlib.target_met('7', results['peak_rss_mb']['median']):
+        results['import_floor_rss_mb'] = import_floor_mb()
+        local = benchlib.route_request(origin, destination, sample_interval_s=1.0,
+                                       mass_kg=request.mass_kg, route_id=name,
+                                       **benchlib.SCALING_CRUISE)
+        plan_mb, total_mb = traced_plan_peak_mb(local)
+        results['traced_python_peak_mb'] = {'plan': plan_mb,
+                                            'plan_fill_serialize': total_mb}
+    return results
 
 
 def main():

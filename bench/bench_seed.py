@@ -32,9 +32,9 @@ PLANNER_REPEATS_PER_SEED = 15
 MODELS = ('flat', 'rotating_sphere')
 
 # Run with NUMBA_DISABLE_JIT=1: the package's RK4 kernel interpreted, 1 s step, 1 s samples.
+# `python -c` puts the working directory (bench/) first on the module path: benchlib is found.
 _INTERPRETED = r"""
 import json, sys, time
-sys.path.insert(0, sys.argv[1])
 import benchlib
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics.integrate import integrate_rk4
@@ -46,7 +46,7 @@ for model in request.earth_models:
     p = kernel_parameters(request, aircraft, model, PlannerSettings())
     y0 = initial_state(request, p)
     durations = []
-    for _ in range(int(sys.argv[2])):
+    for _ in range(int(sys.argv[1])):
         started = time.perf_counter()
         integrate_rk4(y0, p, 1.0, 1.0, 100000)
         durations.append(time.perf_counter() - started)
@@ -58,8 +58,8 @@ print(json.dumps(out))
 def interpreted_kernels(repeats=2):
     """Return {model: [s, ...]} of the package kernels interpreted, dt = 1 s (subprocess)."""
     env = dict(os.environ, NUMBA_DISABLE_JIT='1')
-    output = subprocess.run([sys.executable, '-c', _INTERPRETED, str(benchlib.ROOT / 'bench'),
-                             str(repeats)], env=env, check=True, capture_output=True,
+    output = subprocess.run([sys.executable, '-c', _INTERPRETED, str(repeats)], env=env,
+                            cwd=benchlib.ROOT / 'bench', check=True, capture_output=True,
                             text=True, timeout=300).stdout
     return json.loads(output.splitlines()[-1])
 

@@ -39,24 +39,20 @@ def run(profile=False):
     from cruise_planner.config import planner_settings
     from cruise_planner.conversion import messages as convert
     from cruise_planner.physics import plan
+    from cruise_planner_msgs.srv import PlanRoute
     from rclpy.serialization import deserialize_message
     from rclpy.serialization import serialize_message
-    domain_id, lock = benchlib.claim_domain_id()
-    env = dict(benchlib.ros_environment(domain_id), RCUTILS_LOGGING_BUFFERED_STREAM='0')
-    node = benchlib.PlannerNodeProcess(env,
-                                       benchlib.OUT_DIR / 'logs' / 'planner_service.log')
-    client = None
-    try:
-        client = benchlib.ServiceClient(domain_id)
-        started = time.monotonic()
-        client.wait_ready(node)
+    started = time.monotonic()
+    with benchlib.planner_session('planner_service.log', 'bench_client',
+                                  {'RCUTILS_LOGGING_BUFFERED_STREAM': '0'}) as (
+            node, client, domain_id):
         ready_s = time.monotonic() - started
         aircraft = benchlib.aircraft()
         settings = planner_settings(load_planner_defaults())
         cases = {}
         for name, models in (('flat', ['flat']), ('rotating_sphere', ['rotating_sphere']),
                              ('both', [])):
-            request = client.request_type()
+            request = PlanRoute.Request()
             request.earth_models = models
             local = benchlib.zagreb_london_request(tuple(models) or ('flat', 'rotating_sphere'))
             cases[name] = (request, local)
@@ -89,7 +85,7 @@ def run(profile=False):
         header = convert.make_header(frame_id='route_enu')
         local_plan = plan(cases['both'][1], aircraft, settings)
         fill = benchlib.time_calls(lambda: convert.fill_result(
-            client.response_type(), local_plan, header), REPEATS)
+            PlanRoute.Response(), local_plan, header), REPEATS)
         response = last['both']
         serialized = serialize_message(response)
         ser, deser = [], []
@@ -97,7 +93,7 @@ def run(profile=False):
             t0 = time.perf_counter()
             serialize_message(response)
             t1 = time.perf_counter()
-            deserialize_message(serialized, client.response_type)
+            deserialize_message(serialized, PlanRoute.Response)
             t2 = time.perf_counter()
             ser.append(t1 - t0)
             deser.append(t2 - t1)
@@ -122,14 +118,9 @@ def run(profile=False):
         met = benchlib.target_met('2', trip_ms['both']['median'])
         if profile or not met:
             results['profile_node_work_in_process'] = benchlib.profile_text(
-                lambda: convert.fill_result(client.response_type(), plan(
+                lambda: convert.fill_result(PlanRoute.Response(), plan(
                     cases['both'][1], aircraft, settings), header), repeats=200)
         return results
-    finally:
-        if client is not None:
-            client.close()
-        node.stop()
-        lock.close()
 
 
 def main():

@@ -10,22 +10,21 @@ that writes its results as JSON; ``run_all.py`` runs them one after the other.
 """
 
 import argparse
+import contextlib
 import cProfile
 import functools
 import io
 import json
 import math
-import os
 import pathlib
 import pstats
 import statistics
-import sys
 import time
+
+from cruise_planner.testing.reference import haversine_m, SPHERE_RADIUS_M
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 OUT_DIR = ROOT / 'out' / 'bench'
-VENV_BIN = pathlib.Path(sys.executable).parent
-EARTH_RADIUS_M = 6371000.0
 
 #: Scaling routes (name, (lat, lon) origin, (lat, lon) destination), about 500 ... 15 000 km.
 #: Airport reference points, rounded; great-circle lengths on the 6371 km sphere.
@@ -110,17 +109,13 @@ def scaling_routes():
 
 def great_circle_km(origin, destination):
     """Great-circle distance (km) between two (lat, lon) points on the 6371 km sphere."""
-    p1, p2 = math.radians(origin[0]), math.radians(destination[0])
-    dl = math.radians(destination[1] - origin[1])
-    h = (math.sin((p2 - p1) / 2) ** 2
-         + math.cos(p1) * math.cos(p2) * math.sin(dl / 2) ** 2)
-    return 2 * EARTH_RADIUS_M * math.asin(math.sqrt(min(1.0, h))) / 1000.0
+    return haversine_m(origin[0], origin[1], destination[0], destination[1]) / 1000.0
 
 
 def position_error_m(lat1_deg, lon1_deg, alt1_m, lat2_deg, lon2_deg, alt2_m):
     """Straight-line distance (m) between two points given geocentrically over the sphere."""
     def cartesian(lat_deg, lon_deg, alt_m):
-        lat, lon, r = math.radians(lat_deg), math.radians(lon_deg), EARTH_RADIUS_M + alt_m
+        lat, lon, r = math.radians(lat_deg), math.radians(lon_deg), SPHERE_RADIUS_M + alt_m
         return (r * math.cos(lat) * math.cos(lon), r * math.cos(lat) * math.sin(lon),
                 r * math.sin(lat))
     a, b = cartesian(lat1_deg, lon1_deg, alt1_m), cartesian(lat2_deg, lon2_deg, alt2_m)
@@ -171,134 +166,28 @@ def write_results(results, path):
     path.write_text(json.dumps(results, indent=2) + '\n')
 
 
-# --- ROS helpers (imported lazily: the in-process benchmarks do not need rclpy) ------------
+# --- ROS (imported lazily: the in-process benchmarks do not need rclpy) -------------------
 
-def claim_domain_id():
-    """Lock a free ROS_DOMAIN_ID (the node tests' lock folder); return (id, lock file)."""
-    from cruise_planner.nodes.domain_ids import claim_domain_id as claim
-    return claim()
-
-
-def ros_environment(domain_id):
-    """Return os.environ with the domain id and localhost discovery (for the node too)."""
-    env = dict(os.environ)
-    venv = str(VENV_BIN.parent)
-    env['ROS_DOMAIN_ID'] = str(domain_id)
-    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    env.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
-    if venv not in env.get('AMENT_PREFIX_PATH', '').split(':'):
-        env['AMENT_PREFIX_PATH'] = ':'.join(p for p in (venv, env.get('AMENT_PREFIX_PATH'))
-                                            if p)
-    return env
-
-
-class PlannerNodeProcess:
-    """``planner_node`` started by its console script with config/planner.yaml."""
-
-    def __init__(self, env, log_path):
-        """Start the node; its output goes to log_path."""
-        import subprocess
-        self.log_path = pathlib.Path(log_path)
-        self.log_path.parent.mkdir(parents=True, exist_ok=True)
-        self._log = self.log_path.open('wb')
-        command = [str(VENV_BIN / 'planner_node'), '--ros-args', '--params-file',
-                   str(ROOT / 'config' / 'planner.yaml')]
-        self.process = subprocess.Popen(command, stdout=self._log, stderr=subprocess.STDOUT,
-                                        stdin=subprocess.DEVNULL, cwd=ROOT, env=env,
-                                        start_new_session=True)
-        self.pid = self.process.pid
-
-    def alive(self):
-        """Whether the node process still runs."""
-        return self.process.poll() is None
-
-    def stop(self):
-        """SIGINT the node, wait up to 10 s, kill it if needed; return the exit code."""
-        import signal
-        import subprocess
-        if self._log.closed:
-            return self.process.returncode
-        if self.alive():
-            self.process.send_signal(signal.SIGINT)
-            try:
-                self.process.wait(timeout=10.0)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait(timeout=5.0)
-        self._log.close()
-        return self.process.returncode
-
-    def output(self):
-        """Return the node's output so far."""
-        if not self._log.closed:
-            self._log.flush()
-        return self.log_path.read_text(errors='replace')
-
-
-class ServiceClient:
+@contextlib.contextmanager
+def planner_session(log_name, client_name='bench_client', extra_env=None):
     """
-    A client node in this process, spun by an executor in a background thread.
+    Run ``planner_node`` (config/planner.yaml) and a ready client on a domain of their own.
 
-    The caller waits on a threading.Event set by the future's done callback: no polling
-    interval is added to a round trip, and the waiting thread takes no CPU from the node.
+    Yields (node process, PlanRouteClient, domain id); the node's log is
+    out/bench/logs/<log_name>. Everything is stopped and the domain released on leaving.
     """
-
-    def __init__(self, domain_id, name='bench_client'):
-        """Initialise rclpy on the domain, create the PlanRoute client, start spinning."""
-        import threading
-
-        from cruise_planner import interface
-        from cruise_planner_msgs.srv import PlanRoute
-        import rclpy
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.signals import SignalHandlerOptions
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain_id,
-                   signal_handler_options=SignalHandlerOptions.NO)
-        self.node = rclpy.create_node(name, context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.client = self.node.create_client(PlanRoute, interface.PLAN_ROUTE_SERVICE_NAME)
-        self.request_type = PlanRoute.Request
-        self.response_type = PlanRoute.Response
-        self._thread = threading.Thread(target=self.executor.spin, daemon=True)
-        self._thread.start()
-
-    def wait_ready(self, node_process, timeout_s=60.0):
-        """Wait until the planner's service is available (fail if the node exited)."""
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            if not node_process.alive():
-                raise RuntimeError(f'planner_node exited:\n{node_process.output()}')
-            if self.client.service_is_ready():
-                from cruise_planner.nodes.service_handshake import handshake
-                handshake(self.client, self._wait_for_future, timeout_s=timeout_s)
-                return
-            time.sleep(0.05)
-        raise RuntimeError(f'planner service not available in {timeout_s} s:\n'
-                           f'{node_process.output()}')
-
-    @staticmethod
-    def _wait_for_future(future, timeout_s):
-        """Return whether a future (spun by the executor thread) is done within timeout_s."""
-        import threading
-        done = threading.Event()
-        future.add_done_callback(lambda _: done.set())
-        return done.wait(timeout_s) or future.done()
-
-    def call(self, request, timeout_s=120.0):
-        """Call the service and wait for the answer; return the response."""
-        future = self.client.call_async(request)
-        if not self._wait_for_future(future, timeout_s):
-            raise RuntimeError('no answer from the planner in time')
-        return future.result()
-
-    def close(self):
-        """Stop spinning, destroy the node and shut the context down."""
-        self.executor.shutdown(timeout_sec=2.0)
-        self._thread.join(timeout=5.0)
-        self.node.destroy_node()
-        self.context.try_shutdown()
+    from cruise_planner.testing.client import PlanRouteClient
+    from cruise_planner.testing.domains import claim_domain_id
+    from cruise_planner.testing.environment import ros_environment
+    from cruise_planner.testing.processes import start_planner
+    domain_id, lock = claim_domain_id()
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(lock)
+        env = dict(ros_environment(domain_id), **(extra_env or {}))
+        node = stack.enter_context(start_planner(env, OUT_DIR / 'logs' / log_name))
+        client = stack.enter_context(PlanRouteClient(domain_id, client_name, action=False))
+        client.wait_ready(60.0, [node])
+        yield node, client, domain_id
 
 
 #: Targets on this machine (key: (description, comparison, limit, unit)).

@@ -5,6 +5,7 @@ Helpers of the logger tests: processes, an in-process plan subscriber, an isolat
 
 Loaded by the logger test modules from its file (pytest runs with --import-mode=importlib, so
 test folders are not on sys.path), which take the fixtures `procs` and `client` from here.
+Processes and the client are the harness's (:mod:`cruise_planner.testing`).
 """
 
 import json
@@ -13,15 +14,20 @@ import os
 from pathlib import Path
 import signal
 import subprocess
+import sys
 import threading
 import time
 
+from cruise_planner import interface
+from cruise_planner.testing.environment import ros_environment
+from cruise_planner.testing.processes import NodeProcess, start_logger, start_planner
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-VENV_BIN = ROOT / '.venv' / 'bin'
+VENV_BIN = Path(sys.executable).parent
 PYTHON = VENV_BIN / 'python'
-TOPICS = ('/cruise_planner/trajectory', '/cruise_planner/heading', '/cruise_planner/summary')
+TOPICS = (interface.TRAJECTORY_TOPIC_NAME, interface.HEADING_TOPIC_NAME,
+          interface.SUMMARY_TOPIC_NAME)
 
 # Run by `python -I` (no PYTHONPATH, no working directory on sys.path): reads every part of a
 # recording with rosbags and only the definitions stored in the bags, prints JSON lines.
@@ -58,119 +64,38 @@ print(json.dumps(out))
 """
 
 
-def ros_env(domain_id):
-    """Environment of a child process: scripts/env.sh's variables and the test's domain id."""
-    env = dict(os.environ)
-    venv = str(ROOT / '.venv')
-    env['VIRTUAL_ENV'] = venv
-    env['PATH'] = f'{VENV_BIN}:{env.get("PATH", "")}'
-    if venv not in env.get('AMENT_PREFIX_PATH', '').split(':'):
-        env['AMENT_PREFIX_PATH'] = ':'.join(p for p in (venv, env.get('AMENT_PREFIX_PATH'))
-                                            if p)
-    env.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
-    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    env['ROS_DOMAIN_ID'] = str(domain_id)
-    env['PYTHONUNBUFFERED'] = '1'
-    return env
-
-
-class Process:
-    """A child process with its output in files; stopped by signal, killed at the latest."""
-
-    def __init__(self, name, command, env, log_dir, cwd=None):
-        """Start command; stdout and stderr go to log_dir/<name>.out and .err."""
-        self.name = name
-        self.out_path = Path(log_dir) / f'{name}.out'
-        self.err_path = Path(log_dir) / f'{name}.err'
-        self._out = self.out_path.open('wb')
-        self._err = self.err_path.open('wb')
-        self.popen = subprocess.Popen([str(c) for c in command], env=env, cwd=cwd or ROOT,
-                                      stdout=self._out, stderr=self._err,
-                                      start_new_session=True)
-
-    @property
-    def pid(self):
-        """Return the process id."""
-        return self.popen.pid
-
-    def alive(self):
-        """Whether the process is still running."""
-        return self.popen.poll() is None
-
-    def send_signal(self, signum):
-        """Send signum to the process (if it runs)."""
-        if self.alive():
-            self.popen.send_signal(signum)
-
-    def stop(self, signum=signal.SIGTERM, timeout=15.0):
-        """Send signum, wait for the exit; kill after timeout; the exit code."""
-        self.send_signal(signum)
-        try:
-            return self.popen.wait(timeout)
-        except subprocess.TimeoutExpired:
-            self.popen.kill()
-            self.popen.wait(5)
-            raise AssertionError(f'{self.name} did not exit within {timeout} s of {signum}')
-        finally:
-            self._out.close()
-            self._err.close()
-
-    def kill(self):
-        """SIGKILL the process and reap it."""
-        if self.alive():
-            self.popen.kill()
-        self.popen.wait(5)
-        self._out.close()
-        self._err.close()
-
-    def output(self):
-        """Return stdout and stderr text so far."""
-        return (self.out_path.read_text(errors='replace') + '\n'
-                + self.err_path.read_text(errors='replace'))
-
-
 class Processes:
     """Starts the planner and loggers of one test and ends every one of them."""
 
     def __init__(self, domain_id, log_dir):
         """Remember the domain id and the log folder."""
-        self.domain_id = domain_id
+        self.env = ros_environment(domain_id)
         self.log_dir = Path(log_dir)
         self.started = []
 
-    def start(self, name, command):
-        """Start a process in the test's domain."""
-        process = Process(name, command, ros_env(self.domain_id), self.log_dir)
+    def _add(self, process):
         self.started.append(process)
         return process
 
+    def _log(self, name):
+        return self.log_dir / f'{name}.log'
+
+    def start(self, name, command):
+        """Start a process in the test's domain."""
+        return self._add(NodeProcess(command, self.env, self._log(name), name))
+
     def planner(self):
         """Start the real planner_node process (its entry point)."""
-        return self.start('planner', [VENV_BIN / 'planner_node'])
+        return self._add(start_planner(self.env, self._log('planner'), name='planner'))
 
     def logger(self, output_dir, *extra, name='logger'):
         """Start a logger_node process recording to output_dir; extra are more --ros-args."""
-        return self.start(name, [VENV_BIN / 'logger_node', '--ros-args',
-                                 '-p', f'output_dir:={output_dir}', *extra])
+        return self._add(start_logger(self.env, self._log(name), output_dir, *extra, name=name))
 
     def end_all(self):
-        """Terminate every process still running (SIGTERM, then SIGKILL)."""
+        """Stop every process still running (SIGTERM, then SIGKILL)."""
         for process in self.started:
-            if process.alive():
-                try:
-                    process.stop(signal.SIGTERM, timeout=5.0)
-                except AssertionError:
-                    pass
-            else:
-                process.kill()
-
-
-def wait_until_done(future, timeout_s, interval_s=0.01):
-    """Return whether an rclpy future (spun by another thread) is done within timeout_s."""
-    deadline = time.monotonic() + timeout_s
-    while not future.done() and time.monotonic() < deadline:
-        time.sleep(interval_s)
-    return future.done()
+            process.stop(signal.SIGTERM, timeout_s=5.0)
 
 
 def wait_for(predicate, timeout, interval=0.05, message='condition'):
@@ -252,36 +177,19 @@ class PlanClient:
     """In-process rclpy node: subscribes to the plan topics (before any plan) and calls plans."""
 
     def __init__(self, domain_id):
-        """Start an rclpy context on domain_id with the subscriber and the service client."""
-        import rclpy
-        from rclpy.context import Context
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.signals import SignalHandlerOptions
-        from cruise_planner.interface import plan_topic_qos
+        """Start the harness's client on domain_id, with a subscriber of every plan topic."""
+        from cruise_planner.testing.client import PlanRouteClient
         from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
         from cruise_planner_msgs.srv import PlanRoute
-        os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-        self._rclpy = rclpy
         self.PlanRoute = PlanRoute
-        self.context = Context()
-        rclpy.init(context=self.context, domain_id=domain_id,
-                   signal_handler_options=SignalHandlerOptions.NO)
-        self.node = rclpy.create_node('logger_test_client', context=self.context)
+        self.ros = PlanRouteClient(domain_id, 'logger_test_client', action=False)
+        self.node, self.client = self.ros.node, self.ros.service
         self.received = {topic: [] for topic in TOPICS}
         self._lock = threading.Lock()
-        for topic, kind in zip(TOPICS, (Trajectory, HeadingProfile, RouteSummary)):
-            self.node.create_subscription(kind, topic, lambda m, t=topic: self._on(t, m),
-                                          plan_topic_qos())
-        self.client = self.node.create_client(PlanRoute, '/cruise_planner/plan_route')
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self._thread = threading.Thread(target=self._spin, daemon=True)
-        self._stop = threading.Event()
-        self._thread.start()
-
-    def _spin(self):
-        while not self._stop.is_set() and self.context.ok():
-            self.executor.spin_once(timeout_sec=0.05)
+        with self.ros.holding_lock():
+            for topic, kind in zip(TOPICS, (Trajectory, HeadingProfile, RouteSummary)):
+                self.node.create_subscription(kind, topic, lambda m, t=topic: self._on(t, m),
+                                              interface.plan_topic_qos())
 
     def _on(self, topic, msg):
         with self._lock:
@@ -299,13 +207,9 @@ class PlanClient:
 
     def plan(self, timeout=120.0):
         """Call plan_route with the default request (Zagreb-London); wait for its messages."""
-        assert self.client.wait_for_service(timeout_sec=60.0), 'no plan_route service'
-        from cruise_planner.nodes.service_handshake import handshake
-        handshake(self.client, wait_until_done)
+        self.ros.wait_ready(60.0)
         before = {topic: self.count(topic) for topic in TOPICS}
-        future = self.client.call_async(self.PlanRoute.Request())
-        wait_for(future.done, timeout, message='the plan_route response')
-        response = future.result()
+        response = self.ros.call(self.PlanRoute.Request(), timeout)
         assert response.success, response.message
         models = len(response.trajectories)
         wait_for(lambda: all(self.count(t) >= before[t] + models for t in TOPICS), 10.0,
@@ -314,11 +218,7 @@ class PlanClient:
 
     def close(self):
         """Stop spinning, destroy the node, shut the context down."""
-        self._stop.set()
-        self._thread.join(5.0)
-        self.executor.shutdown(timeout_sec=2.0)
-        self.node.destroy_node()
-        self._rclpy.try_shutdown(context=self.context)
+        self.ros.close()
 
 
 @pytest.fixture

@@ -21,20 +21,18 @@ The bad-request matrix, BUSY past the cap, cancel and the sample cap are in
 test_planner_process.py and test_planner_limits.py.
 """
 
-import importlib
 import math
 import os
-import pathlib
 import signal
-import sys
 import time
 import types
 
 from cruise_planner import config
 from cruise_planner.conversion import messages as convert
-from cruise_planner.interface import error_code_of, ErrorCode
+from cruise_planner.interface import error_code_of, ErrorCode, PLANNER_NODE
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
+from cruise_planner.testing import load_clients
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 from hypothesis import example
@@ -46,26 +44,12 @@ import numpy as np
 import psutil
 import pytest
 
-
-def _import_load_clients():
-    """Import load_clients.py under its own name (spawned children import it by that name)."""
-    here = str(pathlib.Path(__file__).resolve().parent)
-    sys.path.insert(0, here)
-    try:
-        return importlib.import_module('load_clients')
-    finally:
-        sys.path.remove(here)
-
-
-load_clients = _import_load_clients()
-
 CLIENTS = 16
 REQUESTS_PER_CLIENT = 20
 #: Per-request timeout of the load clients: a Zagreb-London plan takes ~10 ms; 16 at once on
 #: 2 cores well under a second.
 CLIENT_TIMEOUT_S = 10.0
-#: Concurrent requests of the warm-up from one client: below the default service QoS depth
-#: (keep last 10) of the client's response reader.
+#: Concurrent requests of each warm-up round from the test's client.
 WARM_UP_BURST = 8
 RSS_TOLERANCE = 0.10
 FUZZ_CASES = 60
@@ -74,22 +58,6 @@ KILL_WAIT_S = 3.0
 SERVICE_FUZZ = settings(max_examples=FUZZ_CASES, derandomize=True, database=None,
                         deadline=None, suppress_health_check=list(HealthCheck),
                         print_blob=True)
-
-
-def fail_on_exit(process):
-    """Raise with the planner's output if its process has exited."""
-    if process.poll() is not None:
-        raise AssertionError(f'planner exited with {process.returncode}:\n{process.output()}')
-
-
-def rss_bytes(pid, samples=5, period_s=0.2):
-    """Return the smallest of a few RSS readings of a process (settles short spikes)."""
-    process = psutil.Process(pid)
-    readings = []
-    for _ in range(samples):
-        readings.append(process.memory_info().rss)
-        time.sleep(period_s)
-    return min(readings)
 
 
 # --- one planner for the fuzz and the load tests ------------------------------------------
@@ -105,13 +73,13 @@ def planner(start_planner):
 def client(planner, make_client):
     """Return a client of the shared planner, ready."""
     client = make_client('load_and_faults_client')
-    client.wait_ready(60.0, planner)
+    client.wait_ready(60.0, [planner])
     return client
 
 
 def assert_good_request_served(client, process):
     """Assert the node answers a default (Zagreb-London) request with success."""
-    fail_on_exit(process)
+    process.check_alive()
     response = client.call(PlanRoute.Request(), 30.0)
     assert response.success, response.message
     assert [t.earth_model for t in response.trajectories] == ['flat', 'rotating_sphere']
@@ -293,22 +261,15 @@ def warm_up(client, rounds=4, burst=WARM_UP_BURST):
 def test_sixteen_client_processes_at_once(client, planner):
     """Serve 16 x 20 concurrent requests correctly, none lost, RSS back after the load."""
     warm_up(client)
-    rss_warm = rss_bytes(planner.pid)
-    processes, barrier, queue = load_clients.start_clients(CLIENTS, REQUESTS_PER_CLIENT,
-                                                           CLIENT_TIMEOUT_S)
-    try:
-        barrier.wait(timeout=120.0)
-        started = time.monotonic()
-        results = load_clients.collect(
-            processes, queue, REQUESTS_PER_CLIENT * CLIENT_TIMEOUT_S / 4)
-    finally:
-        load_clients.end_processes(processes)
-    fail_on_exit(planner)
+    rss_warm = load_clients.settled_rss_bytes(planner.pid)
+    results, started = load_clients.run_load(CLIENTS, REQUESTS_PER_CLIENT, CLIENT_TIMEOUT_S,
+                                             REQUESTS_PER_CLIENT * CLIENT_TIMEOUT_S / 4)
+    planner.check_alive()
     errors = {i: error for i, (_, error) in results.items() if error}
     assert not errors, errors
     assert sorted(results) == list(range(CLIENTS)), f'clients reported: {sorted(results)}'
     records = [record for i in sorted(results) for record in results[i][0]]
-    rss_after = rss_bytes(planner.pid, samples=10)
+    rss_after = load_clients.settled_rss_bytes(planner.pid, samples=10)
     figures = load_clients.figures(records, started)
     print(f'\nload ({os.cpu_count()} CPUs): '
           + load_clients.describe(figures, CLIENTS, rss_warm, rss_after))
@@ -326,58 +287,21 @@ def test_sixteen_client_processes_at_once(client, planner):
 # --- faults: SIGKILL during a plan -----------------------------------------------------------
 
 
-def namespaced(namespace, name):
-    """Return the planner's interface name under a node namespace."""
-    return f'/{namespace}{name}'
-
-
-class FaultClient:
-    """Service and action clients of a planner started under its own namespace."""
-
-    def __init__(self, make_client, namespace):
-        """Create the clients (on a RosClient node spun in the background)."""
-        from rclpy.action import ActionClient
-        self.ros = make_client(f'{namespace}_client')
-        self.service = self.ros.node.create_client(
-            PlanRoute, namespaced(namespace, '/cruise_planner/plan_route'))
-        self.action = ActionClient(self.ros.node, PlanRouteAction,
-                                   namespaced(namespace, '/cruise_planner/plan_route_action'))
-
-    def wait_ready(self, process, timeout_s=60.0):
-        """Wait for service and action server (fail early if the process exited)."""
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            fail_on_exit(process)
-            if self.service.service_is_ready() and self.action.server_is_ready():
-                return
-            time.sleep(0.05)
-        raise AssertionError('planner service/action not available in time')
-
-    def served_again(self, process, timeout_s=60.0, attempt_s=3.0):
-        """Send good requests until one succeeds (a new server needs discovery first)."""
-        deadline = time.monotonic() + timeout_s
-        attempts = 0
-        while time.monotonic() < deadline:
-            fail_on_exit(process)
-            attempts += 1
-            future = self.service.call_async(PlanRoute.Request(route_id=f'again-{attempts}'))
-            if wait_until_done(future, attempt_s):
-                response = future.result()
-                assert response.success, response.message
-                assert response.trajectories[0].route_id == f'again-{attempts}'
-                return attempts
-            self.service.remove_pending_request(future)
-        raise AssertionError(f'restarted planner did not answer in {timeout_s} s')
-
-
-def wait_until_done(future, timeout_s):
-    """Wait for a future; return whether it completed within timeout_s."""
+def served_again(client, process, timeout_s=60.0, attempt_s=3.0):
+    """Send good requests until one succeeds (a new server needs discovery first)."""
     deadline = time.monotonic() + timeout_s
+    attempts = 0
     while time.monotonic() < deadline:
-        if future.done():
-            return True
-        time.sleep(0.01)
-    return future.done()
+        process.check_alive()
+        attempts += 1
+        try:
+            response = client.call(PlanRoute.Request(route_id=f'again-{attempts}'), attempt_s)
+        except TimeoutError:
+            continue
+        assert response.success, response.message
+        assert response.trajectories[0].route_id == f'again-{attempts}'
+        return attempts
+    raise AssertionError(f'restarted planner did not answer in {timeout_s} s')
 
 
 def wait_until_busy(pid, cpu_s=0.3, timeout_s=20.0):
@@ -397,35 +321,29 @@ def faults(start_planner, make_client):
     """Return the fault tests' state: start() of planners under /faults, client, process."""
     def start():
         return start_planner('-r', '__ns:=/faults')
-    state = types.SimpleNamespace(start=start, process=start(),
-                                  client=FaultClient(make_client, 'faults'))
-    state.client.wait_ready(state.process)
+    state = types.SimpleNamespace(
+        start=start, process=start(),
+        client=make_client('faults_client', planner_node=f'faults/{PLANNER_NODE}'))
+    state.client.wait_ready(60.0, [state.process])
     return state
-
-
-def kill(process):
-    """SIGKILL the planner and reap it."""
-    os.kill(process.pid, signal.SIGKILL)
-    process.process.wait(timeout=10.0)
-    assert process.poll() == -signal.SIGKILL
 
 
 @pytest.mark.timeout(120)
 def test_planner_killed_during_a_service_call(faults, tools):
     """The client's wait ends at its timeout; the restarted planner serves the same client."""
-    faults.client.wait_ready(faults.process)
+    faults.client.wait_ready(60.0, [faults.process])
     future = faults.client.service.call_async(tools.long_request(route_id='killed-call'))
     wait_until_busy(faults.process.pid)
     assert not future.done(), 'the long plan finished before the kill: make it longer'
-    kill(faults.process)
+    assert faults.process.kill() == -signal.SIGKILL
     waited = time.monotonic()
-    answered = wait_until_done(future, KILL_WAIT_S)
+    answered = faults.client.wait_for_future(future, KILL_WAIT_S)
     waited = time.monotonic() - waited
     faults.client.service.remove_pending_request(future)
     assert not answered, future.result()
     assert waited < KILL_WAIT_S + 1.0
     faults.process = faults.start()
-    attempts = faults.client.served_again(faults.process)
+    attempts = served_again(faults.client, faults.process)
     print(f'\nservice kill: no answer within {KILL_WAIT_S} s, as expected; restarted planner '
           f'answered attempt {attempts}')
 
@@ -433,34 +351,27 @@ def test_planner_killed_during_a_service_call(faults, tools):
 @pytest.mark.timeout(120)
 def test_planner_killed_during_an_action_goal(faults, tools):
     """A goal killed mid-integration: get_result ends at its timeout; a restart serves."""
-    faults.client.wait_ready(faults.process)
+    faults.client.wait_ready(60.0, [faults.process])
     feedback = []
     goal = tools.long_request(PlanRouteAction.Goal, route_id='killed-goal')
-    handle_future = faults.client.action.send_goal_async(
-        goal, feedback_callback=lambda msg: feedback.append(msg.feedback))
-    assert wait_until_done(handle_future, 30.0), 'goal not answered'
-    handle = handle_future.result()
-    assert handle.accepted
-    result_future = handle.get_result_async()
-    assert tools.wait_until(lambda: feedback and feedback[-1].fraction_complete > 0.05, 30.0), \
-        'no feedback past 5%: not integrating'
+    handle = faults.client.send_goal(goal, feedback, 30.0)
+    result_future = faults.client.result_async(handle)
+    assert tools.wait_until(lambda: feedback and feedback[-1][1].fraction_complete > 0.05,
+                            30.0), 'no feedback past 5%: not integrating'
     assert not result_future.done(), 'the goal finished before the kill: make it longer'
-    fraction = feedback[-1].fraction_complete
-    kill(faults.process)
+    fraction = feedback[-1][1].fraction_complete
+    assert faults.process.kill() == -signal.SIGKILL
     waited = time.monotonic()
-    answered = wait_until_done(result_future, KILL_WAIT_S)
+    answered = faults.client.wait_for_future(result_future, KILL_WAIT_S)
     waited = time.monotonic() - waited
     assert not answered, result_future.result()
     assert waited < KILL_WAIT_S + 1.0
     faults.process = faults.start()
-    attempts = faults.client.served_again(faults.process)
+    attempts = served_again(faults.client, faults.process)
     # The restarted planner also runs a goal to the end for the same action client.
-    handle_future = faults.client.action.send_goal_async(
-        PlanRouteAction.Goal(route_id='after-restart'))
-    assert wait_until_done(handle_future, 30.0)
-    result_future = handle_future.result().get_result_async()
-    assert wait_until_done(result_future, 30.0)
-    result = result_future.result().result
+    handle = faults.client.send_goal(PlanRouteAction.Goal(route_id='after-restart'),
+                                     timeout_s=30.0)
+    result = faults.client.result(faults.client.result_async(handle), 30.0).result
     assert result.success, result.message
     print(f'\naction kill at {fraction:.0%} of the goal: no result within {KILL_WAIT_S} s, as '
           f'expected; restarted planner answered attempt {attempts}, then a goal')

@@ -25,7 +25,7 @@ def planner(start_planner):
 @pytest.fixture(scope='module')
 def client(planner, make_client):
     client = make_client('limits_client')
-    client.wait_ready(30.0, planner)
+    client.wait_ready(30.0, [planner])
     return client
 
 
@@ -33,7 +33,7 @@ def wait(client, future, timeout_s, planner, what):
     """Wait for a future; on a timeout, fail with the planner's log."""
     try:
         return client.result(future, timeout_s, what)
-    except AssertionError as error:
+    except TimeoutError as error:
         raise AssertionError(f'{error}; planner log:\n{planner.output()[-4000:]}') from None
 
 

@@ -28,23 +28,23 @@ def client(make_client):
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_node_exits_cleanly_on_signal(start_planner, client, signum, round_):
     planner = start_planner()
-    client.wait_ready(30.0, planner)
+    client.wait_ready(30.0, [planner])
     assert client.call(PlanRoute.Request()).success
-    code, elapsed_s = planner.stop(signum)
+    code = planner.stop(signum, timeout_s=5.0)
     assert code == 0, planner.output()
-    assert elapsed_s < EXIT_WITHIN_S, elapsed_s
+    assert planner.stop_seconds < EXIT_WITHIN_S, planner.stop_seconds
 
 
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_node_exits_cleanly_during_a_long_plan(start_planner, client, tools, signum):
     planner = start_planner()
-    client.wait_ready(30.0, planner)
+    client.wait_ready(30.0, [planner])
     feedback = []
     handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
     assert tools.wait_until(lambda: feedback, 20.0)
-    code, elapsed_s = planner.stop(signum)
+    code = planner.stop(signum, timeout_s=5.0)
     assert code == 0, planner.output()
-    assert elapsed_s < EXIT_WITHIN_S, elapsed_s
+    assert planner.stop_seconds < EXIT_WITHIN_S, planner.stop_seconds
     del handle
 
 
@@ -58,7 +58,7 @@ def test_node_exits_cleanly_during_a_long_plan(start_planner, client, tools, sig
 ])
 def test_invalid_parameter_at_start_exits_with_code_2(start_planner, ros_args, named):
     planner = start_planner(*ros_args)
-    code = planner.process.wait(timeout=30.0)
+    code = planner.wait(30.0)
     output = planner.output()
     assert code == 2, output
     assert named in output, output

@@ -1,11 +1,11 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Claim a free ROS_DOMAIN_ID for a test module or a benchmark run, under a file lock.
+Claim a free ROS_DOMAIN_ID for a test module, a benchmark or a demo run, under a file lock.
 
 Domain ids 1-101 are the range Jazzy's documentation recommends (higher ids map to ports in
-the ephemeral range here). Tests and benchmarks started at the same time on one machine must
-never share a domain, so each id is taken by an exclusive flock on a file in one shared
+the ephemeral range here). Tests, benchmarks and demos started at the same time on one machine
+must never share a domain, so each id is taken by an exclusive flock on a file in one shared
 folder, held for as long as the caller keeps the returned file open. Standard library only.
 """
 

@@ -3,43 +3,36 @@
 """
 Load-test clients of the planner, each in its own process (multiprocessing, spawn).
 
-Not a test module: test_load_and_faults.py and bench/load.py import it by putting this folder
-on sys.path while they start the processes (a spawned child imports the target function by
-module name, and the test modules are not importable under --import-mode=importlib).
+Used by test/nodes/test_load_and_faults.py and bench/load.py; a spawned child imports
+:func:`run_client` from this module by its name, so it lives in the package.
 
-Each client has its own rclpy context on the ROS_DOMAIN_ID of its environment, waits for the
-planner's service and for an answer to a cheap handshake request, waits at a barrier shared
-with all clients, then sends its requests one after another (each with a timeout) and checks
-every response itself. It puts one
-``(index, records, error)`` tuple on the queue; a record is
-``(number, status, latency_s, finished_monotonic_s, problem)`` with status ``ok``, ``busy``,
-``timeout`` or ``wrong``. time.monotonic is the system's CLOCK_MONOTONIC, comparable across
-processes.
+Each client is a :class:`~cruise_planner.testing.client.PlanRouteClient` on the ROS_DOMAIN_ID
+of its environment: it waits for the planner's service and the handshake, waits at a barrier
+shared with all clients, then sends its requests one after another (each with a timeout) and
+checks every response itself. It puts one ``(index, records, error)`` tuple on the queue; a
+record is ``(number, status, latency_s, finished_monotonic_s, problem)`` with status ``ok``,
+``busy``, ``timeout`` or ``wrong``. time.monotonic is the system's CLOCK_MONOTONIC,
+comparable across processes.
 """
 
 import math
 import time
 import traceback
 
+from cruise_planner.interface import ErrorCode
+from cruise_planner.testing.reference import haversine_m
+
 #: Zagreb and London as in config/routes.yaml (45 48 51 N 15 58 40 E; 51 30 35 N 0 07 05 W).
 ZAGREB_DEG = (45.0 + 48.0 / 60.0 + 51.0 / 3600.0, 15.0 + 58.0 / 60.0 + 40.0 / 3600.0)
 LONDON_DEG = (51.0 + 30.0 / 60.0 + 35.0 / 3600.0, -(7.0 / 60.0 + 5.0 / 3600.0))
 ARRIVAL_TOLERANCE_M = 1000.0
-SERVICE = '/cruise_planner/plan_route'
-
-
-def haversine_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=6371000.0):
-    """Return the great-circle distance (m) by the haversine formula."""
-    p1, p2 = math.radians(lat1_deg), math.radians(lat2_deg)
-    dp, dl = p2 - p1, math.radians(lon2_deg - lon1_deg)
-    h = math.sin(dp / 2) ** 2 + math.cos(p1) * math.cos(p2) * math.sin(dl / 2) ** 2
-    return 2 * radius_m * math.asin(math.sqrt(h))
+MODELS = ('flat', 'rotating_sphere')
 
 
 def zagreb_london_request(route_id):
     """Return an explicit Zagreb-London PlanRoute request (flat and rotating_sphere)."""
     from cruise_planner_msgs.srv import PlanRoute
-    request = PlanRoute.Request(route_id=route_id, earth_models=['flat', 'rotating_sphere'])
+    request = PlanRoute.Request(route_id=route_id, earth_models=list(MODELS))
     request.origin.latitude, request.origin.longitude = ZAGREB_DEG
     request.destination.latitude, request.destination.longitude = LONDON_DEG
     request.cruise_altitude_m = 11000.0
@@ -51,10 +44,10 @@ def zagreb_london_request(route_id):
 def response_problem(response, route_id):
     """Return what is wrong with a Zagreb-London response, or None if it is correct."""
     import numpy as np
-    if not response.success or response.error_code != 0:
+    if not response.success or response.error_code != ErrorCode.NONE:
         return f'success={response.success} code={response.error_code}: {response.message}'
     models = [t.earth_model for t in response.trajectories]
-    if models != ['flat', 'rotating_sphere']:
+    if models != list(MODELS):
         return f'models {models}'
     if [s.earth_model for s in response.summaries] != models:
         return 'summaries do not match the trajectories'
@@ -72,43 +65,28 @@ def response_problem(response, route_id):
     return None
 
 
-def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
+def run_client(index, count, timeout_s, barrier, queue):
     """Process target: send ``count`` Zagreb-London requests, put the records on the queue."""
     records = []
     error = None
-    context = node = executor = None
+    client = None
     try:
-        import rclpy
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.signals import SignalHandlerOptions
-        from cruise_planner.interface import service_qos
-        from cruise_planner_msgs.srv import PlanRoute
-
-        context = rclpy.Context()
-        rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
-        node = rclpy.create_node(f'load_client_{index}', context=context)
-        executor = SingleThreadedExecutor(context=context)
-        executor.add_node(node)
-        client = node.create_client(PlanRoute, service, qos_profile=service_qos())
-        if not client.wait_for_service(timeout_sec=60.0):
-            raise RuntimeError(f'client {index}: service {service} not available')
-        from cruise_planner.nodes.service_handshake import handshake
-        handshake(client, lambda future, timeout_s: executor.spin_until_future_complete(
-            future, timeout_sec=timeout_s) or future.done())
+        from cruise_planner.testing.client import PlanRouteClient
+        client = PlanRouteClient(name=f'load_client_{index}', action=False)
+        client.wait_ready(60.0)
         barrier.wait(timeout=120.0)
         for number in range(count):
             route_id = f'load-{index}-{number}'
             request = zagreb_london_request(route_id)
             started = time.monotonic()
-            future = client.call_async(request)
-            executor.spin_until_future_complete(future, timeout_sec=timeout_s)
-            finished = time.monotonic()
-            if not future.done():
-                client.remove_pending_request(future)
+            try:
+                response = client.call(request, timeout_s)
+            except TimeoutError:
+                finished = time.monotonic()
                 records.append((number, 'timeout', finished - started, finished, ''))
                 continue
-            response = future.result()
-            if response.error_code == PlanRoute.Response.BUSY:
+            finished = time.monotonic()
+            if response.error_code == ErrorCode.BUSY:
                 records.append((number, 'busy', finished - started, finished,
                                 response.message))
                 continue
@@ -119,44 +97,30 @@ def run_client(index, count, timeout_s, barrier, queue, service=SERVICE):
         error = traceback.format_exc()
     finally:
         try:
-            if executor is not None:
-                executor.shutdown(timeout_sec=2.0)
-            if node is not None:
-                node.destroy_node()
-            if context is not None:
-                context.try_shutdown()
+            if client is not None:
+                client.close()
         except Exception:  # noqa: B902
             error = error or traceback.format_exc()
         queue.put((index, records, error))
 
 
-def start_clients(clients, count, timeout_s, service=SERVICE):
+def start_clients(clients, count, timeout_s):
     """
     Start ``clients`` spawned processes; return (processes, barrier, queue).
 
-    The barrier has one party more than there are clients: the caller passes it when it
-    wants the load to start.
+    The children inherit os.environ (ROS_DOMAIN_ID, discovery range) at their start. The
+    barrier has one party more than there are clients: the caller passes it when it wants the
+    load to start.
     """
     import multiprocessing
-    import os
-    import sys
     context = multiprocessing.get_context('spawn')
     barrier = context.Barrier(clients + 1)
     queue = context.Queue()
-    here = os.path.dirname(os.path.abspath(__file__))
-    added = here not in sys.path
-    if added:
-        sys.path.insert(0, here)
-    try:
-        processes = [context.Process(target=run_client, name=f'load_client_{i}',
-                                     args=(i, count, timeout_s, barrier, queue, service),
-                                     daemon=True)
-                     for i in range(clients)]
-        for process in processes:
-            process.start()
-    finally:
-        if added:
-            sys.path.remove(here)
+    processes = [context.Process(target=run_client, name=f'load_client_{i}',
+                                 args=(i, count, timeout_s, barrier, queue), daemon=True)
+                 for i in range(clients)]
+    for process in processes:
+        process.start()
     return processes, barrier, queue
 
 
@@ -184,6 +148,34 @@ def end_processes(processes, timeout_s=5.0):
         if process.is_alive():
             process.kill()
             process.join(timeout=timeout_s)
+
+
+def run_load(clients, count, timeout_s, collect_timeout_s):
+    """
+    Run ``clients`` client processes of ``count`` requests each, released at once.
+
+    Return ({index: (records, error)}, the monotonic time of the release); at most
+    collect_timeout_s is waited for the reports, then every client process is ended.
+    """
+    processes, barrier, queue = start_clients(clients, count, timeout_s)
+    try:
+        barrier.wait(timeout=120.0)
+        started = time.monotonic()
+        results = collect(processes, queue, collect_timeout_s)
+    finally:
+        end_processes(processes)
+    return results, started
+
+
+def settled_rss_bytes(pid, samples=5, period_s=0.2):
+    """Return the smallest of a few RSS readings of a process (settles short spikes)."""
+    import psutil
+    process = psutil.Process(pid)
+    readings = []
+    for _ in range(samples):
+        readings.append(process.memory_info().rss)
+        time.sleep(period_s)
+    return min(readings)
 
 
 def percentile(values, fraction):

@@ -1,0 +1,18 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The one harness of the demo, the tests, the benchmarks and the load tool.
+
+- :mod:`~cruise_planner.testing.domains`: claim a free ROS_DOMAIN_ID under a file lock;
+- :mod:`~cruise_planner.testing.environment`: the environment of a node process (domain,
+  localhost discovery, RMW, this venv on AMENT_PREFIX_PATH and PATH, log folder);
+- :mod:`~cruise_planner.testing.processes`: a node process (start a console script, wait
+  until ready, stop by signal, exit code, its log);
+- :mod:`~cruise_planner.testing.client`: a PlanRoute client (service and action) with the one
+  handshake;
+- :mod:`~cruise_planner.testing.load_clients`: load-test clients in spawned processes;
+- :mod:`~cruise_planner.testing.reference`: independent reference formulas (haversine).
+
+Importing this package, ``domains``, ``environment``, ``processes`` or ``reference`` loads no
+ROS library; ``client`` imports rclpy and the messages.
+"""

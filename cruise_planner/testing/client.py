@@ -1,0 +1,219 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+A PlanRoute client (service and action) for the demo, the tests, the benchmarks and the load.
+
+:class:`PlanRouteClient` owns an rclpy node on its own Context (on a given ROS_DOMAIN_ID) or
+on one the caller shares. A background thread spins it with a SingleThreadedExecutor under
+``lock``, and every action request is sent holding that lock: rclpy 7.1.6's ActionClient
+registers a request's future only after sending it, so an answer handled by another thread in
+between would be dropped (ros2/rclpy#1123; docs/design-notes.md). Service and action clients
+use ``interface.service_qos()``. Waiting on a future blocks on an event set by its done
+callback: no polling interval is added to a round trip.
+
+Before the first real request, :meth:`PlanRouteClient.wait_ready` waits for the endpoints and
+then runs the one handshake: probe requests that the planner refuses at once (Mach -1:
+INVALID_REQUEST, nothing planned or published) until one is answered. Discovery alone does
+not mean that the server can already answer this client (docs/design-notes.md).
+"""
+
+import contextlib
+import os
+import threading
+import time
+
+from cruise_planner import interface
+from cruise_planner.testing.environment import DISCOVERY_RANGE
+from cruise_planner.testing.processes import wait_until
+from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
+from cruise_planner_msgs.srv import PlanRoute
+import rclpy
+from rclpy.action import ActionClient
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.signals import SignalHandlerOptions
+
+#: route_id prefix of the handshake's probe requests.
+HANDSHAKE_ROUTE_ID = 'handshake'
+#: The probe: a Mach the planner refuses before planning anything.
+HANDSHAKE_MACH = -1.0
+
+
+class PlanRouteClient:
+    """Service and action clients of the planner on a node spun in a background thread."""
+
+    def __init__(self, domain_id=None, name='plan_route_client', context=None,
+                 planner_node=interface.PLANNER_NODE, action=True):
+        """
+        Create the node and its clients and start spinning.
+
+        Without ``context``, a Context of its own is initialised on ``domain_id`` (None: the
+        ROS_DOMAIN_ID of the environment) with localhost discovery unless the environment
+        says otherwise, and shut down by :meth:`close`. ``planner_node`` is the planner's full
+        node name (with its namespace, e.g. ``faults/cruise_planner``); ``action=False``
+        creates no action client.
+        """
+        self._owns_context = context is None
+        if context is None:
+            os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', DISCOVERY_RANGE)
+            context = rclpy.Context()
+            rclpy.init(context=context, domain_id=domain_id,
+                       signal_handler_options=SignalHandlerOptions.NO)
+        self.context = context
+        self.node = rclpy.create_node(name, context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.lock = threading.RLock()
+        # Triggered before taking the lock: the spinning thread's wait ends at once.
+        self._wake = self.node.create_guard_condition(lambda: None)
+        qos = interface.service_qos()
+        self.service = self.node.create_client(
+            PlanRoute, interface.planner_endpoint(interface.PLAN_ROUTE_SERVICE, planner_node),
+            qos_profile=qos)
+        self.action_name = interface.planner_endpoint(interface.PLAN_ROUTE_ACTION, planner_node)
+        self.action = None
+        if action:
+            self.action = ActionClient(
+                self.node, PlanRouteAction, self.action_name, goal_service_qos_profile=qos,
+                result_service_qos_profile=qos, cancel_service_qos_profile=qos)
+        self._running = True
+        self._thread = threading.Thread(target=self._spin, name=f'{name}_spin', daemon=True)
+        self._thread.start()
+
+    def _spin(self):
+        while self._running and self.context.ok():
+            try:
+                with self.lock:
+                    self.executor.spin_once(timeout_sec=0.005)
+            except Exception:  # noqa: B902 - the context was shut down under us: stop
+                if self._running and self.context.ok():
+                    raise
+                return
+            time.sleep(0.0002)     # let a sender take the lock
+
+    @contextlib.contextmanager
+    def holding_lock(self):
+        """Hold the spin lock (the spinning thread is woken, so it is released at once)."""
+        self._wake.trigger()
+        with self.lock:
+            yield
+
+    # --- readiness ------------------------------------------------------------------------
+
+    def ready(self):
+        """Whether the service (and the action server, if any) has been discovered."""
+        return self.service.service_is_ready() and (
+            self.action is None or self.action.server_is_ready())
+
+    def wait_ready(self, timeout_s=60.0, processes=()):
+        """
+        Wait for the planner's endpoints, then run the handshake.
+
+        ``processes`` (NodeProcess) are watched: one that exits fails the wait at once, with
+        the end of its log (ProcessExited). TimeoutError after timeout_s.
+        """
+        wait_until(self.ready, timeout_s, processes,
+                   f'the planner service {self.service.srv_name}'
+                   + ('' if self.action is None else ' and its action server'))
+        self.handshake(timeout_s)
+
+    def handshake(self, timeout_s=60.0, attempt_s=2.0):
+        """Send probe requests until one is answered; return the attempts (TimeoutError)."""
+        deadline = time.monotonic() + timeout_s
+        attempts = 0
+        while time.monotonic() < deadline:
+            attempts += 1
+            probe = PlanRoute.Request(route_id=f'{HANDSHAKE_ROUTE_ID}-{attempts}',
+                                      mach=HANDSHAKE_MACH)
+            future = self.service.call_async(probe)
+            if self.wait_for_future(future, attempt_s):
+                return attempts
+            self.service.remove_pending_request(future)
+        raise TimeoutError(f'no answer from {self.service.srv_name} to a handshake request '
+                           f'within {timeout_s:g} s')
+
+    # --- futures --------------------------------------------------------------------------
+
+    @staticmethod
+    def wait_for_future(future, timeout_s):
+        """Return whether an rclpy future is done within timeout_s (spun by the thread)."""
+        if future.done():
+            return True
+        done = threading.Event()
+        future.add_done_callback(lambda _: done.set())
+        return done.wait(timeout_s) or future.done()
+
+    def result(self, future, timeout_s=60.0, what='answer'):
+        """Wait for a future and return what it holds; TimeoutError names what was awaited."""
+        if not self.wait_for_future(future, timeout_s):
+            raise TimeoutError(f'no {what} within {timeout_s:g} s')
+        return future.result()
+
+    # --- the service ----------------------------------------------------------------------
+
+    def call_async(self, request):
+        """Send a PlanRoute service request; return its future."""
+        return self.service.call_async(request)
+
+    def call(self, request, timeout_s=60.0):
+        """Call the PlanRoute service; return the response (TimeoutError if none came)."""
+        future = self.service.call_async(request)
+        if not self.wait_for_future(future, timeout_s):
+            self.service.remove_pending_request(future)
+            raise TimeoutError(f'{self.service.srv_name} gave no answer within {timeout_s:g} s')
+        return future.result()
+
+    # --- the action -----------------------------------------------------------------------
+
+    def send_goal_async(self, goal, feedback_callback=None):
+        """Send an action goal (holding the lock); return the future of its goal handle."""
+        with self.holding_lock():
+            return self.action.send_goal_async(goal, feedback_callback=feedback_callback)
+
+    def send_goal(self, goal, feedback=None, timeout_s=10.0):
+        """
+        Send an action goal; return its goal handle once accepted (RuntimeError if rejected).
+
+        ``feedback``, a list, receives (time.monotonic(), feedback message) tuples.
+        """
+        callback = None if feedback is None else (lambda msg: feedback.append(
+            (time.monotonic(), msg.feedback)))
+        handle = self.result(self.send_goal_async(goal, callback), timeout_s, 'goal response')
+        if not handle.accepted:
+            raise RuntimeError(f'{self.action_name}: goal rejected')
+        return handle
+
+    def result_async(self, handle):
+        """Ask for a goal's result (holding the lock); return the future of the answer."""
+        with self.holding_lock():
+            return handle.get_result_async()
+
+    def cancel_async(self, handle):
+        """Ask to cancel a goal (holding the lock); return the future of the answer."""
+        with self.holding_lock():
+            return handle.cancel_goal_async()
+
+    def cancel(self, handle, timeout_s=10.0):
+        """Cancel a goal; return the cancel response."""
+        return self.result(self.cancel_async(handle), timeout_s, 'cancel response')
+
+    # --- the end --------------------------------------------------------------------------
+
+    def close(self):
+        """Stop spinning, destroy the clients and the node; shut down an own context."""
+        self._running = False
+        self._thread.join(timeout=5.0)
+        self.executor.shutdown(timeout_sec=2.0)
+        if self.action is not None:
+            self.action.destroy()
+        self.node.destroy_node()
+        if self._owns_context:
+            self.context.try_shutdown()
+
+    def __enter__(self):
+        """Use as a context manager: closed on leaving."""
+        return self
+
+    def __exit__(self, *exc_info):
+        """Close the client."""
+        self.close()
+        return False

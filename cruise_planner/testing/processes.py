@@ -1,0 +1,225 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+A node run as a child process: started, waited on until ready, stopped by signal, its log kept.
+
+:class:`NodeProcess` starts a console script of this venv (``planner_node``, ``logger_node``)
+with its ROS arguments and an environment (:func:`environment.ros_environment`), in a session
+of its own (a terminal's Ctrl-C reaches only the caller), stdout and stderr into one log file.
+On Linux it is also sent SIGTERM when the thread that started it dies, even by SIGKILL
+(``PR_SET_PDEATHSIG``), so a killed demo or test run leaves no node behind; start nodes from a
+thread that lives as long as they should.
+
+:func:`wait_until` polls a readiness predicate and fails early, with the end of the log, when
+a process it watches has exited. :meth:`NodeProcess.stop` sends a signal and escalates to
+SIGTERM, then SIGKILL, when the process does not exit in time. Standard library only.
+"""
+
+import os
+from pathlib import Path
+import signal
+import subprocess
+import tempfile
+import time
+
+from cruise_planner.testing.environment import console_script
+
+#: prctl option of Linux: the signal the child gets when its parent thread dies.
+_PR_SET_PDEATHSIG = 1
+#: Seconds given to each escalation step (SIGTERM, then SIGKILL) after the first signal.
+ESCALATION_TIMEOUT_S = 5.0
+
+
+class ProcessExited(RuntimeError):
+    """A process ended while it was expected to run; the message ends with its log tail."""
+
+
+def _parent_death_signal(signum):
+    """Return a preexec_fn that asks Linux to send signum when the parent dies (or None)."""
+    try:
+        import ctypes
+        prctl = ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+
+    def set_parent_death_signal():
+        prctl(_PR_SET_PDEATHSIG, int(signum))
+    return set_parent_death_signal
+
+
+def wait_until(predicate, timeout_s, processes=(), what='the condition', period_s=0.05,
+               tick=None):
+    """
+    Poll predicate() until it returns a true value; return that value.
+
+    Raises ProcessExited as soon as one of ``processes`` has exited, and TimeoutError after
+    timeout_s naming ``what`` (a text, or a function returning one, called at the timeout).
+    ``tick()``, when given, is called after every poll (e.g. to show progress).
+    """
+    deadline = time.monotonic() + timeout_s
+    while True:
+        for process in processes:
+            process.check_alive()
+        value = predicate()
+        if value:
+            return value
+        if time.monotonic() >= deadline:
+            text = what() if callable(what) else what
+            raise TimeoutError(f'timed out after {timeout_s:g} s waiting for {text}')
+        if tick is not None:
+            tick()
+        time.sleep(period_s)
+
+
+class NodeProcess:
+    """One node (or any console script) run as a child process, its output in a log file."""
+
+    def __init__(self, command, env=None, log_path=None, name=None, cwd=None,
+                 die_with_parent=True):
+        """
+        Start command (a console script name or path, then its arguments).
+
+        ``env`` is the whole environment (default: this process's); ``log_path`` the log file
+        (default: a new file in the temporary folder); ``name`` is used in messages.
+        """
+        executable = str(command[0])
+        if os.sep not in executable:
+            executable = console_script(executable)
+        self.command = [executable, *(str(part) for part in command[1:])]
+        self.name = name or Path(executable).name
+        if log_path is None:
+            log_path = Path(tempfile.gettempdir()) / (
+                f'{self.name}_{os.getpid()}_{time.monotonic_ns()}.log')
+        self.log_path = Path(log_path)
+        self.log_path.parent.mkdir(parents=True, exist_ok=True)
+        self._log = self.log_path.open('wb')
+        self.how_stopped = ''
+        self.stop_seconds = 0.0
+        try:
+            self.popen = subprocess.Popen(
+                self.command, env=env, cwd=cwd, stdout=self._log, stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL, start_new_session=True,
+                preexec_fn=_parent_death_signal(signal.SIGTERM) if die_with_parent else None)
+        except BaseException:
+            self._log.close()
+            raise
+        self.pid = self.popen.pid
+
+    # --- state --------------------------------------------------------------------------
+
+    @property
+    def exit_code(self):
+        """Return the exit code (negative: killed by that signal), or None while running."""
+        return self.popen.poll()
+
+    def alive(self):
+        """Whether the process is still running."""
+        return self.popen.poll() is None
+
+    def check_alive(self):
+        """Raise ProcessExited (with the end of the log) if the process has exited."""
+        code = self.popen.poll()
+        if code is not None:
+            raise ProcessExited(f'{self.name} exited early with code {code}:\n'
+                                f'{self.output_tail()}')
+
+    def wait_until(self, predicate, timeout_s, what='the condition', period_s=0.05):
+        """Poll predicate() until true (see :func:`wait_until`), failing early if this exits."""
+        return wait_until(predicate, timeout_s, (self,), what, period_s)
+
+    def wait(self, timeout_s):
+        """Wait for the process to exit; return its exit code (TimeoutError if it runs on)."""
+        try:
+            return self.popen.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            raise TimeoutError(f'{self.name} still runs after {timeout_s:g} s') from None
+
+    # --- output -------------------------------------------------------------------------
+
+    def output(self):
+        """Return what the process has printed so far (stdout and stderr, as text)."""
+        try:
+            return self.log_path.read_text(encoding='utf-8', errors='replace')
+        except OSError:
+            return ''
+
+    def output_tail(self, lines=15, indent='    '):
+        """Return the last lines of the output, indented (for error messages)."""
+        return '\n'.join(indent + line for line in self.output().splitlines()[-lines:])
+
+    # --- ending ---------------------------------------------------------------------------
+
+    def send_signal(self, signum):
+        """Send signum to the process if it still runs."""
+        if self.popen.poll() is None:
+            self.popen.send_signal(signum)
+
+    def stop(self, signum=signal.SIGINT, timeout_s=15.0):
+        """
+        Send signum and wait up to timeout_s; then SIGTERM, then SIGKILL. Return the exit code.
+
+        ``how_stopped`` then says what ended it (the signal's name when it alone did, or
+        e.g. 'SIGKILL after SIGINT and SIGTERM timed out', or 'had already exited') and
+        ``stop_seconds`` how long it took. Safe to call again.
+        """
+        started = time.monotonic()
+        first = signal.Signals(signum).name
+        if self.popen.poll() is not None:
+            if not self._log.closed:
+                self.how_stopped = 'had already exited'
+        else:
+            steps = [(signum, timeout_s, first)]
+            if signum != signal.SIGTERM:
+                steps.append((signal.SIGTERM, ESCALATION_TIMEOUT_S,
+                              f'SIGTERM after {first} timed out'))
+            steps.append((signal.SIGKILL, None, 'SIGKILL after '
+                          + ' and '.join(dict.fromkeys((first, 'SIGTERM'))) + ' timed out'))
+            for step_signal, step_timeout_s, how in steps:
+                self.popen.send_signal(step_signal)
+                self.how_stopped = how
+                try:
+                    self.popen.wait(step_timeout_s)
+                    break
+                except subprocess.TimeoutExpired:
+                    continue
+        self.stop_seconds = time.monotonic() - started
+        self._log.close()
+        return self.popen.returncode
+
+    def kill(self):
+        """SIGKILL the process (if it runs) and reap it; return the exit code."""
+        if self.popen.poll() is None:
+            self.popen.kill()
+            self.how_stopped = 'SIGKILL'
+        self.popen.wait()
+        self._log.close()
+        return self.popen.returncode
+
+    def __enter__(self):
+        """Use as a context manager: the process is stopped (SIGINT) on leaving."""
+        return self
+
+    def __exit__(self, *exc_info):
+        """Stop the process."""
+        self.stop()
+        return False
+
+
+def planner_params_file():
+    """Return the path of the planner's parameters file (config/planner.yaml)."""
+    from cruise_planner import config
+    return Path(config.config_dir()) / 'planner.yaml'
+
+
+def start_planner(env, log_path, *ros_args, params_file=None, name='planner_node'):
+    """Start ``planner_node`` with its parameters file (default config/planner.yaml)."""
+    params_file = planner_params_file() if params_file is None else params_file
+    return NodeProcess(['planner_node', '--ros-args', '--params-file', params_file, *ros_args],
+                       env, log_path, name)
+
+
+def start_logger(env, log_path, output_dir, *ros_args, params_file=None, name='logger_node'):
+    """Start ``logger_node`` recording into output_dir (with a parameters file if given)."""
+    files = [] if params_file is None else ['--params-file', params_file]
+    return NodeProcess(['logger_node', '--ros-args', *files, '-p', f'output_dir:={output_dir}',
+                        *ros_args], env, log_path, name)
