@@ -18,7 +18,7 @@ setup:
 DEMO_ARGS ?=
 
 demo: setup
-	@$(IN_ENV) $(VENV)/bin/python scripts/demo.py $(DEMO_ARGS)
+	@$(IN_ENV) $(VENV)/bin/cruise-planner demo $(DEMO_ARGS)
 
 test: setup
 	@$(IN_ENV) $(VENV)/bin/python -m pytest test $(PYTEST_ARGS)

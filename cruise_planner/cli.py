@@ -1,7 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Command line: ``cruise-planner plan`` (plan a route) and ``cruise-planner plot`` (figures).
+Command line: ``cruise-planner plan`` (plan a route), ``plot`` (figures) and ``demo``.
 
 ``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
 given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere). Bad input exits
@@ -18,6 +18,7 @@ from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
 from cruise_planner.config import planner_settings
 from cruise_planner.conversion.plan_json import plan_to_dict
+from cruise_planner.demo import run as demo
 from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
@@ -93,6 +94,8 @@ def build_parser():
     plot_parser = commands.add_parser('plot', help='draw the figures of a bag or a plan JSON')
     plot_parser.add_argument('source', help='a recorded bag directory or a `plan --json` file')
     plot_parser.add_argument('--out', required=True, help='directory for the PNG figures')
+    demo.add_arguments(commands.add_parser(
+        'demo', help='plan Zagreb-London through the ROS nodes, record it, draw and summarise'))
     return parser
 
 
@@ -182,6 +185,8 @@ def main(argv=None):
     parser = build_parser()
     arguments = parser.parse_args(_join_negative_positions(
         list(sys.argv[1:] if argv is None else argv)))
+    if arguments.command == 'demo':
+        return demo.main(arguments)
     try:
         if arguments.command == 'plan':
             return _run_plan(arguments)

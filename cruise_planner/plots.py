@@ -34,10 +34,12 @@ DPI = 130
 FIGURE_NAMES = ('coefficients.png', 'angles.png', 'ground_track.png', 'cross_track.png',
                 'overview.png')
 
+# The rotating sphere is dashed: drawn after the sphere, it lets that line show through where
+# the two coincide (ground track, course, cross-track).
 _STYLE = {
     'flat': {'color': '#d95f02', 'label': 'flat Earth', 'linestyle': '-'},
     'sphere': {'color': '#1b9e77', 'label': 'sphere', 'linestyle': '-'},
-    'rotating_sphere': {'color': '#1f4e9a', 'label': 'rotating sphere', 'linestyle': '-'},
+    'rotating_sphere': {'color': '#1f4e9a', 'label': 'rotating sphere', 'linestyle': '--'},
 }
 _FALLBACK_COLORS = ('#7570b3', '#e7298a', '#66a61e', '#a6761d')
 _GREAT_CIRCLE_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
@@ -278,7 +280,7 @@ def angles_figure(models, title=''):
     ax_bank.set_ylabel(r'bank angle $\mu$ [deg]' '\n(+ right wing down)')
     ax_bank.set_xlabel('distance flown [km]')
     ax_gamma.set_title('Flight-path angle (level cruise)', fontsize=10)
-    ax_course.set_title('Course over ground (solid) and heading (dotted, where the wind makes '
+    ax_course.set_title('Course over ground and heading (dotted, where the wind makes '
                         'them differ)', fontsize=10)
     ax_bank.set_title('Bank angle', fontsize=10)
     for ax in (ax_gamma, ax_course, ax_bank):

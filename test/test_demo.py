@@ -1,37 +1,36 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""The demo (scripts/demo.py) end to end: real nodes, service calls, bag, figures, summary."""
+"""The demo (cruise-planner demo) end to end: real nodes, service calls, bag, figures, summary."""
 
 import json
-import os
+import math
 from pathlib import Path
 import subprocess
-import sys
 import time
 
 from cruise_planner import plots
 from cruise_planner.bag_reading import read_plan_messages
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.testing.environment import console_script
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-DEMO = ROOT / 'scripts' / 'demo.py'
 SAMPLE_INTERVAL_S = 120.0
 CASES = {'zagreb_london': ('', 0.0), 'zagreb_london_wind': ('wind_', 40.0)}
-MODELS = ('flat', 'rotating_sphere')
+#: The demo requests all three models, in this order.
+MODELS = ('flat', 'sphere', 'rotating_sphere')
+#: Every pair the planner compares, (reference, other) in request order.
+ALL_PAIRS = (('flat', 'sphere'), ('flat', 'rotating_sphere'), ('sphere', 'rotating_sphere'))
+#: The pairs the printed tables show: both against rotating_sphere (the seed's question).
+SHOWN_PAIRS = (('flat', 'rotating_sphere'), ('sphere', 'rotating_sphere'))
 #: Summary fields that depend on the run, not on the request.
 RUN_DEPENDENT = ('compute_time_s', 'header')
 
 
-def _domain_id(offset):
-    """Return a ROS_DOMAIN_ID (1-101) for this test process, apart from the demo default."""
-    return 1 + (os.getpid() + offset) % 101
-
-
 def _run_demo(out_dir, *extra, timeout_s=90):
-    command = [sys.executable, str(DEMO), '--out', str(out_dir), *extra]
+    command = [console_script('cruise-planner'), 'demo', '--out', str(out_dir), *extra]
     begin = time.monotonic()
     completed = subprocess.run(command, capture_output=True, text=True, timeout=timeout_s,
                                cwd=str(ROOT))
@@ -42,8 +41,7 @@ def _run_demo(out_dir, *extra, timeout_s=90):
 def demo_run(tmp_path_factory):
     """Run the demo once with a coarse sample interval; (out_dir, completed, seconds)."""
     out_dir = tmp_path_factory.mktemp('demo') / 'out'
-    completed, seconds = _run_demo(out_dir, '--sample-interval-s', str(SAMPLE_INTERVAL_S),
-                                   '--domain-id', str(_domain_id(0)))
+    completed, seconds = _run_demo(out_dir, '--sample-interval-s', str(SAMPLE_INTERVAL_S))
     assert completed.returncode == 0, completed.stdout + completed.stderr
     return out_dir, completed, seconds
 
@@ -56,7 +54,8 @@ def test_demo_runs_and_prints_the_summary(demo_run):
     for text in ('flight time [s]', 'fuel [kg]', 'ground distance [km]', 'great circle [km]',
                  'arrival miss [m]', 'max cross-track [m]', 'mean bank [deg]',
                  'Differences between the models', 'rotating_sphere - flat',
-                 'Effect of the wind', 'planner_node exit 0, logger_node exit 0'):
+                 'rotating_sphere - sphere', 'Effect of the wind',
+                 'planner_node exit 0, logger_node exit 0'):
         assert text in out, text
     stage_lines = [line for line in out.splitlines() if line.startswith('[')]
     assert len(stage_lines) >= 7 and all(' s] ' in line for line in stage_lines)
@@ -92,9 +91,12 @@ def test_summary_equals_the_service_response(demo_run):
                 if key != 'header':
                     assert entry[key] == value, (route_id, key)
             assert entry['route_id'] == route_id
-        assert len(case['comparisons']) == len(response['comparisons']) == 1
-        for key, value in response['comparisons'][0].items():
-            assert case['comparisons'][0][key] == value, key
+        assert [(c['reference_model'], c['other_model']) for c in response['comparisons']] == \
+            list(ALL_PAIRS)
+        assert len(case['comparisons']) == len(response['comparisons'])
+        for mine, theirs in zip(case['comparisons'], response['comparisons']):
+            for key, value in theirs.items():
+                assert mine[key] == value, key
         for trajectory in response['trajectories']:
             assert len(trajectory['time_s']) < 100  # the coarse sample interval was used
     for model in MODELS:
@@ -106,7 +108,7 @@ def test_summary_equals_the_service_response(demo_run):
 
 
 def _independent_plan(wind_east_mps, route_id):
-    """physics.plan of the request the node resolves from zero fields, from config/."""
+    """physics.plan of the demo's request (three models, the rest from config/)."""
     defaults = load_planner_defaults()
     routes, _ = load_routes()
     route = routes[defaults['default_route']]
@@ -114,7 +116,7 @@ def _independent_plan(wind_east_mps, route_id):
     aircraft = load_aircraft(defaults['default_aircraft'])
     request = RouteRequest(
         lat1, lon1, lat2, lon2, defaults['default_cruise_altitude_m'], defaults['default_mach'],
-        aircraft.reference_mass_kg, aircraft.name, tuple(defaults['default_earth_models']),
+        aircraft.reference_mass_kg, aircraft.name, MODELS,
         wind_east_mps=wind_east_mps, sample_interval_s=SAMPLE_INTERVAL_S,
         integrator=defaults['default_integrator'], route_id=route_id)
     settings = PlannerSettings(max_samples=defaults['max_samples'],
@@ -143,11 +145,47 @@ def test_summary_equals_an_independent_physics_plan(demo_run):
                     assert entry_flat[key] == value, key
                 else:
                     assert entry_flat[key] == pytest.approx(value, rel=1e-12, abs=1e-9), key
-        comparison = expected.comparisons[0].as_dict()
-        for key, value in comparison.items():
-            got = case['comparisons'][0][key]
-            assert got == (value if isinstance(value, str) else pytest.approx(value, rel=1e-12,
-                                                                              abs=1e-9)), key
+        assert [model.earth_model for model in expected.models] == list(MODELS)
+        assert sorted(case['models']) == sorted(MODELS)
+        got = {(c['reference_model'], c['other_model']): c for c in case['comparisons']}
+        for comparison in expected.comparisons:
+            mine = comparison.as_dict()
+            entry = got[(mine['reference_model'], mine['other_model'])]
+            for key, value in mine.items():
+                assert entry[key] == (value if isinstance(value, str) else pytest.approx(
+                    value, rel=1e-12, abs=1e-9)), key
+
+
+def _printed_rows(text, first_cell):
+    """Return the cells of every printed table row whose first cell is first_cell, in order."""
+    rows = []
+    for line in text.splitlines():
+        cells = [cell.strip() for cell in line.strip().strip('|').split('|')]
+        if line.startswith('|') and cells[0] == first_cell:
+            rows.append(cells[1:])
+    return rows
+
+
+@pytest.mark.timeout(120)
+def test_printed_pairs_equal_an_independent_physics_plan(demo_run):
+    """Both pairs against rotating_sphere are printed per case, with the physics' numbers."""
+    _, completed, _ = demo_run
+    for reference, other in SHOWN_PAIRS:
+        rows = _printed_rows(completed.stdout, f'{other} - {reference}')
+        assert len(rows) == len(CASES), (reference, other, rows)
+        for row, (route_id, (_, wind)) in zip(rows, CASES.items()):
+            expected = {(c.reference_model, c.other_model): c
+                        for c in _independent_plan(wind, route_id).comparisons}
+            c = expected[(reference, other)]
+            assert row == [f'{c.flight_time_difference_s:+.2f}', f'{c.fuel_difference_kg:+.2f}',
+                           f'{c.arrival_separation_m:.1f}', f'{c.max_track_separation_m:.1f}',
+                           f'{math.degrees(c.max_bank_difference_rad):+.4f}'], (route_id, other)
+    # The seed's pair: the same track, only the rotation's bank and fuel differ.
+    for row in _printed_rows(completed.stdout, 'rotating_sphere - sphere'):
+        assert float(row[2]) < 1.0 and float(row[4]) > 0.1 and float(row[1]) > 0.0, row
+    assert _printed_rows(completed.stdout, 'sphere - flat') == []
+    for model in MODELS:
+        assert len(_printed_rows(completed.stdout, model)) == 3  # two cases and the wind table
 
 
 @pytest.mark.timeout(120)
@@ -159,7 +197,7 @@ def test_the_bag_is_readable_and_plots(demo_run, tmp_path):
     responses = json.loads((out_dir / 'responses.json').read_text(encoding='utf-8'))
     recorded = {(m.route_id, m.earth_model): m for topic, _, m in messages
                 if topic == '/cruise_planner/trajectory'}
-    assert set(recorded) == {(r, m) for r in CASES for m in MODELS}
+    assert set(recorded) == {(r, m) for r in CASES for m in MODELS}  # all three models
     for route_id, response in responses.items():
         for trajectory in response['trajectories']:
             message = recorded[(route_id, trajectory['earth_model'])]
@@ -179,8 +217,7 @@ def test_a_failing_node_stops_the_demo_cleanly(tmp_path):
     params.write_text(text.replace('default_aircraft: b747', 'default_aircraft: no_such_jet'),
                       encoding='utf-8')
     out_dir = tmp_path / 'out'
-    completed, seconds = _run_demo(out_dir, '--params-file', str(params),
-                                   '--domain-id', str(_domain_id(50)), timeout_s=50)
+    completed, seconds = _run_demo(out_dir, '--params-file', str(params), timeout_s=50)
     assert completed.returncode == 1
     assert 'demo: error: planner_node exited early' in completed.stderr
     assert 'no_such_jet' in completed.stderr

@@ -1,0 +1,54 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+The demo's figures: every model of each case's response, drawn by :mod:`cruise_planner.plots`.
+
+The great circle is drawn between the ends of the configured route the plan flew: the
+requests leave origin and destination at zero, so the node plans its ``default_route``. The
+ends reconstructed from the response's trajectories (``plots.route_from_trajectories``) must
+lie within 1 km of a route of config/routes.yaml (``plots.with_place_names``); that route's
+ends and names are drawn.
+"""
+
+from cruise_planner.demo import DemoError
+from cruise_planner.demo.cases import CASES, WIND_CASE, WIND_EAST_MPS
+
+
+def plot_models(response):
+    """{earth_model: (Trajectory, Summary)} of a PlanRoute response, for plots.draw_all."""
+    from cruise_planner import plots
+    return {t.earth_model: (plots.trajectory_from_message(t), plots.summary_from_message(s))
+            for t, s in zip(response.trajectories, response.summaries)}
+
+
+def route_ends(response):
+    """Return the RouteEnds of the configured route the response's plan flew."""
+    from cruise_planner import config, plots
+    seen = plots.with_place_names(plots.route_from_trajectories(plot_models(response)))
+    routes, _ = config.load_routes()
+    if seen.name not in routes:
+        raise DemoError('the planned route matches no route in config/routes.yaml (origin '
+                        f'{seen.origin_latitude_deg:.4f}, {seen.origin_longitude_deg:.4f})')
+    known = routes[seen.name]
+    return plots.RouteEnds(*known.origin.position_deg, *known.destination.position_deg,
+                           known.name, known.origin.name, known.destination.name)
+
+
+def figure_title(response, route_id):
+    """Title suffix of a case's figures: route, aircraft, altitude, Mach, wind."""
+    summary = response.summaries[0]
+    wind = ('no wind' if route_id != WIND_CASE else
+            f'wind {WIND_EAST_MPS:g} m/s from the west')
+    return (f'{route_id}, {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
+            f'Mach {summary.mach:g}, {wind}')
+
+
+def draw(responses, figure_dir):
+    """Draw every figure of both cases into figure_dir; return the files written."""
+    from cruise_planner import plots
+    files = []
+    for route_id, prefix in CASES:
+        response = responses[route_id]
+        files += plots.draw_all(plot_models(response), str(figure_dir), prefix,
+                                route_ends(response), figure_title(response, route_id))
+    return files
