@@ -157,6 +157,12 @@ def parse_args(description):
     return parser.parse_args()
 
 
+def run_as_program(run, doc):
+    """Run a bench script from its command line: --json PATH gets run(profile)'s results."""
+    args = parse_args(doc.splitlines()[1])
+    write_results(run(args.profile), args.json)
+
+
 def write_results(results, path):
     """Write results as JSON to path (when given) and print a one-line note."""
     if path is None:

@@ -11,8 +11,9 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
 - :mod:`~cruise_planner.testing.client`: a PlanRoute client (service and action) with the one
   handshake;
 - :mod:`~cruise_planner.testing.load_clients`: load-test clients in spawned processes;
-- :mod:`~cruise_planner.testing.reference`: independent reference formulas (haversine).
+- :mod:`~cruise_planner.testing.reference`: independent reference formulas (haversine);
+- :mod:`~cruise_planner.testing.modules`: import a helper module beside a test file.
 
-Importing this package, ``domains``, ``environment``, ``processes`` or ``reference`` loads no
-ROS library; ``client`` imports rclpy and the messages.
+Importing this package, ``domains``, ``environment``, ``processes``, ``reference`` or ``modules``
+loads no ROS library; ``client`` imports rclpy and the messages.
 """

@@ -10,27 +10,14 @@ compared field by field with what a test subscriber received.
 """
 
 import csv
-import importlib.util
 import json
-from pathlib import Path
 import signal
-import sys
 import time
 
+from cruise_planner.testing.modules import import_beside
 import pytest
 
-
-def _helpers():
-    name = 'logger_fixtures'
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(
-            name, Path(__file__).with_name('logger_fixtures.py'))
-        sys.modules[name] = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(sys.modules[name])
-    return sys.modules[name]
-
-
-lf = _helpers()
+lf = import_beside(__file__, 'logger_fixtures')
 TRAJECTORY, HEADING, SUMMARY = lf.TOPICS
 
 # The fixtures of the logger tests (the test module namespace is where pytest finds them).

@@ -9,29 +9,18 @@ child with rosbags and the definitions stored in the bags only.
 """
 
 import hashlib
-import importlib.util
 from pathlib import Path
 import signal
-import sys
 import time
 
+from cruise_planner.testing.modules import import_beside
 import pytest
 
 # Plans the planner keeps for late subscribers: history_depth 10 / two models per plan.
 HISTORY_PLANS = 5
 
 
-def _helpers():
-    name = 'logger_fixtures'
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(
-            name, Path(__file__).with_name('logger_fixtures.py'))
-        sys.modules[name] = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(sys.modules[name])
-    return sys.modules[name]
-
-
-lf = _helpers()
+lf = import_beside(__file__, 'logger_fixtures')
 
 # The fixtures of the logger tests (the test module namespace is where pytest finds them).
 procs = lf.procs
