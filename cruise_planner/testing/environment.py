@@ -21,8 +21,8 @@ DISCOVERY_RANGE = 'LOCALHOST'
 
 
 def venv_prefix():
-    """Return the prefix of the running Python's environment (the venv: ``.venv``)."""
-    return Path(sys.prefix)
+    """Return the prefix of the running Python's venv (``.venv``), or None outside a venv."""
+    return Path(sys.prefix) if sys.prefix != sys.base_prefix else None
 
 
 def console_script(name):
@@ -52,10 +52,11 @@ def ros_environment(domain_id, log_dir=None, base=None):
     that a node's log file is complete up to the moment it is read.
     """
     env = dict(os.environ if base is None else base)
-    prefix = str(venv_prefix())
-    env['VIRTUAL_ENV'] = prefix
-    _prepend(env, 'PATH', str(Path(sys.executable).parent))
-    _prepend(env, 'AMENT_PREFIX_PATH', prefix)
+    prefix = venv_prefix()
+    if prefix is not None:
+        env['VIRTUAL_ENV'] = str(prefix)
+        _prepend(env, 'PATH', str(Path(sys.executable).parent))
+        _prepend(env, 'AMENT_PREFIX_PATH', str(prefix))
     env.setdefault('RMW_IMPLEMENTATION', RMW_IMPLEMENTATION)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = DISCOVERY_RANGE
     env['ROS_DOMAIN_ID'] = str(int(domain_id))

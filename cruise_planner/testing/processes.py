@@ -12,7 +12,8 @@ thread that lives as long as they should.
 
 :func:`wait_until` polls a readiness predicate and fails early, with the end of the log, when
 a process it watches has exited. :meth:`NodeProcess.stop` sends a signal and escalates to
-SIGTERM, then SIGKILL, when the process does not exit in time. Standard library only.
+SIGTERM, then SIGKILL, when the process does not exit in time. Imports only the standard
+library (and cruise_planner.config, when asked for the parameters file's path).
 """
 
 import os
