@@ -18,6 +18,7 @@ import signal
 import subprocess
 import sys
 
+from cruise_planner.testing.processes import NodeProcess
 import logger_fixtures as lf
 
 
@@ -32,9 +33,11 @@ def main():
     ip_program, output_dir, log_dir = sys.argv[1:4]
     subprocess.run([ip_program, 'link', 'set', 'lo', 'up'], check=True)
     env = {'PATH': os.environ['PATH'], 'HOME': os.environ['HOME']}
-    planner = lf.Process('planner', [lf.VENV_BIN / 'planner_node'], env, log_dir, cwd=log_dir)
-    logger = lf.Process('logger', [lf.VENV_BIN / 'logger_node', '--ros-args',
-                                   '-p', f'output_dir:={output_dir}'], env, log_dir, cwd=log_dir)
+    planner = NodeProcess([lf.VENV_BIN / 'planner_node'], env, Path(log_dir) / 'planner.log',
+                          'planner', cwd=log_dir)
+    logger = NodeProcess([lf.VENV_BIN / 'logger_node', '--ros-args',
+                          '-p', f'output_dir:={output_dir}'], env, Path(log_dir) / 'logger.log',
+                         'logger', cwd=log_dir)
     client = None
     try:
         lf.wait_for(lambda: 'recording' in logger.output() or not logger.alive(), 60.0,

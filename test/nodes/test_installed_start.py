@@ -8,30 +8,18 @@ The process test runs ``installed_start_driver.py`` in a network namespace of it
 apart from every other ROS process on this machine.
 """
 
-import importlib.util
 import json
 import os
 from pathlib import Path
 import shutil
 import subprocess
-import sys
 
 from cruise_planner.nodes import entry, stop_signals
+from cruise_planner.testing.modules import import_beside
 import pytest
 
 HERE = Path(__file__).resolve().parent
-
-
-def _helpers():
-    name = 'logger_fixtures'
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, HERE / 'logger_fixtures.py')
-        sys.modules[name] = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(sys.modules[name])
-    return sys.modules[name]
-
-
-lf = _helpers()
+lf = import_beside(__file__, 'logger_fixtures')
 #: Variables of scripts/env.sh or a ROS setup.bash, none of which the nodes may need.
 SOURCED = ('AMENT_PREFIX_PATH', 'CMAKE_PREFIX_PATH', 'PYTHONPATH', 'VIRTUAL_ENV',
            'CRUISE_PLANNER_ROOT', 'COLCON_PREFIX_PATH')
