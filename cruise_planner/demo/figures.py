@@ -5,9 +5,9 @@ The demo's figures: every model of each case's response, drawn by :mod:`cruise_p
 
 The great circle is drawn between the ends of the configured route the plan flew: the
 requests leave origin and destination at zero, so the node plans its ``default_route``. The
-ends reconstructed from the response's trajectories (``plots.route_from_trajectories``) must
-lie within 1 km of a route of config/routes.yaml (``plots.with_place_names``); that route's
-ends and names are drawn.
+ends reconstructed from the response's trajectories (``plot_data.route_from_trajectories``)
+must lie within 1 km of a route of config/routes.yaml (``plot_data.with_place_names``); that
+route's ends and names are drawn.
 """
 
 from cruise_planner.demo import DemoError
@@ -16,22 +16,24 @@ from cruise_planner.demo.cases import CASES, WIND_CASE, WIND_EAST_MPS
 
 def plot_models(response):
     """{earth_model: (Trajectory, Summary)} of a PlanRoute response, for plots.draw_all."""
-    from cruise_planner import plots
-    return {t.earth_model: (plots.trajectory_from_message(t), plots.summary_from_message(s))
+    from cruise_planner.conversion import plot_data
+    return {t.earth_model: (plot_data.trajectory_from_message(t),
+                            plot_data.summary_from_message(s))
             for t, s in zip(response.trajectories, response.summaries)}
 
 
 def route_ends(response):
     """Return the RouteEnds of the configured route the response's plan flew."""
-    from cruise_planner import config, plots
-    seen = plots.with_place_names(plots.route_from_trajectories(plot_models(response)))
+    from cruise_planner import config
+    from cruise_planner.conversion import plot_data
+    seen = plot_data.with_place_names(plot_data.route_from_trajectories(plot_models(response)))
     routes, _ = config.load_routes()
     if seen.name not in routes:
         raise DemoError('the planned route matches no route in config/routes.yaml (origin '
                         f'{seen.origin_latitude_deg:.4f}, {seen.origin_longitude_deg:.4f})')
     known = routes[seen.name]
-    return plots.RouteEnds(*known.origin.position_deg, *known.destination.position_deg,
-                           known.name, known.origin.name, known.destination.name)
+    return plot_data.RouteEnds(*known.origin.position_deg, *known.destination.position_deg,
+                               known.name, known.origin.name, known.destination.name)
 
 
 def figure_title(response, route_id):

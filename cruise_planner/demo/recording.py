@@ -3,7 +3,7 @@
 """
 The demo's checks of the logger's recording: everything answered is recorded, exactly.
 
-:func:`wait_recorded` waits for the logger's CSVs (it writes each after its bag part);
+:func:`wait_recorded` waits for the logger's CSVs (it writes each after its bag split);
 :func:`check_bag` reads the bag back and compares it with the service responses.
 """
 
@@ -15,7 +15,7 @@ from cruise_planner.testing.processes import wait_until
 
 def expected_csvs(responses):
     """CSV file names the logger writes for the responses' trajectories."""
-    from cruise_planner.nodes.logger_node import safe_file_stem
+    from cruise_planner.recording.csv_export import safe_file_stem
     return sorted(f'{safe_file_stem(t.route_id)}_{safe_file_stem(t.earth_model)}.csv'
                   for response in responses.values() for t in response.trajectories)
 
@@ -37,9 +37,9 @@ def wait_recorded(bag_dir, responses, processes, timeout_s):
 def check_bag(bag_dir, responses):
     """Read the bag back; check it holds each response's trajectories and summaries exactly."""
     import numpy as np
-    from cruise_planner import plots
+    from cruise_planner.conversion import plot_data
     from cruise_planner.physics import TRAJECTORY_FIELDS
-    sets = {s.prefix[:-1]: s for s in plots.load_bag(str(bag_dir))}
+    sets = {s.prefix[:-1]: s for s in plot_data.load_bag(str(bag_dir))}
     for route_id, response in responses.items():
         if route_id not in sets:
             raise DemoError(f'the bag in {bag_dir} has no plan {route_id!r} '
