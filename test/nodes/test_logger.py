@@ -32,6 +32,15 @@ def _wait_logger_ready(logger):
     assert logger.alive(), logger.output()
 
 
+def _logger_after_a_plan(procs, client, output_dir):
+    """Plan once, then start a logger into output_dir (it joins late); the ready logger."""
+    procs.planner()
+    client.plan()
+    logger = procs.logger(output_dir)
+    _wait_logger_ready(logger)
+    return logger
+
+
 def _csv_rows(path):
     with open(path, newline='') as stream:
         return list(csv.reader(stream))
@@ -101,10 +110,7 @@ def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, t
     """The bag is rosbag2 v9 MCAP; its type hashes equal rosidl's (what ros2 bag play checks)."""
     import yaml
     output_dir = tmp_path / 'rec'
-    procs.planner()
-    client.plan()
-    logger = procs.logger(output_dir)
-    _wait_logger_ready(logger)
+    logger = _logger_after_a_plan(procs, client, output_dir)
     lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
     share = lf.ROOT / '.venv' / 'share' / 'cruise_planner_msgs' / 'msg'
     info = yaml.safe_load((output_dir / 'metadata.yaml').read_text())
@@ -132,10 +138,7 @@ def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, clien
     blocker = tmp_path / 'blocker'
     blocker.write_text('a file, not a directory')
     bad_dir = blocker / 'rec'
-    procs.planner()
-    client.plan()
-    logger = procs.logger(bad_dir)
-    _wait_logger_ready(logger)
+    logger = _logger_after_a_plan(procs, client, bad_dir)
     lf.wait_for(lambda: 'cannot write bag split' in logger.output(), 20.0,
                 message='the write error in the log')
     text = logger.output()
@@ -160,10 +163,7 @@ def test_csv_error_does_not_stop_the_bag(procs, client, tmp_path):
     output_dir = tmp_path / 'rec'
     output_dir.mkdir()
     (output_dir / 'csv').write_text('a file where the csv folder would go')
-    procs.planner()
-    client.plan()
-    logger = procs.logger(output_dir)
-    _wait_logger_ready(logger)
+    logger = _logger_after_a_plan(procs, client, output_dir)
     lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
     lf.wait_for(lambda: 'cannot write CSV' in logger.output(), 10.0, message='the CSV error')
     assert 'EEXIST' in logger.output() or 'ENOTDIR' in logger.output(), logger.output()
@@ -275,10 +275,7 @@ def test_bad_parameters_on_set_are_rejected(procs, client, tmp_path):
 def test_burst_of_plans_loses_nothing(procs, client, tmp_path):
     """40 plans, 4 at a time (the planner's default cap): every message is in the bag."""
     output_dir = tmp_path / 'rec'
-    procs.planner()
-    client.plan()
-    logger = procs.logger(output_dir)
-    _wait_logger_ready(logger)
+    logger = _logger_after_a_plan(procs, client, output_dir)
     lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the first plan')
     plans = 1
     for _ in range(10):
