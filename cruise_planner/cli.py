@@ -12,6 +12,7 @@ import argparse
 import json
 import math
 import sys
+from typing import List, Optional
 
 from cruise_planner.config import load_aircraft
 from cruise_planner.config import load_planner_defaults
@@ -157,7 +158,7 @@ def _run_plot(arguments):
     return 0
 
 
-def main(argv=None):
+def main(argv: Optional[List[str]] = None) -> int:
     """Entry point of ``cruise-planner``; returns the exit code."""
     parser = build_parser()
     arguments = parser.parse_args(_join_negative_positions(

@@ -9,9 +9,10 @@ This is the edge where files are read; the physics receives plain values.
 from dataclasses import dataclass
 import os
 import re
+from typing import Dict, List, Optional, Tuple
 
 from cruise_planner.interface import PACKAGE
-from cruise_planner.physics.aircraft import aircraft_from_mapping
+from cruise_planner.physics.aircraft import Aircraft, aircraft_from_mapping
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.share_dirs import package_share_dir
 import yaml
@@ -42,13 +43,13 @@ def _read_yaml(path):
         return yaml.safe_load(stream)
 
 
-def available_aircraft(directory=None):
+def available_aircraft(directory: Optional[str] = None) -> List[str]:
     """Names of the aircraft with a YAML file in config/aircraft/."""
     folder = os.path.join(directory or config_dir(), 'aircraft')
     return sorted(name[:-5] for name in os.listdir(folder) if name.endswith('.yaml'))
 
 
-def load_aircraft(name, directory=None):
+def load_aircraft(name: str, directory: Optional[str] = None) -> Aircraft:
     """Load config/aircraft/<name>.yaml as an Aircraft; InvalidRequest names an unknown one."""
     known = available_aircraft(directory)
     if not isinstance(name, str) or not _NAME.match(name) or name not in known:
@@ -96,7 +97,7 @@ class NamedRoute:
     destination: Place
 
 
-def load_routes(directory=None):
+def load_routes(directory: Optional[str] = None) -> Tuple[Dict[str, NamedRoute], str]:
     """Return the named routes of config/routes.yaml, {name: NamedRoute}, and the default name."""
     data = _read_yaml(os.path.join(directory or config_dir(), 'routes.yaml'))
     routes = {}
@@ -107,7 +108,7 @@ def load_routes(directory=None):
     return routes, data['default_route']
 
 
-def load_planner_defaults(directory=None):
+def load_planner_defaults(directory: Optional[str] = None) -> Dict[str, object]:
     """Return the planner node's ros__parameters from config/planner.yaml, as a dict."""
     data = _read_yaml(os.path.join(directory or config_dir(), 'planner.yaml'))
     return dict(data['cruise_planner']['ros__parameters'])

@@ -13,6 +13,7 @@ line saying what to source, and exit code 2.
 
 import importlib
 import sys
+from typing import List, Optional
 
 from cruise_planner.nodes import stop_signals
 
@@ -36,7 +37,7 @@ def environment_problem(error):
     return ' '.join(text.split())
 
 
-def run(program, module, args=None):
+def run(program: str, module: str, args: Optional[List[str]] = None) -> int:
     """Import ``module`` and return its ``main(args)``; an environment problem: one line, 2."""
     stop_signals.install()
     try:
@@ -49,12 +50,12 @@ def run(program, module, args=None):
         return 2
 
 
-def planner_main(args=None):
+def planner_main(args: Optional[List[str]] = None) -> int:
     """Run the planner node (console script ``planner_node``)."""
     return run('planner_node', 'cruise_planner.nodes.planner_node', args)
 
 
-def logger_main(args=None):
+def logger_main(args: Optional[List[str]] = None) -> int:
     """Run the logger node (console script ``logger_node``)."""
     return run('logger_node', 'cruise_planner.nodes.logger_node', args)
 

@@ -37,6 +37,7 @@ from pathlib import Path
 import struct
 import threading
 import time
+from typing import List, Optional
 
 from cruise_planner import interface
 from cruise_planner.interface import plan_topic_qos
@@ -430,7 +431,7 @@ class CruiseLogger(Node):
                                f'{self._output_dir}, {self.dropped} dropped')
 
 
-def main(args=None):
+def main(args: Optional[List[str]] = None) -> int:
     """Entry point ``logger_node``: run the logger until SIGINT or SIGTERM; the exit code."""
     return run_node(CruiseLogger, args=args)
 

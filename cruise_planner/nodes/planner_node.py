@@ -33,6 +33,7 @@ import sys
 import threading
 import time
 import traceback
+from typing import List, Optional
 
 from cruise_planner import config
 from cruise_planner import interface
@@ -437,7 +438,7 @@ def _code_name(code):
         return str(code)
 
 
-def main(args=None):
+def main(args: Optional[List[str]] = None) -> int:
     """
     Run the ``planner_node`` entry point: spin until SIGINT/SIGTERM, then end the process.
 
