@@ -22,6 +22,17 @@ Path geometry, in each model's own geometry:
 - ``sphere`` / ``rotating_sphere``: cross-track and along-track on the sphere from the
   great-circle plane's normal n: cross-track = -R asin(u.n), along = R atan2(u.t, u.o) for the
   position unit vector u; the path course is that of n x u.
+- ``rotating_ellipsoid``: the WGS-84 geodesic, from a table of geographiclib's GeodesicLine
+  (``geodesic_path``).
+
+Controls (``p[P_CONTROLS]``): the guidance above (closed loop), fixed specific forces (open
+loop, tests), or a control history against time: thrust, lift coefficient and bank read at
+y[TIME] (the replay of a plan in another Earth model). The history holds the lift
+*coefficient*, i.e. the angle of attack, as a fixed stick does: an open-loop lift *force* is
+statically unstable in height (less gravity higher up: e-folding in sqrt(R / 2g) = 9.5 min),
+so that a gravity-model difference of 1e-4 alone would grow into kilometres on Zagreb-London,
+while a fixed lift coefficient has the aircraft's own phugoid stability. In a replay the
+flight ends at the history's end time (the event function is the time left).
 """
 
 import math
@@ -31,6 +42,7 @@ from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
 from cruise_planner.physics.air import air_at
 from cruise_planner.physics.dynamics import model_accelerations
 from cruise_planner.physics.dynamics import state_derivative
+from cruise_planner.physics.geodesic_path import geodesic_track
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.performance import thrust_available_at
@@ -52,7 +64,10 @@ def path_geometry(y, p, tables):
     Cross-track is positive right of the path; the course rate is the feed-forward turn rate
     of the great circle itself (zero for the flat model's straight line).
     """
-    if int(p[L.P_MODEL]) == L.MODEL_FLAT:
+    model = int(p[L.P_MODEL])
+    if model == L.MODEL_ROTATING_ELLIPSOID:
+        return geodesic_track(y, p, tables)
+    if model == L.MODEL_FLAT:
         course0 = p[L.P_INITIAL_COURSE]
         east, north = y[L.FLAT_EAST], y[L.FLAT_NORTH]
         along = east * math.sin(course0) + north * math.cos(course0)
@@ -83,8 +98,37 @@ def path_geometry(y, p, tables):
 
 @njit(cache=True, error_model='numpy')
 def distance_to_go_m(y, p, tables):
-    """Route length minus the along-track distance flown (m), the arrival event function."""
+    """
+    Route length minus the along-track distance flown (m), the arrival event function.
+
+    Under a control history (a replay) it is the time left (s) instead: the flight ends
+    where its history does.
+    """
+    if p[L.P_CONTROLS] == L.CONTROLS_HISTORY:
+        return p[L.P_HISTORY_END_TIME] - y[L.TIME]
     return p[L.P_ROUTE_LENGTH] - path_geometry(y, p, tables)[1]
+
+
+@njit(cache=True, error_model='numpy')
+def history_at(p, tables, time_s):
+    """Return (thrust_n, lift_coefficient, bank_rad) of the control history at a time (linear)."""
+    base = int(p[L.P_HISTORY_OFFSET])
+    count = int(p[L.P_HISTORY_COUNT])
+    times = base + L.HISTORY_TIME * count
+    # Samples are evenly spaced but for the last (the arrival): guess, then step.
+    index = min(count - 2, max(0, int(time_s / p[L.P_HISTORY_INTERVAL])))
+    while index < count - 2 and tables[times + index + 1] <= time_s:
+        index += 1
+    while index > 0 and tables[times + index] > time_s:
+        index -= 1
+    t0 = tables[times + index]
+    weight = (time_s - t0) / (tables[times + index + 1] - t0)
+    thrust = base + L.HISTORY_THRUST * count + index
+    lift = base + L.HISTORY_LIFT_COEFFICIENT * count + index
+    bank = base + L.HISTORY_BANK * count + index
+    return (tables[thrust] + weight * (tables[thrust + 1] - tables[thrust]),
+            tables[lift] + weight * (tables[lift + 1] - tables[lift]),
+            tables[bank] + weight * (tables[bank + 1] - tables[bank]))
 
 
 @njit(cache=True, error_model='numpy')
@@ -117,7 +161,10 @@ def evaluate(y, p, tables, dydt, aux):
     cross, along, path_course, path_rate = path_geometry(y, p, tables)
     grav_t, grav_n, grav_l = model_accelerations(y, p)
 
-    if p[L.P_CONTROLS] == 0.0:
+    controls = int(p[L.P_CONTROLS])
+    q = dynamic_pressure_pa(density, airspeed)
+    mach = airspeed / sound_speed
+    if controls == L.CONTROLS_GUIDANCE:
         # Desired accelerations (first-order approach to the references).
         airspeed_ref = p[L.P_MACH] * sound_speed
         wind_along = wind_e * sc + wind_n * cc
@@ -147,19 +194,23 @@ def evaluate(y, p, tables, dydt, aux):
         if abs(bank) > bank_limit:
             bank = math.copysign(bank_limit, bank)
             lift_per_mass = lift_up / math.cos(bank_limit)
-    else:
+    elif controls == L.CONTROLS_FIXED:
         tangential = p[L.P_FIXED_TANGENTIAL]
         lift_per_mass = p[L.P_FIXED_LIFT]
         bank = p[L.P_FIXED_BANK]
+    else:
+        thrust, cl, bank = history_at(p, tables, y[L.TIME])
+        lift_per_mass = q * p[L.P_AREA] * cl / mass
 
-    q = dynamic_pressure_pa(density, airspeed)
-    mach = airspeed / sound_speed
     lift = mass * lift_per_mass
     cl = lift / (q * p[L.P_AREA])
     cd = drag_coefficient_at(cl, mach, p)
     drag = q * p[L.P_AREA] * cd
-    if p[L.P_CONTROLS] == 0.0:
+    if controls == L.CONTROLS_GUIDANCE:
         thrust = mass * tangential + drag
+        fuel_flow = fuel_flow_at(thrust, mach, altitude, p)
+    elif controls == L.CONTROLS_HISTORY:
+        tangential = (thrust - drag) / mass
         fuel_flow = fuel_flow_at(thrust, mach, altitude, p)
     else:
         thrust = math.nan

@@ -26,8 +26,8 @@ SPEED = 0            # ground (Earth-relative) speed V, m/s
 GAMMA = 1            # flight-path angle of the ground velocity, rad, + climbing
 COURSE = 2           # course of the ground velocity from true north, clockwise, rad
 LONGITUDE = 3        # longitude, rad (flat model: dead-reckoned, see dynamics)
-LATITUDE = 4         # latitude, rad (geocentric on the sphere)
-ALTITUDE = 5         # altitude above the model's surface, m
+LATITUDE = 4         # latitude, rad (geocentric on the sphere, geodetic on the ellipsoid)
+ALTITUDE = 5         # altitude above the model's surface, m (ellipsoidal height)
 DISTANCE = 6         # ground distance flown, m
 MASS = 7             # aircraft mass, kg
 FLAT_EAST = 8        # flat model: east coordinate in the origin's local frame, m
@@ -39,11 +39,18 @@ STATE_SIZE = 11
 MODEL_FLAT = 0
 MODEL_SPHERE = 1
 MODEL_ROTATING_SPHERE = 2
-MODEL_NAMES = ('flat', 'sphere', 'rotating_sphere')
+MODEL_ROTATING_ELLIPSOID = 3
+MODEL_NAMES = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
 
 GRAVITY_NORMAL = 0        # eq. 3.8 normal gravity (centrifugal part included)
-GRAVITY_GRAVITATION = 1   # GM / r^2 only (use with the centripetal terms on)
+GRAVITY_GRAVITATION = 1   # GM / r^2 only (use with the centripetal terms on); + J2 (P_J2)
 GRAVITY_CONSTANT = 2      # one value for the whole flight (flat model)
+GRAVITY_SOMIGLIANA = 3    # WGS-84 normal gravity (centrifugal part included), ellipsoid
+
+# --- controls (P_CONTROLS) ----------------------------------------------------------------
+CONTROLS_GUIDANCE = 0     # closed loop: the guidance holds altitude, Mach and the path
+CONTROLS_FIXED = 1        # open loop: fixed (T - D)/m, L/m and bank (tests)
+CONTROLS_HISTORY = 2      # open loop: thrust, lift coefficient and bank against time (replay)
 
 # --- aircraft performance models ----------------------------------------------------------
 AIRCRAFT_SEED = 0         # the seed's B747: parabolic polar, density-lapse thrust, TSFC
@@ -55,7 +62,9 @@ P_EARTH_RATE = 1          # rad/s
 P_CENTRIPETAL = 2         # 1.0 adds the Omega^2 r terms, 0.0 leaves them to normal gravity
 P_GRAVITY_MODEL = 3
 P_CONSTANT_GRAVITY = 4    # m/s^2, GRAVITY_CONSTANT only
-P_RADIUS = 5              # m
+P_RADIUS = 5              # m; the semi-major axis a on the ellipsoid
+P_FLATTENING = 6          # ellipsoid flattening f (rotating_ellipsoid only)
+P_J2 = 7                  # J2 of GRAVITY_GRAVITATION on the ellipsoid; 0 = point mass GM
 # Aircraft, 20-59.
 P_AIRCRAFT_MODEL = 20     # AIRCRAFT_*
 P_AREA = 21               # m^2
@@ -77,12 +86,13 @@ P_ALTITUDE = 61           # commanded altitude, m
 P_WIND_EAST = 62          # m/s, constant wind toward east
 P_WIND_NORTH = 63         # m/s, constant wind toward north
 # Geometry of the active leg (the whole route for a one-leg plan), 80-109.
+# Sphere models (great circle); the ellipsoid's geodesic is a table (P_GEODESIC_*).
 P_ORIGIN = 80             # 3 components: unit vector of the leg's start, Earth-fixed
 P_NORMAL = 83             # 3 components: unit normal of the great-circle plane (start x end)
 P_TANGENT = 86            # 3 components: normal x start (direction of travel at the start)
 P_ROUTE_ANGLE = 89        # central angle start -> end, rad
-P_ROUTE_LENGTH = 90       # great-circle length on the sphere of radius R, m
-P_INITIAL_COURSE = 91     # great-circle course at the start, rad
+P_ROUTE_LENGTH = 90       # great-circle length on the sphere of radius R (geodesic length), m
+P_INITIAL_COURSE = 91     # course at the start of the path, rad (at the cruise altitude)
 # Guidance constants, 110-129.
 P_TAU_SPEED = 110         # s, speed hold time constant
 P_TAU_GAMMA = 111         # s, flight-path angle time constant
@@ -92,12 +102,39 @@ P_TRACK_LENGTH = 114      # m, cross-track capture length
 P_BANK_LIMIT = 115        # rad
 P_GAMMA_LIMIT = 116       # rad, largest commanded flight-path angle
 # Open-loop controls (tests, replay), 130-139.
-P_CONTROLS = 130          # 0: guidance; 1: fixed thrust/lift/bank below (open loop, tests)
-P_FIXED_TANGENTIAL = 131  # m/s^2, (T - D)/m when open loop
-P_FIXED_LIFT = 132        # m/s^2, L/m when open loop
-P_FIXED_BANK = 133        # rad, bank when open loop
+P_CONTROLS = 130          # CONTROLS_*
+P_FIXED_TANGENTIAL = 131  # m/s^2, (T - D)/m when CONTROLS_FIXED
+P_FIXED_LIFT = 132        # m/s^2, L/m when CONTROLS_FIXED
+P_FIXED_BANK = 133        # rad, bank when CONTROLS_FIXED
+P_HISTORY_END_TIME = 134  # s, CONTROLS_HISTORY: the flight ends here (not at the destination)
 # Offsets (into ``tables``) and sizes of the tables, 140-169.
+P_GEODESIC_OFFSET = 140   # start of the geodesic table (rotating_ellipsoid): GEODESIC_* rows
+P_GEODESIC_SEGMENTS = 141  # number of segments (rows) of the geodesic table
+P_GEODESIC_SPACING = 142  # m, length of each segment (all equal)
+P_HISTORY_OFFSET = 143    # start of the control history: HISTORY_* columns of P_HISTORY_COUNT
+P_HISTORY_COUNT = 144     # number of samples of the control history
+P_HISTORY_INTERVAL = 145  # s, interval of its samples (the last one may be closer)
 PARAMETER_SIZE = 170
+
+# --- rows of the geodesic table (one per segment between two nodes of the geodesic) -------
+GEODESIC_NODE = 0         # 3: n-vector (unit ellipsoid normal) of the segment's start node
+GEODESIC_CHORD_NORMAL = 3  # 3: unit normal of the plane of the start and end n-vectors (left)
+GEODESIC_CHORD_START = 6  # 3: direction of the chord at the start node (chord normal x node)
+GEODESIC_CHORD_ANGLE = 9  # angle between the start and end n-vectors, rad
+GEODESIC_SLOPE_START = 10  # d(lateral)/d(along) of the geodesic's n-image against the chord
+GEODESIC_SLOPE_END = 11   # the same at the end node
+GEODESIC_START_M = 12     # along-track distance of the start node, m
+GEODESIC_LENGTH_M = 13    # length of the segment, m
+GEODESIC_TANGENT_START = 14  # d(along m)/d(chord fraction) at the start (Hermite tangent), m
+GEODESIC_TANGENT_END = 15  # the same at the end
+GEODESIC_ROW = 16
+
+# --- columns of the control history (CONTROLS_HISTORY) -------------------------------------
+HISTORY_TIME = 0          # s since departure
+HISTORY_THRUST = 1        # N
+HISTORY_LIFT_COEFFICIENT = 2
+HISTORY_BANK = 3          # rad
+HISTORY_COLUMNS = 4
 
 #: The ``tables`` argument of a plan that needs none (kernels never read it then).
 NO_TABLES = np.zeros(1)

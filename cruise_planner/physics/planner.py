@@ -5,7 +5,10 @@ The one public entry point of the physics core: a RouteRequest in, a RoutePlan o
 
 ``plan`` validates the request, integrates each requested Earth model from the origin to
 the arrival event, turns the state history into the published time series and summary, and
-compares the models. Nothing here reads files or knows about ROS.
+compares the models. When ``rotating_ellipsoid`` is among them, each other model's plan is
+also replayed in the rotating-ellipsoid world (:func:`replay_in_ellipsoid`): its time
+histories of thrust, lift coefficient and bank flown open loop from its own start, which
+says where that plan really ends. Nothing here reads files or knows about ROS.
 """
 
 from dataclasses import dataclass
@@ -19,7 +22,12 @@ from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.earth import EARTH_RATE_RADPS
+from cruise_planner.physics.earth import WGS84_EARTH_RATE_RADPS
+from cruise_planner.physics.earth import WGS84_FLATTENING
+from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.geodesic_path import course_at_height_rad
+from cruise_planner.physics.geodesic_path import geodesic_table
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import INTEGRATORS
@@ -27,6 +35,7 @@ from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.results import Comparison
 from cruise_planner.physics.results import ModelResult
+from cruise_planner.physics.results import Replay
 from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
@@ -66,28 +75,44 @@ class PlannerSettings:
                    bank_limit_deg=float(parameters['bank_limit_deg']))
 
 
-def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH_RATE_RADPS,
-                      gravity_model=None, centripetal=False):
+def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
+                      gravity_model=None, centripetal=False, radius_m=None,
+                      flattening=WGS84_FLATTENING, j2=0.0):
     """
     Pack a request, an aircraft and an Earth model into the kernel's arrays: (params, tables).
 
-    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table.
+    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table (the ellipsoid's is its
+    geodesic). The keywords change the model's constants (tests): ``earth_rate_radps``
+    (default IERS for the rotating sphere, WGS-84 for the ellipsoid), ``gravity_model``
+    (``layout.GRAVITY_*``; default the model's normal gravity), ``centripetal``, ``radius_m``
+    (the sphere's radius, the ellipsoid's semi-major axis), ``flattening`` and ``j2``
+    (ellipsoid only).
     """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
+    ellipsoid = model_index == L.MODEL_ROTATING_ELLIPSOID
     lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
         request.origin_longitude_deg)
     lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
         request.destination_longitude_deg)
     p[L.P_MODEL] = model_index
-    p[L.P_EARTH_RATE] = earth_rate_radps if model_index == L.MODEL_ROTATING_SPHERE else 0.0
+    if earth_rate_radps is None:
+        earth_rate_radps = WGS84_EARTH_RATE_RADPS if ellipsoid else EARTH_RATE_RADPS
+    rotating = model_index in (L.MODEL_ROTATING_SPHERE, L.MODEL_ROTATING_ELLIPSOID)
+    p[L.P_EARTH_RATE] = earth_rate_radps if rotating else 0.0
     p[L.P_CENTRIPETAL] = 1.0 if centripetal else 0.0
     if gravity_model is None:
-        gravity_model = L.GRAVITY_CONSTANT if model_index == L.MODEL_FLAT else L.GRAVITY_NORMAL
+        gravity_model = (L.GRAVITY_CONSTANT if model_index == L.MODEL_FLAT else
+                         L.GRAVITY_SOMIGLIANA if ellipsoid else L.GRAVITY_NORMAL)
     p[L.P_GRAVITY_MODEL] = gravity_model
     # The flat model's one gravity value: eq. 3.8 at the origin and the cruise altitude.
     p[L.P_CONSTANT_GRAVITY] = normal_gravity_mps2(lat1, request.cruise_altitude_m)
-    p[L.P_RADIUS] = EARTH_RADIUS_M
+    if radius_m is None:
+        radius_m = WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M
+    p[L.P_RADIUS] = radius_m
+    if ellipsoid:
+        p[L.P_FLATTENING] = flattening
+        p[L.P_J2] = j2
     p[L.P_AREA] = aircraft.reference_area_m2
     p[L.P_CD_MIN] = aircraft.cd_min
     p[L.P_INDUCED] = aircraft.induced_drag_factor
@@ -114,7 +139,7 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_TANGENT:L.P_TANGENT + 3] = geodesy.cross3(normal, origin)
     angle = float(geodesy.central_angle_rad(lat1, lon1, lat2, lon2))
     p[L.P_ROUTE_ANGLE] = angle
-    p[L.P_ROUTE_LENGTH] = EARTH_RADIUS_M * angle
+    p[L.P_ROUTE_LENGTH] = radius_m * angle
     p[L.P_INITIAL_COURSE] = float(geodesy.initial_course_rad(lat1, lon1, lat2, lon2))
     p[L.P_TAU_SPEED] = settings.tau_speed_s
     p[L.P_TAU_GAMMA] = settings.tau_gamma_s
@@ -124,7 +149,19 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
     p[L.P_AIRCRAFT_MODEL] = L.AIRCRAFT_SEED
-    return p, L.NO_TABLES
+    if not ellipsoid:
+        return p, L.NO_TABLES
+    table, spacing_m, length_m, azimuth_rad = geodesic_table(
+        request.origin_latitude_deg, request.origin_longitude_deg,
+        request.destination_latitude_deg, request.destination_longitude_deg, radius_m,
+        flattening)
+    p[L.P_ROUTE_LENGTH] = length_m
+    p[L.P_INITIAL_COURSE] = course_at_height_rad(azimuth_rad, lat1, request.cruise_altitude_m,
+                                                 radius_m, flattening)
+    p[L.P_GEODESIC_OFFSET] = 0.0
+    p[L.P_GEODESIC_SEGMENTS] = table.size // L.GEODESIC_ROW
+    p[L.P_GEODESIC_SPACING] = spacing_m
+    return p, table
 
 
 def initial_state(request, params):
@@ -182,7 +219,14 @@ def integrate_model(request, aircraft, model, settings, progress=None, arrays=No
 
 
 def build_trajectory(request, times, states, arrays):
-    """Turn a state history into the published time series (geographic truth for all)."""
+    """
+    Turn a state history into the published time series (geographic truth for all).
+
+    Cross-track and distance to go are measured against the great circle on the sphere, and
+    for ``rotating_ellipsoid`` against the WGS-84 geodesic (the kernel's geodesic table; the
+    distance to go is then the hypotenuse of the along-track distance left and the
+    cross-track, the geodesic distance to the destination to second order in the offset).
+    """
     aux = evaluate_states(states, *arrays)
     lat = states[:, L.LATITUDE]
     lon = states[:, L.LONGITUDE]
@@ -191,8 +235,12 @@ def build_trajectory(request, times, states, arrays):
     lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
         request.destination_longitude_deg)
     east, north = geodesy.azimuthal_equidistant_m(lat, lon, lat1, lon1)
-    cross = EARTH_RADIUS_M * geodesy.cross_track_rad(lat, lon, lat1, lon1, lat2, lon2)
-    to_go = EARTH_RADIUS_M * geodesy.central_angle_rad(lat, lon, lat2, lon2)
+    if int(arrays[0][L.P_MODEL]) == L.MODEL_ROTATING_ELLIPSOID:
+        cross = aux[:, L.AUX_CROSS_TRACK].copy()
+        to_go = np.hypot(aux[:, L.AUX_TO_GO], cross)
+    else:
+        cross = EARTH_RADIUS_M * geodesy.cross_track_rad(lat, lon, lat1, lon1, lat2, lon2)
+        to_go = EARTH_RADIUS_M * geodesy.central_angle_rad(lat, lon, lat2, lon2)
     gamma = states[:, L.GAMMA]
     return Trajectory(
         time_s=times, latitude_deg=np.degrees(lat),
@@ -284,13 +332,63 @@ def compare(reference, other):
         max_bank_difference_rad=float(np.max(np.abs(bank_o - bank_r))))
 
 
+def replay_in_ellipsoid(request, aircraft, settings, result):
+    """
+    Fly a model's plan open loop in the rotating-ellipsoid (WGS-84) world: a Replay.
+
+    The plan's own start (position, speed, course, mass) and its time histories of thrust,
+    lift coefficient and bank, linear between samples, drive the rotating_ellipsoid
+    equations for the plan's flight time; the Replay says how far from the destination that
+    ends (geodesic distance) and how far from the geodesic it strays.
+    """
+    params, table = kernel_parameters(request, aircraft, 'rotating_ellipsoid', settings)
+    trajectory = result.trajectory
+    history = np.concatenate([trajectory.time_s, trajectory.thrust_n,
+                              trajectory.lift_coefficient, trajectory.bank_angle_rad])
+    params[L.P_CONTROLS] = L.CONTROLS_HISTORY
+    params[L.P_HISTORY_END_TIME] = trajectory.time_s[-1]
+    params[L.P_HISTORY_OFFSET] = table.size
+    params[L.P_HISTORY_COUNT] = len(trajectory)
+    params[L.P_HISTORY_INTERVAL] = request.sample_interval_s
+    arrays = (params, np.concatenate([table, history]))
+    y0 = np.zeros(L.STATE_SIZE)
+    y0[L.SPEED] = trajectory.ground_speed_mps[0] / math.cos(trajectory.flight_path_angle_rad[0])
+    y0[L.GAMMA] = trajectory.flight_path_angle_rad[0]
+    y0[L.COURSE] = trajectory.course_rad[0]
+    y0[L.LONGITUDE] = math.radians(trajectory.longitude_deg[0])
+    y0[L.LATITUDE] = math.radians(trajectory.latitude_deg[0])
+    y0[L.ALTITUDE] = trajectory.altitude_m[0]
+    y0[L.MASS] = trajectory.mass_kg[0]
+    times, states, _ = INTEGRATORS[request.integrator](
+        y0, params, arrays[1], request.sample_interval_s, trajectory.time_s[-1] + 600.0,
+        settings, None)
+    flown = build_trajectory(request, times, states, arrays)
+    if not np.isfinite(np.concatenate([flown.latitude_deg, flown.longitude_deg,
+                                       flown.cross_track_m])).all():
+        raise Infeasible('earth_models', f'{result.earth_model}: its replay in the '
+                         'rotating-ellipsoid world left the valid state space')
+    aux_end = evaluate_states(states[-1:], *arrays)[0]
+    return Replay(
+        model=result.earth_model, trajectory=flown,
+        miss_m=geodesy.wgs84_geodesic_distance_m(
+            float(flown.latitude_deg[-1]), float(flown.longitude_deg[-1]),
+            request.destination_latitude_deg, request.destination_longitude_deg),
+        max_deviation_m=float(np.max(np.abs(flown.cross_track_m))),
+        end_cross_track_m=float(flown.cross_track_m[-1]),
+        end_along_track_to_go_m=float(aux_end[L.AUX_TO_GO]),
+        flight_time_s=float(times[-1]))
+
+
 def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
-         progress: Optional[Callable[[str, float, float, float], bool]] = None) -> RoutePlan:
+         progress: Optional[Callable[[str, float, float, float], bool]] = None,
+         replays: bool = True) -> RoutePlan:
     """
     Plan a route for every requested Earth model.
 
     ``progress(model, fraction_of_model, sim_time_s, distance_to_go_m)`` is called during
-    the integration when given; returning False cancels (Canceled).
+    the integration when given; returning False cancels (Canceled). With ``replays`` and
+    ``rotating_ellipsoid`` among the models, every other model's plan is replayed in the
+    rotating-ellipsoid world (RoutePlan.replays, in request order).
     Raises InvalidRequest or Infeasible naming the field at fault.
     """
     validate_request(request, aircraft, settings.max_samples)
@@ -324,7 +422,11 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     # that is the seed's comparison of the model without Coriolis with the one with it too.
     comparisons = [compare(reference, other) for index, reference in enumerate(results)
                    for other in results[index + 1:]]
-    return RoutePlan(request=request, models=results, comparisons=comparisons)
+    flown = []
+    if replays and 'rotating_ellipsoid' in request.earth_models:
+        flown = [replay_in_ellipsoid(request, aircraft, settings, result) for result in results
+                 if result.earth_model != 'rotating_ellipsoid']
+    return RoutePlan(request=request, models=results, comparisons=comparisons, replays=flown)
 
 
 def _model_progress(progress, model, request, aircraft, settings):

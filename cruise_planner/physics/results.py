@@ -4,6 +4,7 @@
 
 from dataclasses import asdict
 from dataclasses import dataclass
+from dataclasses import field
 from dataclasses import fields
 import math
 
@@ -131,16 +132,62 @@ class Comparison:
 
 
 @dataclass
+class Replay:
+    """
+    A model's plan flown open loop in the rotating-ellipsoid (WGS-84) world.
+
+    ``trajectory`` is the replayed flight (cross-track against the WGS-84 geodesic);
+    ``miss_m`` the geodesic distance from where it ends (at the plan's flight time) to the
+    destination; ``max_deviation_m`` its largest distance from the geodesic; at the end,
+    ``end_cross_track_m`` (+ right) and ``end_along_track_to_go_m`` (along the geodesic,
+    negative past the destination).
+    """
+
+    model: str
+    trajectory: Trajectory
+    miss_m: float
+    max_deviation_m: float
+    end_cross_track_m: float
+    end_along_track_to_go_m: float
+    flight_time_s: float
+
+    #: Series of the replayed trajectory in the JSON form (``as_dict``'s ``track``).
+    TRACK_FIELDS = ('time_s', 'latitude_deg', 'longitude_deg', 'cross_track_m')
+
+    def as_dict(self):
+        """JSON-ready mapping: the figures and the replayed track's main series."""
+        data = {name: getattr(self, name) for name in (
+            'miss_m', 'max_deviation_m', 'end_cross_track_m', 'end_along_track_to_go_m',
+            'flight_time_s')}
+        data['track'] = {name: getattr(self.trajectory, name).tolist()
+                         for name in self.TRACK_FIELDS}
+        return data
+
+
+@dataclass
 class RoutePlan:
-    """The answer to a RouteRequest: one ModelResult per requested model, in order."""
+    """
+    The answer to a RouteRequest: one ModelResult per requested model, in order.
+
+    ``replays``: each other model's plan flown in the rotating-ellipsoid world, when that
+    model was requested (else empty).
+    """
 
     request: object
     models: list
     comparisons: list
+    replays: list = field(default_factory=list)
 
     def model(self, name):
         """Return the ModelResult of an Earth model by name."""
         for result in self.models:
             if result.earth_model == name:
                 return result
+        raise KeyError(name)
+
+    def replay(self, name):
+        """Return the Replay of a model's plan by the model's name."""
+        for replay in self.replays:
+            if replay.model == name:
+                return replay
         raise KeyError(name)

@@ -23,11 +23,11 @@ import pytest
 @pytest.mark.parametrize('wind', [(0.0, 0.0), (35.0, -15.0)])
 def test_rk4_equals_dop853(zagreb_london, b747, wind, settings):
     request = dataclasses.replace(
-        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'),
+        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid'),
         wind_east_mps=wind[0], wind_north_mps=wind[1])
-    fast = plan(request, b747, settings)
+    fast = plan(request, b747, settings, replays=False)
     reference = plan(dataclasses.replace(request, integrator='adaptive'), b747,
-                     dataclasses.replace(settings, adaptive_rtol=1e-12))
+                     dataclasses.replace(settings, adaptive_rtol=1e-12), replays=False)
     for f, r in zip(fast.models, reference.models):
         ft, rt = f.trajectory, r.trajectory
         assert len(ft) == len(rt)
@@ -65,7 +65,8 @@ print(json.dumps(out))
 
 def test_compiled_kernel_equals_interpreted_python(zagreb_london):
     request = dataclasses.replace(
-        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'), wind_east_mps=20.0)
+        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid'),
+        wind_east_mps=20.0)
     argument = json.dumps(dataclasses.asdict(request))
     results = []
     for disable in ('0', '1'):
