@@ -19,7 +19,7 @@ import time
 import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
-           'bench_service', 'bench_memory', 'bench_batch')
+           'bench_service', 'bench_memory', 'bench_batch', 'bench_earth_models')
 
 
 def machine():
@@ -149,6 +149,13 @@ def table_rows(r):
         single('7', '  import floor (fresh interpreter)', m['import_floor_rss_mb'], 'MB')
         single('7', '  traced Python peak, plan+fill+serialize',
                m['traced_python_peak_mb']['plan_fill_serialize'], 'MB')
+    for name, route in r['bench_earth_models']['routes'].items():
+        for model, stats in route['plan_ms'].items():
+            figure('8', f'{name}: plan, {model}', stats, 'ms')
+        single('8', '  rotating_ellipsoid / rotating_sphere', route['ratio'], 'x')
+        single('8', '  replay miss (flat, sphere, rotating_sphere)', _triple(
+            *(route['replays'][m]['miss_m'] for m in ('flat', 'sphere', 'rotating_sphere'))),
+            'm')
     return rows
 
 
@@ -163,6 +170,7 @@ def target_values(r):
         '5': r['bench_scaling']['per_1000_km_spread_pct'],
         '6': r['bench_batch']['parallel_plans_per_s']['median'],
         '7': r['bench_memory']['peak_rss_mb']['median'],
+        '8': r['bench_earth_models']['worst_ratio'],
     }
 
 
@@ -188,7 +196,8 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '2': [('bench_service', 'profile_node_work_in_process')],
             '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
-            '6': [('bench_batch', 'profile')]}
+            '6': [('bench_batch', 'profile')],
+            '8': [('bench_earth_models', 'profile')]}
 
 
 def main():

@@ -130,6 +130,12 @@ def format_table(route_plan):
                      f'{c.arrival_separation_m / 1000:.2f} km, max track separation '
                      f'{c.max_track_separation_m / 1000:.2f} km, max bank difference '
                      f'{math.degrees(c.max_bank_difference_rad):.4f} deg')
+    for r in route_plan.replays:
+        lines.append(f'{r.model} plan flown in the rotating_ellipsoid world: ends '
+                     f'{r.miss_m / 1000:.2f} km from the destination '
+                     f'({r.end_cross_track_m / 1000:+.2f} km cross-track, '
+                     f'{r.end_along_track_to_go_m / 1000:+.2f} km to go), max deviation from '
+                     f'the geodesic {r.max_deviation_m / 1000:.2f} km')
     return '\n'.join(lines)
 
 

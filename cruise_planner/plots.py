@@ -8,7 +8,9 @@ Every ``draw_*`` function takes ``models``, a mapping ``{earth_model: Trajectory
 :func:`cruise_planner.conversion.plan_json.models_from_dict` returns), and an output
 directory, writes one PNG and returns its path. :func:`draw_all` draws the whole set;
 :func:`plot_command` draws it from a ``cruise-planner plan --json`` file or from a bag recorded
-by the logger node (one set per route_id).
+by the logger node (one set per route_id). :func:`draw_replays` draws the replays of a plan
+in the rotating-ellipsoid world (each simpler model's plan flown open loop there) from a
+RoutePlan or from the ``comparison.replay`` mapping of its JSON form.
 
 Figures are made with matplotlib.figure.Figure (no pyplot, no global backend state: PNGs are
 rendered with the Agg canvas, so no display is needed and drawing is thread-safe).
@@ -33,14 +35,19 @@ DPI = 130
 #: File names of one figure set (before the prefix), in drawing order.
 FIGURE_NAMES = ('coefficients.png', 'angles.png', 'ground_track.png', 'cross_track.png',
                 'overview.png')
+#: File name of the replay figure (before the prefix), drawn when a plan has replays.
+REPLAY_FIGURE_NAME = 'replay.png'
 
 _STYLE = {
     'flat': {'color': '#d95f02', 'label': 'flat Earth', 'linestyle': '-'},
     'sphere': {'color': '#1b9e77', 'label': 'sphere', 'linestyle': '-'},
     'rotating_sphere': {'color': '#1f4e9a', 'label': 'rotating sphere', 'linestyle': '-'},
+    'rotating_ellipsoid': {'color': '#7b3294', 'label': 'rotating ellipsoid (WGS-84)',
+                           'linestyle': '-'},
 }
 _FALLBACK_COLORS = ('#7570b3', '#e7298a', '#66a61e', '#a6761d')
 _GREAT_CIRCLE_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
+_GEODESIC_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
 
 
 @dataclass(frozen=True)
@@ -492,16 +499,132 @@ def draw_all(models, out_dir, prefix='', route=None, title=''):
             draw_overview(models, out_dir, route, prefix, title)]
 
 
+# --- replays in the rotating-ellipsoid world --------------------------------------------------
+
+@dataclass(frozen=True)
+class ReplayTrack:
+    """What the replay figure needs of one replayed plan (a Replay or its JSON form)."""
+
+    model: str
+    time_s: np.ndarray
+    latitude_deg: np.ndarray
+    longitude_deg: np.ndarray
+    cross_track_m: np.ndarray
+    miss_m: float
+    max_deviation_m: float
+
+
+def replay_tracks(source):
+    """
+    Return the ReplayTracks of a RoutePlan, of a list of Replays or of a JSON mapping.
+
+    The mapping is ``comparison.replay`` of ``cruise-planner plan --json``:
+    ``{model: {"miss_m", "max_deviation_m", "track": {series}}}``.
+    """
+    if hasattr(source, 'replays'):
+        source = source.replays
+    if isinstance(source, dict):
+        return [ReplayTrack(model, *(np.asarray(entry['track'][name], dtype=float) for name in (
+            'time_s', 'latitude_deg', 'longitude_deg', 'cross_track_m')),
+            float(entry['miss_m']), float(entry['max_deviation_m']))
+            for model, entry in source.items()]
+    return [ReplayTrack(r.model, r.trajectory.time_s, r.trajectory.latitude_deg,
+                        r.trajectory.longitude_deg, r.trajectory.cross_track_m, float(r.miss_m),
+                        float(r.max_deviation_m)) for r in source]
+
+
+def geodesic_deg(route, count=361):
+    """Latitudes and longitudes (deg) of count points on the WGS-84 geodesic of a route."""
+    return geodesy.wgs84_geodesic_points_deg(
+        route.origin_latitude_deg, route.origin_longitude_deg, route.destination_latitude_deg,
+        route.destination_longitude_deg, count)
+
+
+def replay_figure(replays, route, title=''):
+    """
+    Figure of each simpler model's plan flown open loop in the rotating-ellipsoid world.
+
+    Left: the replayed ground tracks against the WGS-84 geodesic, each end annotated with
+    its distance from the destination. Right: the distance from the geodesic against time.
+    """
+    tracks = replay_tracks(replays)
+    if not tracks:
+        raise ValueError('no replays to draw')
+    fig = Figure(figsize=(14.0, 6.4), layout='constrained')
+    ax_map, ax_cross = fig.subplots(1, 2, width_ratios=(1.1, 1.0))
+    destination = route.destination_name or 'destination'
+    for index, track in enumerate(tracks):
+        style = _style(track.model, index)
+        style['label'] = f"{style['label']} plan (ends {_format_length(track.miss_m)} away)"
+        ax_map.plot(track.longitude_deg, track.latitude_deg, linewidth=2.4, alpha=0.8,
+                    zorder=2, **style)
+        ax_map.plot(track.longitude_deg[-1], track.latitude_deg[-1], marker='o', markersize=6,
+                    color=style['color'], linestyle='none', zorder=3)
+        ax_map.annotate(f'{_format_length(track.miss_m)} from {destination}',
+                        (track.longitude_deg[-1], track.latitude_deg[-1]),
+                        textcoords='offset points', xytext=(8, -4 - 10 * index), fontsize=8,
+                        color=style['color'], fontweight='bold')
+        ax_cross.plot(track.time_s / 60.0, track.cross_track_m / 1000.0, linewidth=1.8,
+                      **dict(style, label=f"{_style(track.model, index)['label']} plan (max "
+                                          f'{_format_length(track.max_deviation_m)})'))
+    geo_lat, geo_lon = geodesic_deg(route)
+    ax_map.plot(geo_lon, geo_lat, label='WGS-84 geodesic (shortest route)', gid='geodesic',
+                zorder=4, **_GEODESIC_STYLE)
+    for lon, lat, place, role, marker, size in (
+            (route.origin_longitude_deg, route.origin_latitude_deg, route.origin_name,
+             'origin', '^', 10),
+            (route.destination_longitude_deg, route.destination_latitude_deg,
+             route.destination_name, 'destination', '*', 15)):
+        ax_map.plot(lon, lat, marker=marker, markersize=size, color='black', linestyle='none',
+                    label=f'{role} ({place})' if place else role, zorder=5)
+    ax_map.margins(0.1)
+    mean_lat = 0.5 * (route.origin_latitude_deg + route.destination_latitude_deg)
+    ax_map.set_aspect(1.0 / max(math.cos(math.radians(mean_lat)), 0.05), adjustable='datalim')
+    ax_map.set_xlabel('longitude [deg east]')
+    ax_map.set_ylabel('latitude [deg north]')
+    ax_map.set_title('Replayed ground tracks; dots: where each plan really ends', fontsize=10)
+    ax_cross.axhline(0.0, color='grey', linewidth=0.6)
+    ax_cross.set_xlabel('time since departure [min]')
+    ax_cross.set_ylabel('distance from the geodesic [km]\n(+ right of the direction of flight)')
+    ax_cross.set_title('Drift from the geodesic', fontsize=10)
+    _plain_numbers(ax_cross)
+    for ax in (ax_map, ax_cross):
+        _finish_axes(ax)
+    fig.suptitle(_title('Each plan flown open loop (thrust, lift coefficient, bank) on the '
+                        'rotating WGS-84 Earth', title), fontweight='bold')
+    return fig
+
+
+def draw_replays(replays, out_dir, route=None, prefix='', title=''):
+    """
+    Write <prefix>replay.png (the replayed tracks, see replay_figure); return its path.
+
+    ``replays``: a RoutePlan (its route is then the default ``route``), a list of Replays or
+    the JSON mapping ``comparison.replay``.
+    """
+    if route is None:
+        if not hasattr(replays, 'request'):
+            raise ValueError('draw_replays: give the route when replays are not a RoutePlan')
+        route = route_from_request(replays.request)
+    route = with_place_names(route)
+    return _save(replay_figure(replays, route, title), out_dir, prefix, REPLAY_FIGURE_NAME)
+
+
 # --- sources: JSON and bags -----------------------------------------------------------------
 
 @dataclass
 class PlotSet:
-    """One plan to draw: models {name: (Trajectory, Summary or None)}, route, file prefix."""
+    """
+    One plan to draw: models {name: (Trajectory, Summary or None)}, route, file prefix.
+
+    ``replays``: the plan JSON's ``comparison.replay`` mapping when it has one.
+    """
 
     prefix: str
     models: dict
     route: RouteEnds
     title: str = ''
+    replays: object = None
 
 
 def _wind_text(east, north):
@@ -526,7 +649,8 @@ def load_plan_json(path):
     else:
         route = route_from_trajectories(models)
         title = ''
-    return [PlotSet('', models, route, title)]
+    replays = data.get('comparison', {}).get('replay') or None
+    return [PlotSet('', models, route, title, replays)]
 
 
 def plan_sets_from_messages(trajectories, summaries=()):
@@ -601,4 +725,7 @@ def plot_command(source_path, out_dir):
     for plot_set in load_source(source_path):
         files.extend(draw_all(plot_set.models, out_dir, plot_set.prefix, plot_set.route,
                               plot_set.title))
+        if plot_set.replays:
+            files.append(draw_replays(plot_set.replays, out_dir, plot_set.route,
+                                      plot_set.prefix, plot_set.title))
     return files

@@ -43,6 +43,31 @@ def test_plan_defaults_to_the_seed_case_as_json():
     assert 'rotating_sphere_vs_flat' in data['comparison']
 
 
+def test_rotating_ellipsoid_by_name_with_its_replays():
+    code, out, err = run_cli('plan', '--models', 'flat,rotating_ellipsoid', '--json')
+    assert code == 0, err
+    data = json.loads(out)
+    assert list(data['models']) == ['flat', 'rotating_ellipsoid']
+    ellipsoid = data['models']['rotating_ellipsoid']['summary']
+    miss = Geodesic.WGS84.Inverse(ellipsoid['arrival_latitude_deg'],
+                                  ellipsoid['arrival_longitude_deg'],
+                                  51.50972222222222, -0.11805555555555555)['s12']
+    assert miss < 10.0
+    assert ellipsoid['arrival_miss_m'] == pytest.approx(miss, abs=1e-3)
+    assert 'rotating_ellipsoid_vs_flat' in data['comparison']
+    replay = data['comparison']['replay']
+    assert list(replay) == ['flat']
+    assert {'miss_m', 'max_deviation_m'} <= set(replay['flat'])
+    track = replay['flat']['track']
+    end = Geodesic.WGS84.Inverse(track['latitude_deg'][-1], track['longitude_deg'][-1],
+                                 51.50972222222222, -0.11805555555555555)['s12']
+    assert replay['flat']['miss_m'] == pytest.approx(end, abs=1e-6)
+    assert replay['flat']['max_deviation_m'] == max(abs(x) for x in track['cross_track_m'])
+    code, out, _ = run_cli('plan', '--models', 'flat,rotating_ellipsoid')
+    assert code == 0
+    assert 'flat plan flown in the rotating_ellipsoid world' in out
+
+
 def test_negative_coordinates_as_people_type_them():
     code, out, err = run_cli('plan', '--origin', '-33.94,151.17', '--destination',
                              '-37.67,144.84', '--models', 'sphere', '--json')

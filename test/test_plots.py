@@ -154,6 +154,48 @@ def test_json_round_trip(calm_plan, tmp_path):
         assert_png(path)
 
 
+@pytest.fixture(scope='module')
+def replay_plan():
+    """Zagreb-London on the flat, sphere and rotating-ellipsoid Earths: two replays."""
+    import dataclasses
+    request = dataclasses.replace(_request(), earth_models=('flat', 'sphere',
+                                                            'rotating_ellipsoid'))
+    return plan(request, load_aircraft('b747'), _settings())
+
+
+def test_replay_figure_from_a_plan_and_from_its_json(replay_plan, tmp_path):
+    path = plots.draw_replays(replay_plan, str(tmp_path))
+    assert path.endswith(plots.REPLAY_FIGURE_NAME)
+    assert_png(path)
+    route = plots.route_from_request(replay_plan.request)
+    data = json.loads(json.dumps(plan_to_dict(replay_plan)))
+    for source in (replay_plan, data['comparison']['replay']):
+        fig = plots.replay_figure(source, route)
+        lines = fig.axes[0].get_lines()
+        for replay in replay_plan.replays:
+            # One track per replay, its own lon/lat, ending at its end point.
+            (track,) = [ln for ln in lines if len(ln.get_xdata()) == len(replay.trajectory)
+                        and ln.get_label().startswith(plots._style(replay.model, 0)['label'])]
+            np.testing.assert_array_equal(track.get_ydata(), replay.trajectory.latitude_deg)
+        (geodesic,) = [ln for ln in lines if ln.get_gid() == 'geodesic']
+        # The reference line is the WGS-84 geodesic: a geographiclib point is on it.
+        lat, lon = geodesic.get_ydata(), geodesic.get_xdata()
+        from geographiclib.geodesic import Geodesic
+        middle = Geodesic.WGS84.InverseLine(route.origin_latitude_deg,
+                                            route.origin_longitude_deg,
+                                            route.destination_latitude_deg,
+                                            route.destination_longitude_deg)
+        point = middle.Position(middle.s13 / 2)
+        k = len(lat) // 2
+        assert (lat[k], lon[k]) == pytest.approx((point['lat2'], point['lon2']), abs=1e-9)
+    source = tmp_path / 'plan.json'
+    source.write_text(json.dumps(data), encoding='utf-8')
+    files = plots.plot_command(str(source), str(tmp_path / 'figures'))
+    assert sorted(p.name for p in (tmp_path / 'figures').iterdir()) == sorted(
+        FIGURES + (plots.REPLAY_FIGURE_NAME,))
+    assert_png(files[-1])
+
+
 def test_bad_sources(tmp_path):
     with pytest.raises(FileNotFoundError):
         plots.load_source(str(tmp_path / 'missing.json'))

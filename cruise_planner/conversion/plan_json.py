@@ -4,7 +4,11 @@
 The JSON form of a plan (``cruise-planner plan --json``) and its reading back.
 
 Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "trajectory":
-{"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}}``.
+{"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}}``; when the plan
+has replays in the rotating-ellipsoid world (``rotating_ellipsoid`` was requested with other
+models), ``comparison`` also holds ``"replay": {"<model>": {"miss_m", "max_deviation_m",
+"end_cross_track_m", "end_along_track_to_go_m", "flight_time_s", "track": {"time_s",
+"latitude_deg", "longitude_deg", "cross_track_m"}}}``.
 """
 
 from dataclasses import asdict
@@ -20,15 +24,23 @@ def route_to_dict(request):
     return data
 
 
+#: Key of the replays in the JSON's ``comparison`` mapping (model pairs are "<a>_vs_<b>").
+REPLAY_KEY = 'replay'
+
+
 def plan_to_dict(route_plan):
     """Return a RoutePlan as a JSON-ready mapping."""
+    comparison = {f'{c.other_model}_vs_{c.reference_model}': c.as_dict()
+                  for c in route_plan.comparisons}
+    if route_plan.replays:
+        comparison[REPLAY_KEY] = {replay.model: replay.as_dict()
+                                  for replay in route_plan.replays}
     return {
         'route': route_to_dict(route_plan.request),
         'models': {result.earth_model: {'summary': result.summary.as_dict(),
                                         'trajectory': result.trajectory.as_dict()}
                    for result in route_plan.models},
-        'comparison': {f'{c.other_model}_vs_{c.reference_model}': c.as_dict()
-                       for c in route_plan.comparisons},
+        'comparison': comparison,
     }
 
 

@@ -307,7 +307,9 @@ class PlannerNode(Node):
             route, aircraft = resolve_request(convert.to_inputs(request), defaults,
                                               self._aircraft)
             progress = (progress_factory or self._service_progress)(route)
-            route_plan = plan(route, aircraft, settings, progress=progress)
+            # Replays in the rotating-ellipsoid world are not part of the ROS interface
+            # (yet): do not spend the time on them.
+            route_plan = plan(route, aircraft, settings, progress=progress, replays=False)
         except PlanningError as error:
             convert.fill_error(result, error_code_of(error), str(error))
             return

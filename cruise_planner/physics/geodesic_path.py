@@ -32,7 +32,7 @@ from that curve (left positive):
 
 Measured against geographiclib (test/physics/test_geodesic_path.py): with 200 km nodes,
 points on the geodesic have cross-track below 1 mm and along-track within 1 mm; 20 km off it,
-the cross-track is within 0.5 m (the first-order conversion; 200 km off, within 0.02 %).
+the cross-track is within 0.5 m (the first-order conversion; 300 km off, within 0.03 %).
 With f = 0 every formula is the great-circle one of the sphere models.
 """
 

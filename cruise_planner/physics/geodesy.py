@@ -171,4 +171,16 @@ def orthodrome_latitude_rad(lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
 
 def wgs84_geodesic_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg):
     """Geodesic distance on the WGS-84 ellipsoid (m), geographiclib (Karney 2013)."""
-    return Geodesic.WGS84.Inverse(lat1_deg, lon1_deg, lat2_deg, lon2_deg)['s12']
+    return Geodesic.WGS84.Inverse(lat1_deg, lon1_deg, lat2_deg, lon2_deg,
+                                  Geodesic.DISTANCE)['s12']
+
+
+def wgs84_geodesic_points_deg(lat1_deg, lon1_deg, lat2_deg, lon2_deg, count):
+    """Latitudes and longitudes (deg) of count points evenly spaced on the WGS-84 geodesic."""
+    line = Geodesic.WGS84.InverseLine(lat1_deg, lon1_deg, lat2_deg, lon2_deg,
+                                      Geodesic.LATITUDE | Geodesic.LONGITUDE
+                                      | Geodesic.DISTANCE_IN)
+    points = [line.Position(s, Geodesic.LATITUDE | Geodesic.LONGITUDE)
+              for s in np.linspace(0.0, line.s13, count)]
+    return (np.array([point['lat2'] for point in points]),
+            np.array([point['lon2'] for point in points]))

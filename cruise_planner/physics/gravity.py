@@ -16,8 +16,8 @@ terms switched on (the inertial-frame cross-check).
 
 ``somigliana_gravity_mps2`` is WGS-84 normal gravity for the rotating ellipsoid: Somigliana's
 closed formula on the ellipsoid, gamma = gamma_e (1 + k sin^2 phi) / sqrt(1 - e^2 sin^2 phi)
-(NIMA TR8350.2, eq. 4-1), with the WGS-84 height correction
-gamma_h = gamma [1 - 2/a (1 + f + m - 2 f sin^2 phi) h + 3 h^2 / a^2] (TR8350.2, eq. 4-3),
+(NIMA TR8350.2, ch. 4), with the WGS-84 height correction
+gamma_h = gamma [1 - 2/a (1 + f + m - 2 f sin^2 phi) h + 3 h^2 / a^2] (same chapter),
 phi the geodetic latitude. It is normal gravity too (centrifugal part included) and acts
 along the ellipsoid normal.
 

@@ -31,6 +31,7 @@ from cruise_planner.physics.geodesic_path import geodesic_table
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import INTEGRATORS
+from cruise_planner.physics.request import MAX_ROUTE_LATITUDE_DEG
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.results import Comparison
@@ -332,16 +333,20 @@ def compare(reference, other):
         max_bank_difference_rad=float(np.max(np.abs(bank_o - bank_r))))
 
 
-def replay_in_ellipsoid(request, aircraft, settings, result):
+def replay_in_ellipsoid(request, aircraft, settings, result, **world):
     """
     Fly a model's plan open loop in the rotating-ellipsoid (WGS-84) world: a Replay.
 
     The plan's own start (position, speed, course, mass) and its time histories of thrust,
     lift coefficient and bank, linear between samples, drive the rotating_ellipsoid
-    equations for the plan's flight time; the Replay says how far from the destination that
-    ends (geodesic distance) and how far from the geodesic it strays.
+    equations for the plan's flight time (fixed-step RK4 at the plan's samples: the
+    history's own resolution bounds the accuracy); the Replay says how far from the
+    destination that ends (geodesic distance) and how far from the geodesic it strays. A
+    replay whose state leaves the valid state space (beyond the latitudes routes may reach,
+    after hours of drift) ends at its last valid sample. ``world`` changes the world's constants
+    (:func:`kernel_parameters` keywords, e.g. ``earth_rate_radps=0``).
     """
-    params, table = kernel_parameters(request, aircraft, 'rotating_ellipsoid', settings)
+    params, table = kernel_parameters(request, aircraft, 'rotating_ellipsoid', settings, **world)
     trajectory = result.trajectory
     history = np.concatenate([trajectory.time_s, trajectory.thrust_n,
                               trajectory.lift_coefficient, trajectory.bank_angle_rad])
@@ -359,14 +364,15 @@ def replay_in_ellipsoid(request, aircraft, settings, result):
     y0[L.LATITUDE] = math.radians(trajectory.latitude_deg[0])
     y0[L.ALTITUDE] = trajectory.altitude_m[0]
     y0[L.MASS] = trajectory.mass_kg[0]
-    times, states, _ = INTEGRATORS[request.integrator](
+    times, states, _ = INTEGRATORS['rk4'](
         y0, params, arrays[1], request.sample_interval_s, trajectory.time_s[-1] + 600.0,
         settings, None)
+    valid = np.isfinite(states).all(axis=1) & (
+        np.abs(states[:, L.LATITUDE]) <= math.radians(MAX_ROUTE_LATITUDE_DEG))
+    if not valid.all():
+        keep = max(1, int(np.argmin(valid)))
+        times, states = times[:keep], states[:keep]
     flown = build_trajectory(request, times, states, arrays)
-    if not np.isfinite(np.concatenate([flown.latitude_deg, flown.longitude_deg,
-                                       flown.cross_track_m])).all():
-        raise Infeasible('earth_models', f'{result.earth_model}: its replay in the '
-                         'rotating-ellipsoid world left the valid state space')
     aux_end = evaluate_states(states[-1:], *arrays)[0]
     return Replay(
         model=result.earth_model, trajectory=flown,

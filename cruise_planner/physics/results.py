@@ -136,8 +136,9 @@ class Replay:
     """
     A model's plan flown open loop in the rotating-ellipsoid (WGS-84) world.
 
-    ``trajectory`` is the replayed flight (cross-track against the WGS-84 geodesic);
-    ``miss_m`` the geodesic distance from where it ends (at the plan's flight time) to the
+    ``trajectory`` is the replayed flight (cross-track against the WGS-84 geodesic, extended
+    beyond its ends); ``miss_m`` the geodesic distance from where it ends (at the plan's
+    flight time, ``flight_time_s``, unless the state left the valid space before) to the
     destination; ``max_deviation_m`` its largest distance from the geodesic; at the end,
     ``end_cross_track_m`` (+ right) and ``end_along_track_to_go_m`` (along the geodesic,
     negative past the destination).

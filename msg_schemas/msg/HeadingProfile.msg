@@ -7,7 +7,7 @@
 std_msgs/Header header
 # Route identifier.
 string route_id
-# Earth model used: "flat", "sphere" or "rotating_sphere".
+# Earth model used: "flat", "sphere", "rotating_sphere" or "rotating_ellipsoid".
 string earth_model
 
 # Time since departure [s].

@@ -10,7 +10,7 @@
 std_msgs/Header header
 # Route identifier (as in the request, or the default route's id).
 string route_id
-# Earth model used: "flat", "sphere" or "rotating_sphere".
+# Earth model used: "flat", "sphere", "rotating_sphere" or "rotating_ellipsoid".
 string earth_model
 
 # Time since departure [s].

@@ -159,6 +159,19 @@ def test_result_holds_models_in_request_order(zagreb_london_plan):
         False, PlanRoute.Response.BUSY, [], [])
 
 
+def test_rotating_ellipsoid_request_message_plans(b747):
+    message = PlanRoute.Request(earth_models=['rotating_sphere', 'rotating_ellipsoid'])
+    request = resolved(message, b747)
+    assert request.earth_models == ('rotating_sphere', 'rotating_ellipsoid')
+    route_plan = plan(request, b747, PlannerSettings.from_parameters(load_planner_defaults()),
+                      replays=False)
+    result = convert.fill_result(PlanRoute.Response(), route_plan, convert.make_header())
+    assert [t.earth_model for t in result.trajectories] == ['rotating_sphere',
+                                                            'rotating_ellipsoid']
+    assert result.comparisons[0].other_model == 'rotating_ellipsoid'
+    assert deserialize_message(serialize_message(result), PlanRoute.Response) == result
+
+
 def synthetic_trajectory(courses_rad):
     n = len(courses_rad)
     series = {name: np.zeros(n) for name in TRAJECTORY_FIELDS}
