@@ -110,6 +110,19 @@ def test_default_request_is_zagreb_london(client, reference, tools):
         reference.comparisons[0].arrival_separation_m
 
 
+def test_rotating_ellipsoid_over_ros(client, tools):
+    response = client.call(PlanRoute.Request(route_id='wgs84',
+                                             earth_models=['rotating_ellipsoid', 'flat']))
+    assert response.success, response.message
+    assert [t.earth_model for t in response.trajectories] == ['rotating_ellipsoid', 'flat']
+    trajectory = response.trajectories[0]
+    miss = Geodesic.WGS84.Inverse(trajectory.latitude_deg[-1], trajectory.longitude_deg[-1],
+                                  *tools.LONDON_DEG)['s12']
+    assert miss < 10.0
+    assert response.summaries[0].arrival_miss_m == pytest.approx(miss, abs=1e-3)
+    assert response.comparisons[0].other_model == 'flat'
+
+
 def test_late_subscriber_receives_the_plan(client, make_client, tools):
     route_id = f'late-{uuid.uuid4().hex[:8]}'
     response = client.call(PlanRoute.Request(route_id=route_id, earth_models=['sphere']))

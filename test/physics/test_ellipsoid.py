@@ -67,7 +67,7 @@ def ellipsoid_plan(zagreb_london, b747, settings):
 
 @pytest.fixture(scope='module')
 def line(zagreb_london):
-    """geographiclib's WGS-84 GeodesicLine Zagreb -> London."""
+    """Return geographiclib's WGS-84 GeodesicLine Zagreb -> London."""
     r = zagreb_london
     return Geodesic.WGS84.InverseLine(r.origin_latitude_deg, r.origin_longitude_deg,
                                       r.destination_latitude_deg, r.destination_longitude_deg)

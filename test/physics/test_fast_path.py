@@ -59,6 +59,16 @@ for model in request.earth_models:
     dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)
     evaluate(y, p, tables, dydt, aux)
     out.append(np.concatenate([dydt, aux]).tolist())
+    if model == 'rotating_ellipsoid':
+        # The replay's open loop: a control history read at y[TIME].
+        history = np.array([0.0, 30.0, 45.0, 2.1e5, 2.2e5, 2.3e5, 0.45, 0.44, 0.43,
+                            -0.003, -0.002, -0.001])
+        p[L.P_CONTROLS] = L.CONTROLS_HISTORY
+        p[L.P_HISTORY_OFFSET], p[L.P_HISTORY_COUNT] = tables.size, 3
+        p[L.P_HISTORY_INTERVAL], p[L.P_HISTORY_END_TIME] = 30.0, 45.0
+        y[L.TIME] = 37.5
+        evaluate(y, p, np.concatenate([tables, history]), dydt, aux)
+        out.append(np.concatenate([dydt, aux]).tolist())
 print(json.dumps(out))
 """
 

@@ -106,7 +106,7 @@ def inertial_end_point(j2):
 
 
 def model_parameters(request, b747, settings, earth_rate, centripetal, j2):
-    """The rotating_ellipsoid kernel's arrays: gravitation, open-loop forces."""
+    """Return the rotating_ellipsoid kernel's arrays: gravitation, open-loop forces."""
     p, tables = planner_module.kernel_parameters(
         request, b747, 'rotating_ellipsoid', settings, earth_rate_radps=earth_rate,
         gravity_model=L.GRAVITY_GRAVITATION, centripetal=centripetal, j2=j2)
@@ -116,7 +116,7 @@ def model_parameters(request, b747, settings, earth_rate, centripetal, j2):
 
 
 def start_state():
-    """The model's state at START."""
+    """Return the model's state at START."""
     s = START
     y0 = np.zeros(L.STATE_SIZE)
     y0[L.SPEED], y0[L.GAMMA], y0[L.COURSE] = s['speed'], s['gamma'], s['course']

@@ -97,8 +97,8 @@ def test_rotating_sphere_plan_ends_where_its_geometry_sends_it(four_models):
     assert replay.miss_m == pytest.approx(math.hypot(off, short_m), rel=0.02)
 
 
-def test_the_ellipsoid_plan_replayed_in_its_own_world_ends_where_it_did(zagreb_london, b747,
-                                                                       settings):
+def test_the_ellipsoid_plan_replayed_in_its_own_world_ends_where_it_did(
+        zagreb_london, b747, settings):
     # The converged plan (DOP853): its replay must land within 10 m of London. At the
     # default RK4 step (30 s) the plan's bank is within 2e-7 rad of the converged one, which
     # an 84-minute open-loop flight turns into ~25 m; see docs/design-notes.md.
