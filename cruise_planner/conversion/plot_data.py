@@ -41,12 +41,49 @@ class RouteEnds:
 
 @dataclass
 class PlotSet:
-    """One plan to draw: models {name: (Trajectory, Summary or None)}, route, file prefix."""
+    """
+    One plan to draw: models {name: (Trajectory, Summary or None)}, route, file prefix.
+
+    ``replays``: the plan JSON's ``comparison.replay`` mapping when it has one.
+    """
 
     prefix: str
     models: dict
     route: RouteEnds
     title: str = ''
+    replays: object = None
+
+
+@dataclass(frozen=True)
+class ReplayTrack:
+    """What the replay figure needs of one replayed plan (a Replay or its JSON form)."""
+
+    model: str
+    time_s: np.ndarray
+    latitude_deg: np.ndarray
+    longitude_deg: np.ndarray
+    cross_track_m: np.ndarray
+    miss_m: float
+    max_deviation_m: float
+
+
+def replay_tracks(source) -> list:
+    """
+    Return the ReplayTracks of a RoutePlan, of a list of Replays or of a JSON mapping.
+
+    The mapping is ``comparison.replay`` of ``cruise-planner plan --json``:
+    ``{model: {"miss_m", "max_deviation_m", "track": {series}}}``.
+    """
+    if hasattr(source, 'replays'):
+        source = source.replays
+    if isinstance(source, dict):
+        return [ReplayTrack(model, *(np.asarray(entry['track'][name], dtype=float) for name in (
+            'time_s', 'latitude_deg', 'longitude_deg', 'cross_track_m')),
+            float(entry['miss_m']), float(entry['max_deviation_m']))
+            for model, entry in source.items()]
+    return [ReplayTrack(r.model, r.trajectory.time_s, r.trajectory.latitude_deg,
+                        r.trajectory.longitude_deg, r.trajectory.cross_track_m, float(r.miss_m),
+                        float(r.max_deviation_m)) for r in source]
 
 
 def split_models(models) -> tuple:
@@ -199,7 +236,8 @@ def load_plan_json(path) -> list:
     else:
         route = route_from_trajectories(models)
         title = ''
-    return [PlotSet('', models, route, title)]
+    replays = data.get('comparison', {}).get('replay') or None
+    return [PlotSet('', models, route, title, replays)]
 
 
 def plan_sets_from_messages(trajectories, summaries=()) -> list:

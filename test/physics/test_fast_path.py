@@ -23,11 +23,11 @@ import pytest
 @pytest.mark.parametrize('wind', [(0.0, 0.0), (35.0, -15.0)])
 def test_rk4_equals_dop853(zagreb_london, b747, wind, settings):
     request = dataclasses.replace(
-        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'),
+        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid'),
         wind_east_mps=wind[0], wind_north_mps=wind[1])
-    fast = plan(request, b747, settings)
+    fast = plan(request, b747, settings, replays=False)
     reference = plan(dataclasses.replace(request, integrator='adaptive'), b747,
-                     dataclasses.replace(settings, adaptive_rtol=1e-12))
+                     dataclasses.replace(settings, adaptive_rtol=1e-12), replays=False)
     for f, r in zip(fast.models, reference.models):
         ft, rt = f.trajectory, r.trajectory
         assert len(ft) == len(rt)
@@ -59,13 +59,24 @@ for model in request.earth_models:
     dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)
     evaluate(y, p, tables, dydt, aux)
     out.append(np.concatenate([dydt, aux]).tolist())
+    if model == 'rotating_ellipsoid':
+        # The replay's open loop: a control history read at y[TIME].
+        history = np.array([0.0, 30.0, 45.0, 2.1e5, 2.2e5, 2.3e5, 0.45, 0.44, 0.43,
+                            -0.003, -0.002, -0.001])
+        p[L.P_CONTROLS] = L.CONTROLS_HISTORY
+        p[L.P_HISTORY_OFFSET], p[L.P_HISTORY_COUNT] = tables.size, 3
+        p[L.P_HISTORY_INTERVAL], p[L.P_HISTORY_END_TIME] = 30.0, 45.0
+        y[L.TIME] = 37.5
+        evaluate(y, p, np.concatenate([tables, history]), dydt, aux)
+        out.append(np.concatenate([dydt, aux]).tolist())
 print(json.dumps(out))
 """
 
 
 def test_compiled_kernel_equals_interpreted_python(zagreb_london):
     request = dataclasses.replace(
-        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'), wind_east_mps=20.0)
+        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid'),
+        wind_east_mps=20.0)
     argument = json.dumps(dataclasses.asdict(request))
     results = []
     for disable in ('0', '1'):
