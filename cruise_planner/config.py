@@ -3,18 +3,16 @@
 """
 Reading the data in ``config/``: aircraft, routes and the planner's default parameters.
 
-This is the edge where files are read; the physics receives plain values.
+This is the edge where files are read; the physics receives plain values. The aircraft
+registry over the seed files and OpenAP's types is ``cruise_planner.fleet``;
+:func:`load_aircraft` and :func:`available_aircraft` are its entry points here.
 """
 
 from dataclasses import dataclass
 import os
-import re
 
 from cruise_planner.physics.aircraft import aircraft_from_mapping
-from cruise_planner.physics.errors import InvalidRequest
 import yaml
-
-_NAME = re.compile(r'^[a-z0-9_][a-z0-9_.-]{0,63}$')
 
 
 def config_dir():
@@ -33,25 +31,42 @@ def config_dir():
         return source_tree
 
 
-def _read_yaml(path):
+def read_yaml(path):
+    """Return the parsed YAML file at path."""
     with open(path, encoding='utf-8') as stream:
         return yaml.safe_load(stream)
 
 
-def available_aircraft(directory=None):
-    """Names of the aircraft with a YAML file in config/aircraft/."""
+def seed_aircraft_names(directory=None):
+    """Names of the seed-model aircraft: the YAML files in config/aircraft/."""
     folder = os.path.join(directory or config_dir(), 'aircraft')
     return sorted(name[:-5] for name in os.listdir(folder) if name.endswith('.yaml'))
 
 
-def load_aircraft(name, directory=None):
-    """Load config/aircraft/<name>.yaml as an Aircraft; InvalidRequest names an unknown one."""
-    known = available_aircraft(directory)
-    if not isinstance(name, str) or not _NAME.match(name) or name not in known:
-        shown = name if isinstance(name, str) and len(name) <= 40 else f'{str(name)[:40]}...'
-        raise InvalidRequest('aircraft', f'unknown aircraft {shown!r}; known: {", ".join(known)}')
+def load_seed_aircraft(name, directory=None):
+    """Read config/aircraft/<name>.yaml as an Aircraft; InvalidRequest names a bad key."""
     path = os.path.join(directory or config_dir(), 'aircraft', f'{name}.yaml')
-    return aircraft_from_mapping(name, _read_yaml(path))
+    return aircraft_from_mapping(name, read_yaml(path))
+
+
+# The aircraft registry (cruise_planner.fleet) reads its seed files through the functions
+# above, so it is imported where used: these two are its entry points for callers of config.
+
+def available_aircraft(directory=None):
+    """Return every known aircraft id (seed files and OpenAP types), as fleet.Fleet.ids."""
+    from cruise_planner import fleet
+    return list(_fleet(fleet, directory).ids)
+
+
+def load_aircraft(name, directory=None):
+    """Return the Aircraft of an id, any case (fleet.Fleet); InvalidRequest names an unknown."""
+    from cruise_planner import fleet
+    return _fleet(fleet, directory).aircraft_named(name)
+
+
+def _fleet(fleet, directory):
+    # The default fleet is made once; one of another directory is read afresh (tests).
+    return fleet.fleet() if directory is None else fleet.Fleet(directory)
 
 
 def parse_dms(text):
@@ -94,7 +109,7 @@ class NamedRoute:
 
 def load_routes(directory=None):
     """Return the named routes of config/routes.yaml, {name: NamedRoute}, and the default name."""
-    data = _read_yaml(os.path.join(directory or config_dir(), 'routes.yaml'))
+    data = read_yaml(os.path.join(directory or config_dir(), 'routes.yaml'))
     routes = {}
     for name, route in data['routes'].items():
         ends = [Place(str(route[end].get('name', end)), parse_dms(route[end]['latitude']),
@@ -105,5 +120,5 @@ def load_routes(directory=None):
 
 def load_planner_defaults(directory=None):
     """Return the planner node's ros__parameters from config/planner.yaml, as a dict."""
-    data = _read_yaml(os.path.join(directory or config_dir(), 'planner.yaml'))
+    data = read_yaml(os.path.join(directory or config_dir(), 'planner.yaml'))
     return dict(data['cruise_planner']['ros__parameters'])

@@ -2,6 +2,7 @@
 # Seed: J. Zubak, "Gibanje sredista mase zrakoplova pri krstarenju na velikim udaljenostima",
 # FSB Zagreb 2019, Tables 4.1-4.2 (aerodynamic data for M0.9 at 11 km). Values the seed
 # does not give are sourced below; each says where it comes from.
+title: Boeing 747-400 (seed data, Zubak 2019)
 mass:
   # Seed Table 4.1 prints 2831757 kg: a slip for 283175.7 kg (about 624,000 lb).
   reference_mass_kg: 283175.7
@@ -32,6 +33,7 @@ propulsion:
   # Four Pratt & Whitney PW4056, 56,750 lbf = 252.4 kN static thrust each (FAA type
   # certificate data sheet E24NE).
   engine_count: 4
+  engine_name: PW4056
   static_thrust_per_engine_n: 252400.0
   # Density-ratio lapse T = T_SL sigma^x for a high-bypass turbofan in cruise; x = 0.75
   # (Ruijgrok, Elements of Airplane Performance, 2nd ed., sec. 7.3 gives 0.6-1.0). The
@@ -44,3 +46,7 @@ propulsion:
 limits:
   maximum_operating_mach: 0.92      # 747-400 MMO (FAA type certificate data sheet A20WE)
   ceiling_m: 13747.0                # 45,100 ft maximum operating altitude (same TCDS)
+cruise:
+  # The seed's case, for which its aerodynamic data are given (Tables 4.1-4.2).
+  altitude_m: 11000.0
+  mach: 0.9

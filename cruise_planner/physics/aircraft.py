@@ -1,28 +1,37 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The aircraft data model: plain values in SI units, built from a mapping (a parsed YAML).
+The aircraft data model: plain values in SI units (angles in rad); no file is read here.
 
-No file is read here: ``cruise_planner.config`` reads ``config/aircraft/<name>.yaml`` and
-passes the mapping to :func:`aircraft_from_mapping`. Adding an aircraft is a new YAML file.
+An :class:`Aircraft` holds what every performance model shares (masses, wing area, limits,
+engines, typical cruise) and the data of its own performance model in ``performance``:
+
+- :class:`SeedPerformance`: the seed's B747 model (parabolic polar, eq. 4.2/4.3 trim,
+  density-lapse thrust, constant TSFC), built by :func:`aircraft_from_mapping` from a parsed
+  ``config/aircraft/<name>.yaml``;
+- :class:`OpenapPerformance`: an OpenAP type (drag polar with wave drag, Bartel-Young thrust,
+  ICAO-databank fuel flow), built by ``cruise_planner.openap_types`` from OpenAP's data.
+
+``cruise_planner.fleet`` is the registry that names them; ``physics.performance`` packs either
+into the kernel's parameter vector.
 """
 
 from dataclasses import dataclass
 import math
+from typing import Tuple, Union
 
 from cruise_planner.physics.aerodynamics import induced_drag_factor
 from cruise_planner.physics.errors import InvalidRequest
 
+#: Where an aircraft's data come from.
+SOURCE_SEED = 'seed'
+SOURCE_OPENAP = 'openap'
+
 
 @dataclass(frozen=True)
-class Aircraft:
-    """Point-mass aircraft data (SI units, angles in rad)."""
+class SeedPerformance:
+    """The seed's point-mass model data (Zubak 2019, Tables 4.1-4.2, sourced in the YAML)."""
 
-    name: str
-    reference_mass_kg: float
-    operating_empty_mass_kg: float
-    maximum_takeoff_mass_kg: float
-    reference_area_m2: float
     mean_aerodynamic_chord_m: float
     aspect_ratio: float
     oswald_efficiency: float
@@ -34,22 +43,91 @@ class Aircraft:
     cm0: float
     cm_alpha_per_rad: float
     cm_delta_per_rad: float
-    engine_count: int
     static_thrust_per_engine_n: float
     thrust_lapse_density_exponent: float
     tsfc_kgpns: float
-    maximum_operating_mach: float
-    ceiling_m: float
 
     @property
     def induced_drag_factor(self):
         """Return K = 1 / (pi A e) of the drag polar."""
         return induced_drag_factor(self.aspect_ratio, self.oswald_efficiency)
 
-    @property
-    def sea_level_static_thrust_n(self):
-        """Return the static thrust of all engines at sea level (N)."""
-        return self.engine_count * self.static_thrust_per_engine_n
+
+@dataclass(frozen=True)
+class OpenapPerformance:
+    """
+    An OpenAP type's performance data, as OpenAP 2.6.2 uses them (see physics.performance).
+
+    The thrust reference is OpenAP's ``Thrust``: ``engine_cruise_thrust_n`` at
+    ``thrust_reference_mach`` and ``thrust_reference_altitude_m`` (a geopotential, i.e.
+    pressure, altitude: OpenAP's atmosphere takes geopotential height). The fuel model is
+    ``FuelFlow``'s: fuel flow per engine = scale (c1 - exp(-c2 (x e^(c3 x) - ln c1 / c2))) at
+    the thrust ratio x = thrust per engine / ``engine_max_thrust_n``.
+    """
+
+    cd0: float
+    induced_drag_factor: float
+    wing_sweep_rad: float
+    thickness_to_chord: float
+    wave_drag_kappa: float
+    aspect_ratio: float
+    lift_slope_efficiency: float
+    engine_max_thrust_n: float
+    engine_cruise_thrust_n: float
+    thrust_reference_mach: float
+    thrust_reference_altitude_m: float
+    fuel_c1: float
+    fuel_c2: float
+    fuel_c3: float
+    fuel_scale: float
+
+
+@dataclass(frozen=True)
+class Aircraft:
+    """
+    Point-mass aircraft data (SI units, angles in rad) and its performance model.
+
+    ``engine_options`` are the engines the type is offered with (``engine_name`` is the one
+    modelled); ``notes`` say where data were missing and what is used instead (shown with
+    every plan);
+    ``unavailable_series`` names the trajectory series this model cannot give (NaN there).
+    """
+
+    name: str
+    title: str
+    source: str
+    reference_mass_kg: float
+    operating_empty_mass_kg: float
+    maximum_takeoff_mass_kg: float
+    reference_area_m2: float
+    maximum_operating_mach: float
+    ceiling_m: float
+    engine_count: int
+    engine_name: str
+    typical_cruise_altitude_m: float
+    typical_cruise_mach: float
+    performance: Union[SeedPerformance, OpenapPerformance]
+    engine_options: Tuple[str, ...] = ()
+    notes: Tuple[str, ...] = ()
+    unavailable_series: Tuple[str, ...] = ()
+
+
+def check_aircraft(aircraft: Aircraft) -> Aircraft:
+    """Return the aircraft if its shared values are consistent; InvalidRequest names the first."""
+    prefix = f'aircraft {aircraft.name}'
+    for key in ('reference_mass_kg', 'operating_empty_mass_kg', 'maximum_takeoff_mass_kg',
+                'reference_area_m2', 'maximum_operating_mach', 'ceiling_m',
+                'typical_cruise_altitude_m', 'typical_cruise_mach'):
+        value = getattr(aircraft, key)
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0.0):
+            raise InvalidRequest(f'{prefix}: {key}', f'must be a finite number > 0, got {value!r}')
+    if aircraft.engine_count < 1:
+        raise InvalidRequest(f'{prefix}: engine_count', 'must be at least 1')
+    if not (aircraft.operating_empty_mass_kg <= aircraft.reference_mass_kg
+            <= aircraft.maximum_takeoff_mass_kg):
+        raise InvalidRequest(f'{prefix}: reference_mass_kg',
+                             'must lie within [operating_empty_mass_kg, maximum_takeoff_mass_kg]')
+    return aircraft
 
 
 _SECTIONS = {
@@ -60,16 +138,18 @@ _SECTIONS = {
     'propulsion': ('engine_count', 'static_thrust_per_engine_n',
                    'thrust_lapse_density_exponent', 'tsfc_kgpns'),
     'limits': ('maximum_operating_mach', 'ceiling_m'),
+    'cruise': ('altitude_m', 'mach'),
 }
 _POSITIVE = ('reference_mass_kg', 'operating_empty_mass_kg', 'maximum_takeoff_mass_kg',
              'reference_area_m2', 'mean_aerodynamic_chord_m', 'aspect_ratio', 'oswald_efficiency',
              'cd_min', 'cl_alpha_per_rad', 'engine_count', 'static_thrust_per_engine_n',
-             'tsfc_kgpns', 'maximum_operating_mach', 'ceiling_m')
+             'tsfc_kgpns', 'maximum_operating_mach', 'ceiling_m', 'altitude_m', 'mach')
+_SHARED = ('reference_mass_kg', 'operating_empty_mass_kg', 'maximum_takeoff_mass_kg',
+           'reference_area_m2', 'maximum_operating_mach', 'ceiling_m')
 
 
-def aircraft_from_mapping(name, data):
-    """Build an Aircraft from a parsed YAML mapping; InvalidRequest names a missing/bad key."""
-    values = {'name': name}
+def _numbers(name, data):
+    values = {}
     for section, keys in _SECTIONS.items():
         block = data.get(section)
         if not isinstance(block, dict):
@@ -86,15 +166,29 @@ def aircraft_from_mapping(name, data):
                 raise InvalidRequest(f'aircraft {name}: {section}.{key}', 'must be finite')
             if key in _POSITIVE and value <= 0.0:
                 raise InvalidRequest(f'aircraft {name}: {section}.{key}', 'must be > 0')
-            values[key] = int(value) if key == 'engine_count' else value
-    aircraft = Aircraft(**values)
-    if not (aircraft.operating_empty_mass_kg <= aircraft.reference_mass_kg
-            <= aircraft.maximum_takeoff_mass_kg):
-        raise InvalidRequest(f'aircraft {name}: mass.reference_mass_kg',
-                             'must lie within [operating_empty_mass_kg, maximum_takeoff_mass_kg]')
-    determinant = (aircraft.cl_alpha_per_rad * aircraft.cm_delta_per_rad
-                   - aircraft.cl_delta_per_rad * aircraft.cm_alpha_per_rad)
+            values[key] = value
+    return values
+
+
+def aircraft_from_mapping(name: str, data: dict) -> Aircraft:
+    """Build a seed-model Aircraft from a parsed YAML mapping; InvalidRequest names a bad key."""
+    values = _numbers(name, data)
+    performance = SeedPerformance(**{
+        key: values[key] for key in SeedPerformance.__dataclass_fields__})
+    determinant = (performance.cl_alpha_per_rad * performance.cm_delta_per_rad
+                   - performance.cl_delta_per_rad * performance.cm_alpha_per_rad)
     if abs(determinant) < 1e-9:
         raise InvalidRequest(f'aircraft {name}: aerodynamics',
                              'the trim system of eq. 4.2 is singular (CLa Cmd - CLd Cma = 0)')
-    return aircraft
+    propulsion = data['propulsion']
+    aircraft = Aircraft(
+        name=name, title=str(data.get('title', name)), source=SOURCE_SEED,
+        **{key: values[key] for key in _SHARED}, engine_count=int(values['engine_count']),
+        engine_name=str(propulsion.get('engine_name', '')),
+        typical_cruise_altitude_m=values['altitude_m'], typical_cruise_mach=values['mach'],
+        performance=performance)
+    try:
+        return check_aircraft(aircraft)
+    except InvalidRequest as error:
+        field = error.field.replace('reference_mass_kg', 'mass.reference_mass_kg')
+        raise InvalidRequest(field, error.reason) from None

@@ -44,6 +44,12 @@ def geopotential_altitude_m(altitude_m):
 
 
 @njit(cache=True, error_model='numpy')
+def geometric_altitude_m(geopotential_m):
+    """Geometric altitude (m) of a geopotential altitude (m): the inverse of the above."""
+    return ISA_EARTH_RADIUS_M * geopotential_m / (ISA_EARTH_RADIUS_M - geopotential_m)
+
+
+@njit(cache=True, error_model='numpy')
 def isa_state(altitude_m):
     """
     Return (temperature_K, pressure_Pa, density_kgpm3, sound_speed_mps) at a geometric altitude.

@@ -98,7 +98,7 @@ def evaluate(y, p, tables, dydt, aux):
     altitude, mass = y[L.ALTITUDE], y[L.MASS]
     cg, sg = math.cos(gamma), math.sin(gamma)
     cc, sc = math.cos(course), math.sin(course)
-    temperature, _, density, sound_speed, wind_e, wind_n = air_at(y, p, tables)
+    temperature, pressure, density, sound_speed, wind_e, wind_n = air_at(y, p, tables)
 
     # Ground-velocity frame (east, north, up): along, normal-up, right.
     t_e, t_n, t_u = cg * sc, cg * cc, sg
@@ -164,7 +164,7 @@ def evaluate(y, p, tables, dydt, aux):
     else:
         thrust = math.nan
         fuel_flow = 0.0
-    alpha, elevator = trim_at(cl, p)
+    alpha, elevator = trim_at(cl, mach, p)
 
     # Force actually produced, back in the ground-velocity frame.
     cb, sb = math.cos(bank), math.sin(bank)
@@ -185,7 +185,7 @@ def evaluate(y, p, tables, dydt, aux):
     aux[L.AUX_CL] = cl
     aux[L.AUX_CD] = cd
     aux[L.AUX_THRUST] = thrust
-    aux[L.AUX_THRUST_AVAILABLE] = thrust_available_at(density, mach, altitude, p)
+    aux[L.AUX_THRUST_AVAILABLE] = thrust_available_at(pressure, density, mach, altitude, p)
     aux[L.AUX_FUEL_FLOW] = fuel_flow
     aux[L.AUX_CROSS_TRACK] = cross
     aux[L.AUX_ALONG_TRACK] = along

@@ -47,6 +47,7 @@ GRAVITY_CONSTANT = 2      # one value for the whole flight (flat model)
 
 # --- aircraft performance models ----------------------------------------------------------
 AIRCRAFT_SEED = 0         # the seed's B747: parabolic polar, density-lapse thrust, TSFC
+AIRCRAFT_OPENAP = 1       # an OpenAP type: its polar with wave drag, thrust and fuel models
 
 # --- parameter vector p -------------------------------------------------------------------
 # Earth model, 0-19.
@@ -71,6 +72,25 @@ P_CM_DELTA = 30
 P_TSFC = 31               # kg/(N s)
 P_STATIC_THRUST = 32      # N, all engines, sea level
 P_LAPSE = 33
+# AIRCRAFT_OPENAP (performance.pack_aircraft writes them; OpenAP's formulas in performance.py).
+P_OPENAP_CD0 = 34                # zero-lift drag coefficient of the clean polar
+P_OPENAP_K = 35                  # induced drag factor: CD = CD0 + dCDw + K CL^2
+P_CRITICAL_MACH_BASE = 36        # Mcrit = base - slope CL (Gur et al. 2010, eq. 17-18)
+P_CRITICAL_MACH_SLOPE = 37
+P_CRUISE_THRUST = 38             # N, all engines: OpenAP's reference cruise thrust Fcr
+P_THRUST_REFERENCE_MACH = 39     # Mach of the reference cruise thrust
+P_THRUST_REFERENCE_PRESSURE = 40  # Pa, ISA pressure at OpenAP's reference cruise altitude
+P_THRUST_REFERENCE_CAS = 41      # m/s, calibrated airspeed at that Mach and pressure
+P_THRUST_10KFT_PRESSURE = 42     # Pa, ISA pressure at 10,000 ft
+P_ENGINE_COUNT = 43
+P_ENGINE_MAX_THRUST = 44         # N, one engine's rated (take-off) thrust
+P_FUEL_C1 = 45                   # fuel model: scale (c1 - exp(-c2 (x e^(c3 x) - ln c1 / c2)))
+P_FUEL_C2 = 46
+P_FUEL_C3 = 47
+P_FUEL_SCALE = 48
+P_LIFT_SLOPE_ASPECT = 49         # aspect ratio b^2 / S of the lift-slope estimate
+P_LIFT_SLOPE_TAN2_SWEEP = 50     # tan^2 of the wing sweep
+P_LIFT_SLOPE_EFFICIENCY = 51     # airfoil efficiency eta of the DATCOM lift slope
 # Commanded cruise and the air, 60-79.
 P_MACH = 60               # commanded Mach
 P_ALTITUDE = 61           # commanded altitude, m

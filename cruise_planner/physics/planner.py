@@ -23,6 +23,7 @@ from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import INTEGRATORS
+from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.results import Comparison
@@ -88,19 +89,7 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     # The flat model's one gravity value: eq. 3.8 at the origin and the cruise altitude.
     p[L.P_CONSTANT_GRAVITY] = normal_gravity_mps2(lat1, request.cruise_altitude_m)
     p[L.P_RADIUS] = EARTH_RADIUS_M
-    p[L.P_AREA] = aircraft.reference_area_m2
-    p[L.P_CD_MIN] = aircraft.cd_min
-    p[L.P_INDUCED] = aircraft.induced_drag_factor
-    p[L.P_CL_MIN_DRAG] = aircraft.cl_min_drag
-    p[L.P_CL0] = aircraft.cl0
-    p[L.P_CL_ALPHA] = aircraft.cl_alpha_per_rad
-    p[L.P_CL_DELTA] = aircraft.cl_delta_per_rad
-    p[L.P_CM0] = aircraft.cm0
-    p[L.P_CM_ALPHA] = aircraft.cm_alpha_per_rad
-    p[L.P_CM_DELTA] = aircraft.cm_delta_per_rad
-    p[L.P_TSFC] = aircraft.tsfc_kgpns
-    p[L.P_STATIC_THRUST] = aircraft.sea_level_static_thrust_n
-    p[L.P_LAPSE] = aircraft.thrust_lapse_density_exponent
+    pack_aircraft(p, aircraft)
     p[L.P_MACH] = request.mach
     p[L.P_ALTITUDE] = request.cruise_altitude_m
     p[L.P_WIND_EAST] = request.wind_east_mps
@@ -123,7 +112,6 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_TRACK_LENGTH] = settings.track_capture_length_m
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
-    p[L.P_AIRCRAFT_MODEL] = L.AIRCRAFT_SEED
     return p, L.NO_TABLES
 
 
@@ -295,6 +283,7 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     """
     validate_request(request, aircraft, settings.max_samples)
     distances_m = route_distances_m(request)
+    checked = [name for name in TRAJECTORY_FIELDS if name not in aircraft.unavailable_series]
     results = []
     for model in request.earth_models:
         started = time.perf_counter()
@@ -304,8 +293,7 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
                                                        progress=callback)
         trajectory = build_trajectory(request, times, states, arrays)
-        if not np.isfinite(np.concatenate([getattr(trajectory, name)
-                                           for name in TRAJECTORY_FIELDS])).all():
+        if not np.isfinite(np.concatenate([getattr(trajectory, name) for name in checked])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '
                              'state space')
         empty_kg = aircraft.operating_empty_mass_kg
@@ -324,7 +312,9 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     # that is the seed's comparison of the model without Coriolis with the one with it too.
     comparisons = [compare(reference, other) for index, reference in enumerate(results)
                    for other in results[index + 1:]]
-    return RoutePlan(request=request, models=results, comparisons=comparisons)
+    return RoutePlan(request=request, models=results, comparisons=comparisons,
+                     notes=tuple(aircraft.notes),
+                     unavailable_series=tuple(aircraft.unavailable_series))
 
 
 def _model_progress(progress, model, request, aircraft, settings):

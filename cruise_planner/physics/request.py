@@ -13,17 +13,21 @@ import math
 from typing import Tuple
 
 from cruise_planner.physics import geodesy
-from cruise_planner.physics.aerodynamics import drag_coefficient
 from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
+from cruise_planner.physics.atmosphere import MIN_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.layout import MODEL_NAMES
-from cruise_planner.physics.propulsion import thrust_available_n
+from cruise_planner.physics.layout import PARAMETER_SIZE
+from cruise_planner.physics.performance import drag_coefficient_at
+from cruise_planner.physics.performance import pack_aircraft
+from cruise_planner.physics.performance import thrust_available_at
+import numpy as np
 
 MAX_ROUTE_ID_LENGTH = 256
 MIN_ROUTE_LENGTH_M = 1000.0
@@ -31,6 +35,8 @@ MIN_ANTIPODE_CLEARANCE_M = 10000.0
 MAX_ROUTE_LATITUDE_DEG = 89.5
 MIN_SAMPLE_INTERVAL_S = 0.1
 MAX_SAMPLE_INTERVAL_S = 3600.0
+#: The aircraft models are subsonic (the seed's data and OpenAP's polars).
+MAX_MACH = 1.0
 
 
 @dataclass(frozen=True)
@@ -115,11 +121,20 @@ def validate_request(request, aircraft, max_samples):
                              f'{_shorten(str(request.integrator))!r}; known: '
                              f'{", ".join(INTEGRATORS)}')
 
-    ceiling_m = min(aircraft.ceiling_m, MAX_ALTITUDE_M)
-    _within('cruise_altitude_m', altitude_m, 0.0, ceiling_m, f'm (ceiling of {aircraft.name})')
-    if not 0.0 < mach <= aircraft.maximum_operating_mach:
-        raise InvalidRequest('mach', f'must be within (0, {aircraft.maximum_operating_mach:g}] '
-                             f'(maximum operating Mach of {aircraft.name}), got {mach:g}')
+    # Outside the modelled ranges the request is malformed; inside them but beyond this
+    # aircraft's limits it is well formed but not flyable by it (Infeasible).
+    _within('cruise_altitude_m', altitude_m, MIN_ALTITUDE_M, MAX_ALTITUDE_M, 'm (ISA range)')
+    if not 0.0 < mach <= MAX_MACH:
+        raise InvalidRequest('mach', f'must be within (0, {MAX_MACH:g}] (subsonic cruise), '
+                             f'got {mach:g}')
+    if altitude_m > aircraft.ceiling_m:
+        raise Infeasible('cruise_altitude_m', f'{altitude_m:g} m is above the ceiling of '
+                         f'{aircraft.name}, {aircraft.ceiling_m:g} m; must be within '
+                         f'[0, {aircraft.ceiling_m:g}] m')
+    if mach > aircraft.maximum_operating_mach:
+        raise Infeasible('mach', f'{mach:g} is above the maximum operating Mach of '
+                         f'{aircraft.name}; must be within (0, '
+                         f'{aircraft.maximum_operating_mach:g}]')
     _within('mass_kg', mass_kg, aircraft.operating_empty_mass_kg,
             aircraft.maximum_takeoff_mass_kg,
             f'kg (operating empty to maximum take-off mass of {aircraft.name})')
@@ -154,7 +169,7 @@ def validate_request(request, aircraft, max_samples):
                 f'{end_deg:.1f} deg, beyond +/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route '
                 'without the flat model')
 
-    _, _, density, sound_speed = isa_state(altitude_m)
+    _, pressure, density, sound_speed = isa_state(altitude_m)
     airspeed = mach * sound_speed
     wind = math.hypot(wind_e, wind_n)
     if wind >= airspeed:
@@ -168,16 +183,17 @@ def validate_request(request, aircraft, max_samples):
                              f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
                              'for this route')
 
-    # Level-flight thrust required at the start against thrust available.
+    # Level-flight thrust required at the start against thrust available, both from the
+    # aircraft's own performance model (the kernels the integration uses).
+    params = pack_aircraft(np.zeros(PARAMETER_SIZE), aircraft)
     weight_n = mass_kg * normal_gravity_mps2(phi1, altitude_m)
     q = dynamic_pressure_pa(density, airspeed)
     cl = weight_n / (q * aircraft.reference_area_m2)
-    cd = drag_coefficient(cl, aircraft.cd_min, aircraft.induced_drag_factor, aircraft.cl_min_drag)
-    required_n = q * aircraft.reference_area_m2 * cd
-    available_n = thrust_available_n(density, aircraft.sea_level_static_thrust_n,
-                                     aircraft.thrust_lapse_density_exponent)
+    required_n = q * aircraft.reference_area_m2 * drag_coefficient_at(cl, mach, params)
+    available_n = thrust_available_at(pressure, density, mach, altitude_m, params)
     if required_n > available_n:
         raise Infeasible('cruise_altitude_m, mach, mass_kg',
                          f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
-                         f'available {available_n / 1000:.1f} kN at {altitude_m:g} m, '
+                         f'available {available_n / 1000:.1f} kN ({aircraft.engine_count} x '
+                         f'{aircraft.engine_name or "engine"}) at {altitude_m:g} m, '
                          f'Mach {mach:g}, {mass_kg:g} kg')

@@ -132,11 +132,18 @@ class Comparison:
 
 @dataclass
 class RoutePlan:
-    """The answer to a RouteRequest: one ModelResult per requested model, in order."""
+    """
+    The answer to a RouteRequest: one ModelResult per requested model, in order.
+
+    ``notes`` come from the aircraft's data (what was missing and what is used instead);
+    ``unavailable_series`` names the trajectory series its model cannot give (all NaN).
+    """
 
     request: object
     models: list
     comparisons: list
+    notes: tuple = ()
+    unavailable_series: tuple = ()
 
     def model(self, name):
         """Return the ModelResult of an Earth model by name."""

@@ -112,7 +112,7 @@ BAD_REQUESTS = {
     'altitude_minus_1': (set_field('cruise_altitude_m', -1.0), CODES.INVALID_REQUEST,
                          'cruise_altitude_m'),
     'altitude_above_ceiling': (set_field('cruise_altitude_m', 15000.0),
-                               CODES.INVALID_REQUEST, 'cruise_altitude_m'),
+                               CODES.INFEASIBLE, 'cruise_altitude_m'),
     'mach_negative': (set_field('mach', -0.8), CODES.INVALID_REQUEST, 'mach'),
     'mach_too_high': (set_field('mach', 1.5), CODES.INVALID_REQUEST, 'mach'),
     'mach_too_low_to_fly': (set_field('mach', 0.1), CODES.INFEASIBLE, 'mach'),

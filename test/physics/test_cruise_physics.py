@@ -38,7 +38,8 @@ def test_fuel_matches_breguet_for_constant_altitude_and_speed(b747, settings):
     speed = 0.85 * air['sound_speed_mps']
     q = 0.5 * air['density_kgpm3'] * speed ** 2
     g = normal_gravity_mps2(math.radians(10.0), 11000.0)
-    cd0, k_ind, c = b747.cd_min, b747.induced_drag_factor, b747.tsfc_kgpns
+    seed = b747.performance
+    cd0, k_ind, c = seed.cd_min, seed.induced_drag_factor, seed.tsfc_kgpns
     a = g / (q * b747.reference_area_m2)
     k = math.sqrt(k_ind / cd0)
     s = summary.ground_distance_m

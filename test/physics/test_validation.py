@@ -25,11 +25,18 @@ CASES = [
     ({'mass_kg': -INF}, 'mass_kg', 'finite', INVALID_REQUEST),
     ({'wind_east_mps': NAN}, 'wind_mps.x', 'finite', INVALID_REQUEST),
     ({'sample_interval_s': INF}, 'sample_interval_s', 'finite', INVALID_REQUEST),
-    ({'cruise_altitude_m': -1.0}, 'cruise_altitude_m', '[0, 13747]', INVALID_REQUEST),
-    ({'cruise_altitude_m': 14000.0}, 'cruise_altitude_m', '[0, 13747]', INVALID_REQUEST),
-    ({'mach': 0.0}, 'mach', '(0, 0.92]', INVALID_REQUEST),
-    ({'mach': -0.5}, 'mach', '(0, 0.92]', INVALID_REQUEST),
-    ({'mach': 0.95}, 'mach', 'maximum operating Mach', INVALID_REQUEST),
+    ({'cruise_altitude_m': -1.0}, 'cruise_altitude_m', '[0, 20000] m (ISA range)',
+     INVALID_REQUEST),
+    ({'cruise_altitude_m': 20000.5}, 'cruise_altitude_m', '[0, 20000] m (ISA range)',
+     INVALID_REQUEST),
+    # Within the modelled ranges but beyond the B747's limits: well formed, not flyable.
+    ({'cruise_altitude_m': 14000.0}, 'cruise_altitude_m', 'above the ceiling of b747, 13747 m',
+     INFEASIBLE),
+    ({'mach': 0.0}, 'mach', '(0, 1]', INVALID_REQUEST),
+    ({'mach': -0.5}, 'mach', '(0, 1]', INVALID_REQUEST),
+    ({'mach': 1.2}, 'mach', '(0, 1]', INVALID_REQUEST),
+    ({'mach': 0.95}, 'mach', 'maximum operating Mach of b747; must be within (0, 0.92]',
+     INFEASIBLE),
     ({'mass_kg': -1.0}, 'mass_kg', '[178756, 396893]', INVALID_REQUEST),
     ({'mass_kg': 1e9}, 'mass_kg', '[178756, 396893]', INVALID_REQUEST),
     ({'wind_east_mps': 265.7}, 'wind_mps', 'below the airspeed', INVALID_REQUEST),
@@ -83,8 +90,8 @@ def test_unknown_aircraft_lists_the_known_ones():
     with pytest.raises(PlanningError) as error:
         load_aircraft('a380' * 3000)
     assert error.value.field == 'aircraft'
-    assert 'b747' in str(error.value)
-    assert len(str(error.value)) < 200
+    assert 'b747' in str(error.value) and 'a320' in str(error.value)
+    assert len(str(error.value)) < 300
 
 
 def test_a_second_aircraft_is_a_new_yaml_file(tmp_path, b747):
@@ -98,7 +105,7 @@ def test_a_second_aircraft_is_a_new_yaml_file(tmp_path, b747):
     with open(tmp_path / 'config/aircraft/b747_clean.yaml', 'w') as stream:
         yaml.safe_dump(data, stream)
     clean = load_aircraft('b747_clean', str(tmp_path / 'config'))
-    assert clean.cd_min == 0.02 and clean.name == 'b747_clean'
+    assert clean.performance.cd_min == 0.02 and clean.name == 'b747_clean'
     data['aerodynamics']['cd_min'] = -1
     with open(tmp_path / 'config/aircraft/broken.yaml', 'w') as stream:
         yaml.safe_dump(data, stream)
