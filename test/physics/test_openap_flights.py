@@ -38,8 +38,8 @@ CHANGES = {'c550': {'mach': 0.6, 'mass_kg': 6000.0}}
 def request_for(aircraft, ends=(ZAGREB, LISBON), models=('flat', 'rotating_sphere'), **kw):
     """Return a RouteRequest at the type's typical cruise, reference mass, 30 s samples."""
     (lat1, lon1), (lat2, lon2) = ends
-    values = dict(cruise_altitude_m=aircraft.typical_cruise_altitude_m,
-                  mach=aircraft.typical_cruise_mach, mass_kg=aircraft.reference_mass_kg)
+    values = {'cruise_altitude_m': aircraft.typical_cruise_altitude_m,
+              'mach': aircraft.typical_cruise_mach, 'mass_kg': aircraft.reference_mass_kg}
     values.update(CHANGES.get(aircraft.name, {}))
     values.update(kw)
     return RouteRequest(lat1, lon1, lat2, lon2, values['cruise_altitude_m'], values['mach'],

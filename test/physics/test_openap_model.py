@@ -45,7 +45,7 @@ def openap_models(code):
 
 
 def conditions(aircraft):
-    """Return >= 10 cruise conditions (mass kg, geometric altitude m, Mach) of a type."""
+    """Return at least 10 cruise conditions of a type: (mass kg, geometric altitude m, Mach)."""
     masses = [aircraft.operating_empty_mass_kg + f * (aircraft.maximum_takeoff_mass_kg
                                                       - aircraft.operating_empty_mass_kg)
               for f in (0.15, 0.4, 0.7)]
