@@ -1,11 +1,12 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Command line: ``cruise-planner plan`` (plan a route) and ``cruise-planner plot`` (figures).
+Command line: ``cruise-planner plan`` (plan a route), ``plot`` (figures), ``aircraft`` (types).
 
 ``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
-given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere). Bad input exits
-with code 2 and one line on stderr naming the field.
+given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere); ``--aircraft``
+takes any id of ``cruise-planner aircraft`` in any case (``b747``, the seed's, or an OpenAP
+type such as ``a320``). Bad input exits with code 2 and one line on stderr naming the field.
 """
 
 import argparse
@@ -13,7 +14,7 @@ import json
 import math
 import sys
 
-from cruise_planner.config import load_aircraft
+from cruise_planner import fleet
 from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
 from cruise_planner.conversion.plan_json import plan_to_dict
@@ -81,7 +82,7 @@ def build_parser():
     plan_parser.add_argument('--altitude-m', type=float, help='cruise altitude, m')
     plan_parser.add_argument('--mach', type=float, help='cruise Mach number')
     plan_parser.add_argument('--mass-kg', type=float, help='initial mass, kg')
-    plan_parser.add_argument('--aircraft', help='aircraft name (config/aircraft/<name>.yaml)')
+    plan_parser.add_argument('--aircraft', help='aircraft id, any case (see `aircraft`)')
     plan_parser.add_argument('--wind-east-mps', type=float, default=0.0,
                              help='constant wind toward east, m/s')
     plan_parser.add_argument('--wind-north-mps', type=float, default=0.0,
@@ -95,6 +96,8 @@ def build_parser():
     plot_parser = commands.add_parser('plot', help='draw the figures of a bag or a plan JSON')
     plot_parser.add_argument('source', help='a recorded bag directory or a `plan --json` file')
     plot_parser.add_argument('--out', required=True, help='directory for the PNG figures')
+    list_parser = commands.add_parser('aircraft', help='list the aircraft types and their data')
+    list_parser.add_argument('--json', action='store_true', help='print one JSON list')
     return parser
 
 
@@ -130,6 +133,25 @@ def format_table(route_plan):
                      f'{c.arrival_separation_m / 1000:.2f} km, max track separation '
                      f'{c.max_track_separation_m / 1000:.2f} km, max bank difference '
                      f'{math.degrees(c.max_bank_difference_rad):.4f} deg')
+    lines.extend(f'note: {note}' for note in route_plan.notes)
+    return '\n'.join(lines)
+
+
+def format_aircraft_table(aircraft_list):
+    """Format the aircraft listing as a readable table, with each type's notes below it."""
+    rows = [('id', 'source', 'type', 'MTOW [kg]', 'OEW [kg]', 'ref. mass [kg]', 'MMO',
+             'ceiling [m]', 'cruise', 'engines')]
+    for a in aircraft_list:
+        rows.append((a.name, a.source, a.title, f'{a.maximum_takeoff_mass_kg:.0f}',
+                     f'{a.operating_empty_mass_kg:.0f}', f'{a.reference_mass_kg:.0f}',
+                     f'{a.maximum_operating_mach:g}', f'{a.ceiling_m:.0f}',
+                     f'{a.typical_cruise_altitude_m:.0f} m M{a.typical_cruise_mach:g}',
+                     f'{a.engine_count} x {a.engine_name}'))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    lines = ['  '.join(cell.ljust(width) for cell, width in zip(row, widths)).rstrip()
+             for row in rows]
+    for a in aircraft_list:
+        lines.extend(f'{a.name}: {note}' for note in a.notes)
     return '\n'.join(lines)
 
 
@@ -137,13 +159,23 @@ def _run_plan(arguments):
     parameters = load_planner_defaults()
     defaults = RequestDefaults.from_parameters(parameters, load_routes()[0])
     request, aircraft = resolve_request(inputs_from_arguments(arguments), defaults,
-                                        load_aircraft)
+                                        fleet.aircraft_named)
     route_plan = plan(request, aircraft, PlannerSettings.from_parameters(parameters))
     if arguments.json:
         json.dump(plan_to_dict(route_plan), sys.stdout, allow_nan=False)
         sys.stdout.write('\n')
     else:
         print(format_table(route_plan))
+    return 0
+
+
+def _run_aircraft(arguments):
+    aircraft_list = fleet.fleet().listing()
+    if arguments.json:
+        json.dump([fleet.listing_row(a) for a in aircraft_list], sys.stdout, allow_nan=False)
+        sys.stdout.write('\n')
+    else:
+        print(format_aircraft_table(aircraft_list))
     return 0
 
 
@@ -162,6 +194,8 @@ def main(argv=None):
     try:
         if arguments.command == 'plan':
             return _run_plan(arguments)
+        if arguments.command == 'aircraft':
+            return _run_aircraft(arguments)
         return _run_plot(arguments)
     except PlanningError as error:
         print(f'{PROGRAM}: error: {error}', file=sys.stderr)

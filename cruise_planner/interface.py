@@ -27,6 +27,7 @@ LOGGER_NODE = 'cruise_logger'
 #: Endpoint names relative to the planner node (created as ``~/<name>``).
 PLAN_ROUTE_SERVICE = 'plan_route'
 PLAN_ROUTE_ACTION = 'plan_route_action'
+LIST_AIRCRAFT_SERVICE = 'list_aircraft'
 TRAJECTORY_TOPIC = 'trajectory'
 HEADING_TOPIC = 'heading'
 SUMMARY_TOPIC = 'summary'
@@ -62,9 +63,14 @@ def path_topic(earth_model):
 #: Full names for the planner under its default node name.
 PLAN_ROUTE_SERVICE_NAME = planner_endpoint(PLAN_ROUTE_SERVICE)
 PLAN_ROUTE_ACTION_NAME = planner_endpoint(PLAN_ROUTE_ACTION)
+LIST_AIRCRAFT_SERVICE_NAME = planner_endpoint(LIST_AIRCRAFT_SERVICE)
 TRAJECTORY_TOPIC_NAME = planner_endpoint(TRAJECTORY_TOPIC)
 HEADING_TOPIC_NAME = planner_endpoint(HEADING_TOPIC)
 SUMMARY_TOPIC_NAME = planner_endpoint(SUMMARY_TOPIC)
+
+
+#: Separator of the aircraft's notes in a successful PlanRoute response's message.
+NOTES_SEPARATOR = '; '
 
 
 class ErrorCode(enum.IntEnum):

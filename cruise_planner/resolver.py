@@ -88,10 +88,17 @@ def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
 
     A missing end of the route is the default route's end; a request that gives neither
     flies the default route and takes its name as route id. ``aircraft_named(name)`` returns
-    the Aircraft of a name or raises InvalidRequest naming ``aircraft``; the mass defaults to
-    that aircraft's reference mass.
+    the Aircraft of a name (any case) or raises InvalidRequest naming ``aircraft``; the mass
+    defaults to that aircraft's reference mass. The default altitude and Mach are the
+    planner's for its default aircraft (the seed's case for the B747) and, for any other
+    aircraft, that aircraft's typical cruise (OpenAP's cruise altitude and Mach of a type):
+    the planner's Mach 0.9 is above most airliners' maximum operating Mach.
     """
     aircraft = aircraft_named(_given(inputs.aircraft, defaults.aircraft))
+    if aircraft.name == str(defaults.aircraft).lower():
+        altitude_m, mach = defaults.cruise_altitude_m, defaults.mach
+    else:
+        altitude_m, mach = aircraft.typical_cruise_altitude_m, aircraft.typical_cruise_mach
     origin = _given(inputs.origin_deg, defaults.origin_deg)
     destination = _given(inputs.destination_deg, defaults.destination_deg)
     own_route = inputs.origin_deg is not None or inputs.destination_deg is not None
@@ -99,8 +106,8 @@ def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
     request = RouteRequest(
         origin_latitude_deg=origin[0], origin_longitude_deg=origin[1],
         destination_latitude_deg=destination[0], destination_longitude_deg=destination[1],
-        cruise_altitude_m=_given(inputs.cruise_altitude_m, defaults.cruise_altitude_m),
-        mach=_given(inputs.mach, defaults.mach),
+        cruise_altitude_m=_given(inputs.cruise_altitude_m, altitude_m),
+        mach=_given(inputs.mach, mach),
         mass_kg=_given(inputs.mass_kg, aircraft.reference_mass_kg),
         aircraft=aircraft.name,
         earth_models=tuple(_given(inputs.earth_models, defaults.earth_models)),

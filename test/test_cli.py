@@ -27,7 +27,8 @@ def test_plan_defaults_to_the_seed_case_as_json():
     code, out, err = run_cli('plan', '--json')
     assert code == 0, err
     data = json.loads(out)
-    assert set(data) == {'route', 'models', 'comparison'}
+    assert set(data) == {'route', 'models', 'comparison', 'notes', 'unavailable_series'}
+    assert data['notes'] == [] and data['unavailable_series'] == []
     assert list(data['models']) == ['flat', 'rotating_sphere']
     assert data['route']['mach'] == 0.9 and data['route']['cruise_altitude_m'] == 11000.0
     assert data['route']['mass_kg'] == 283175.7
@@ -62,7 +63,8 @@ def test_readable_table_without_json():
     (('--mach', '0'), 'mach'),
     (('--mass-kg', 'nan'), 'mass_kg'),
     (('--models', 'flat,moon'), 'earth_models'),
-    (('--aircraft', 'a380'), 'aircraft'),
+    (('--aircraft', 'a380'), "aircraft: unknown aircraft 'a380'; known: b747, a20n"),
+    (('--aircraft', 'A320', '--mach', '0.9'), 'mach: 0.9 is above the maximum operating Mach'),
     (('--sample-interval-s', '0.000001'), 'sample_interval_s'),
     (('--origin', 'north'), '--origin'),
 ])
@@ -72,3 +74,50 @@ def test_bad_input_exits_2_with_one_line(arguments, field):
     assert out == ''
     assert len(err.strip().splitlines()) == 1
     assert field in err
+
+
+def _no_nan(text):
+    raise ValueError(f'{text} in JSON')
+
+
+def test_aircraft_lists_the_seed_and_openap_types():
+    openap = pytest.importorskip('openap')
+    code, out, err = run_cli('aircraft', '--json')
+    assert code == 0, err
+    rows = json.loads(out, parse_constant=_no_nan)
+    assert rows[0]['id'] == 'b747' and rows[0]['source'] == 'seed'
+    assert rows[0]['reference_mass_kg'] == 283175.7 and rows[0]['engine'] == 'PW4056'
+    openap_rows = [row for row in rows if row['source'] == 'openap']
+    assert len(openap_rows) == 26
+    for row in openap_rows:
+        data = openap.prop.aircraft(row['id'])
+        assert (row['maximum_takeoff_mass_kg'], row['operating_empty_mass_kg'],
+                row['maximum_operating_mach'], row['ceiling_m']) == (
+            data['mtow'], data['oew'], data['mmo'], data['ceiling'])
+        assert row['engine_count'] == data['engine']['number']
+        assert row['reference_mass_kg'] == pytest.approx(
+            data['oew'] + 0.4 * (data['mtow'] - data['oew']))
+    code, out, _ = run_cli('aircraft')
+    assert code == 0
+    assert '4 x CF6-80C2B1F' in out and 'b744: elevator_rad' in out
+
+
+def test_plan_an_openap_type_in_any_case():
+    openap = pytest.importorskip('openap')
+    code, out, err = run_cli('plan', '--aircraft', 'A320', '--json')
+    assert code == 0, err
+    data = json.loads(out, parse_constant=_no_nan)
+    a320 = openap.prop.aircraft('a320')
+    route = data['route']
+    assert route['aircraft'] == 'a320'
+    # The defaults of a type that is not the planner's default aircraft: its typical cruise.
+    assert (route['mach'], route['cruise_altitude_m']) == (a320['cruise']['mach'],
+                                                           a320['cruise']['height'])
+    assert route['mass_kg'] == pytest.approx(a320['oew'] + 0.4 * (a320['mtow'] - a320['oew']))
+    assert data['unavailable_series'] == ['elevator_rad']
+    for model in data['models'].values():
+        assert set(model['trajectory']['elevator_rad']) == {None}
+        assert None not in model['trajectory']['angle_of_attack_rad']
+    code, out, _ = run_cli('plan', '--aircraft', 'a320')
+    assert code == 0
+    assert 'note: elevator_rad: OpenAP has no pitching-moment data; reported as NaN' in out

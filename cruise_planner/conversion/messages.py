@@ -6,7 +6,8 @@ Conversion between cruise_planner_msgs messages and the physics core's plain typ
 No node and no I/O here. A PlanRoute request (service request or action goal: the same
 fields) becomes :class:`~cruise_planner.resolver.RequestInputs` (zero or empty means "not
 given"); a :class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary /
-ModelComparison messages and one nav_msgs/Path per model.
+ModelComparison messages and one nav_msgs/Path per model; an Aircraft an AircraftType
+(ListAircraft).
 
 Two fast paths, each tested equal to the readable form: float64[] fields are filled from
 ``ndarray.tobytes()`` through ``array.array('d', ...)``, and nav_msgs/Path is written as CDR
@@ -19,10 +20,11 @@ import struct
 
 from builtin_interfaces.msg import Time
 from cruise_planner.interface import ErrorCode
+from cruise_planner.interface import NOTES_SEPARATOR
 from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.resolver import RequestInputs
 from cruise_planner_msgs.msg import (
-    GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
+    AircraftType, GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
@@ -212,12 +214,35 @@ def fill_result(result, route_plan, header):
     route_id = route_plan.request.route_id
     result.success = True
     result.error_code = int(ErrorCode.NONE)
-    result.message = ''
+    result.message = NOTES_SEPARATOR.join(route_plan.notes)
     result.trajectories = [trajectory_msg(m.trajectory, route_id, m.earth_model, header)
                            for m in route_plan.models]
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
     result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
     return result
+
+
+def aircraft_type_msg(aircraft):
+    """Return the cruise_planner_msgs/AircraftType of an Aircraft (ListAircraft)."""
+    return AircraftType(
+        id=aircraft.name, title=aircraft.title, source=aircraft.source,
+        maximum_takeoff_mass_kg=float(aircraft.maximum_takeoff_mass_kg),
+        operating_empty_mass_kg=float(aircraft.operating_empty_mass_kg),
+        reference_mass_kg=float(aircraft.reference_mass_kg),
+        maximum_operating_mach=float(aircraft.maximum_operating_mach),
+        ceiling_m=float(aircraft.ceiling_m), reference_area_m2=float(aircraft.reference_area_m2),
+        engine_count=int(aircraft.engine_count), engine=aircraft.engine_name,
+        engine_options=list(aircraft.engine_options),
+        typical_cruise_altitude_m=float(aircraft.typical_cruise_altitude_m),
+        typical_cruise_mach=float(aircraft.typical_cruise_mach),
+        unavailable_series=list(aircraft.unavailable_series), notes=list(aircraft.notes))
+
+
+def fill_aircraft_list(response, aircraft_list, default_aircraft):
+    """Fill a ListAircraft response with Aircraft (in the given order); returns it."""
+    response.aircraft = [aircraft_type_msg(aircraft) for aircraft in aircraft_list]
+    response.default_aircraft = str(default_aircraft)
+    return response
 
 
 def fill_error(result, code, message):

@@ -4,7 +4,9 @@
 The JSON form of a plan (``cruise-planner plan --json``) and its reading back.
 
 Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "trajectory":
-{"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}}``.
+{"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}, "notes": [...],
+"unavailable_series": [...]}``. A series the aircraft's model cannot give (the elevator of an
+OpenAP type: NaN in the plan) is a list of nulls, since JSON has no NaN; ``notes`` say why.
 """
 
 from dataclasses import asdict
@@ -20,19 +22,29 @@ def route_to_dict(request):
     return data
 
 
+def _trajectory_dict(trajectory, unavailable_series):
+    data = trajectory.as_dict()
+    for name in unavailable_series:
+        data[name] = [None] * len(trajectory)
+    return data
+
+
 def plan_to_dict(route_plan):
-    """Return a RoutePlan as a JSON-ready mapping."""
+    """Return a RoutePlan as a JSON-ready mapping (no NaN: unavailable series are nulls)."""
     return {
         'route': route_to_dict(route_plan.request),
-        'models': {result.earth_model: {'summary': result.summary.as_dict(),
-                                        'trajectory': result.trajectory.as_dict()}
-                   for result in route_plan.models},
+        'models': {result.earth_model: {
+            'summary': result.summary.as_dict(),
+            'trajectory': _trajectory_dict(result.trajectory, route_plan.unavailable_series)}
+            for result in route_plan.models},
         'comparison': {f'{c.other_model}_vs_{c.reference_model}': c.as_dict()
                        for c in route_plan.comparisons},
+        'notes': list(route_plan.notes),
+        'unavailable_series': list(route_plan.unavailable_series),
     }
 
 
 def models_from_dict(data):
-    """Return {model: (Trajectory, Summary)} from a mapping made by plan_to_dict."""
+    """Return {model: (Trajectory, Summary)} from a mapping made by plan_to_dict (null: NaN)."""
     return {name: (Trajectory.from_dict(entry['trajectory']), Summary.from_dict(entry['summary']))
             for name, entry in data['models'].items()}

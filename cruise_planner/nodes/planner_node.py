@@ -6,6 +6,9 @@ The planner node (``cruise_planner``): route planning as a ROS 2 service and act
 Interfaces (``~`` is ``/cruise_planner``):
 
 - service ``~/plan_route`` (cruise_planner_msgs/srv/PlanRoute);
+- service ``~/list_aircraft`` (cruise_planner_msgs/srv/ListAircraft): the aircraft ids a
+  request may name (the registry cruise_planner.fleet, loaded and checked at start) and
+  their data;
 - action ``~/plan_route_action`` (cruise_planner_msgs/action/PlanRoute): feedback with the
   model being planned and the fraction of the whole goal, from the physics progress callback;
   cancelling stops the integration at the next chunk of samples;
@@ -35,6 +38,7 @@ import time
 import traceback
 
 from cruise_planner import config
+from cruise_planner import fleet
 from cruise_planner import interface
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
@@ -47,6 +51,7 @@ from cruise_planner.physics.request import (
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_request
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import PlanRoute
 from nav_msgs.msg import Path
 import numpy as np
@@ -88,7 +93,7 @@ def _text(description, read_only=False):
 #: (name, descriptor) of every parameter; the default values are config/planner.yaml's.
 PARAMETERS = (
     ('default_aircraft', _text(
-        'Aircraft for requests with an empty aircraft: a name in config/aircraft/')),
+        'Aircraft for requests with an empty aircraft: an id of ~/list_aircraft (any case)')),
     ('default_cruise_altitude_m', _float(
         'Cruise altitude for requests with cruise_altitude_m = 0 [m]', 1.0, MAX_ALTITUDE_M)),
     ('default_mach', _float('Cruise Mach number for requests with mach = 0 [-]', 0.1, 1.0)),
@@ -149,12 +154,10 @@ class PlannerNode(Node):
     def _setup(self):
         try:
             self._routes, _ = config.load_routes()
-            self._known_aircraft = config.available_aircraft()
+            self._fleet = fleet.fleet()
         except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as error:
             raise ValueError(f'cannot read the routes and aircraft in {config.config_dir()}: '
                              f'{type(error).__name__}: {error}') from None
-        self._aircraft_cache = {}
-        self._aircraft_lock = threading.Lock()
         self._slots_lock = threading.Lock()
         self._active = 0
         self._publish_lock = threading.Lock()
@@ -194,6 +197,7 @@ class PlannerNode(Node):
             callback_group=group, result_timeout=RESULT_TIMEOUT_S,
             goal_service_qos_profile=service_qos, result_service_qos_profile=service_qos,
             cancel_service_qos_profile=service_qos)
+        self._create_aircraft_listing(group, service_qos)
         self.get_logger().info(
             f'ready: {self.get_fully_qualified_name()}/plan_route (service) and '
             f'{self.get_fully_qualified_name()}/plan_route_action (action); at most '
@@ -221,9 +225,9 @@ class PlannerNode(Node):
         return SetParametersResult(successful=True)
 
     def _parameter_problem(self, name, value):
-        if name == 'default_aircraft' and value not in self._known_aircraft:
+        if name == 'default_aircraft' and not self._fleet.knows(value):
             return (f'unknown aircraft {_shorten(str(value))!r}; known: '
-                    f'{", ".join(self._known_aircraft)}')
+                    f'{", ".join(self._fleet.ids)}')
         if name == 'default_route' and value not in self._routes:
             return (f'unknown route {_shorten(str(value))!r}; known: '
                     f'{", ".join(sorted(self._routes))}')
@@ -248,10 +252,7 @@ class PlannerNode(Node):
                 PlannerSettings.from_parameters(values))
 
     def _aircraft(self, name):
-        with self._aircraft_lock:
-            if name not in self._aircraft_cache:
-                self._aircraft_cache[name] = config.load_aircraft(name)
-            return self._aircraft_cache[name]
+        return self._fleet.aircraft_named(name)
 
     def _acquire_slot(self):
         cap = self.get_parameter('max_concurrent_requests').value
@@ -338,6 +339,23 @@ class PlannerNode(Node):
 
     # --- callbacks ------------------------------------------------------------------------
 
+    def _create_aircraft_listing(self, group, service_qos):
+        """Create ``~/list_aircraft``: the fleet does not change while the node runs."""
+        self._list_aircraft_service = self.create_service(
+            ListAircraft, interface.private_name(interface.LIST_AIRCRAFT_SERVICE),
+            self._on_list_aircraft, qos_profile=service_qos, callback_group=group)
+
+    def _on_list_aircraft(self, request, response):
+        """Answer a ListAircraft request: every known aircraft type and the default one."""
+        try:
+            default = self._fleet.aircraft_named(
+                self.get_parameter('default_aircraft').value).name
+            return convert.fill_aircraft_list(response, self._fleet.listing(), default)
+        except Exception as error:  # noqa: B902 - the node must never die of a request
+            self.get_logger().error(f'list_aircraft: internal error: {error!r}')
+            self.get_logger().error(_traceback())
+            return ListAircraft.Response()
+
     def _on_service(self, request, response):
         """Answer a PlanRoute service request."""
         return self._serve('service', request, response)
@@ -421,6 +439,8 @@ def _non_finite(route_plan):
     """Describe the first non-finite value in a plan; None if there is none."""
     for model in route_plan.models:
         for name in TRAJECTORY_FIELDS:
+            if name in route_plan.unavailable_series:
+                continue        # NaN by the aircraft model's design (the message says so)
             if not np.all(np.isfinite(getattr(model.trajectory, name))):
                 return f'non-finite values in {model.earth_model} {name}'
     return None

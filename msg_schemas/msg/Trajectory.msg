@@ -39,9 +39,11 @@ float64[] course_rad
 float64[] heading_rad
 # Bank angle [rad], positive right wing down.
 float64[] bank_angle_rad
-# Angle of attack [rad].
+# Angle of attack [rad]; for OpenAP types from the zero-lift line, CL over an estimated lift
+# slope (the PlanRoute response's message says so).
 float64[] angle_of_attack_rad
-# Elevator deflection [rad].
+# Elevator deflection [rad]; NaN where the aircraft model has no pitching-moment data
+# (OpenAP types: see ListAircraft's unavailable_series and notes).
 float64[] elevator_rad
 # Lift coefficient [-].
 float64[] lift_coefficient

@@ -5,11 +5,13 @@
 import array
 
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
+from cruise_planner_msgs.msg import AircraftType
 from cruise_planner_msgs.msg import GeoPoint
 from cruise_planner_msgs.msg import HeadingProfile
 from cruise_planner_msgs.msg import ModelComparison
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.msg import Trajectory
+from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import PlanRoute
 import numpy as np
 import pytest
@@ -65,6 +67,18 @@ PLAN_FEEDBACK = {
     'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
     'distance_to_go_m': 'double',
 }
+AIRCRAFT_TYPE = {
+    'id': 'string', 'title': 'string', 'source': 'string',
+    'maximum_takeoff_mass_kg': 'double', 'operating_empty_mass_kg': 'double',
+    'reference_mass_kg': 'double', 'maximum_operating_mach': 'double', 'ceiling_m': 'double',
+    'reference_area_m2': 'double', 'engine_count': 'uint8', 'engine': 'string',
+    'engine_options': 'sequence<string>', 'typical_cruise_altitude_m': 'double',
+    'typical_cruise_mach': 'double', 'unavailable_series': 'sequence<string>',
+    'notes': 'sequence<string>',
+}
+LIST_AIRCRAFT_RESPONSE = {
+    'aircraft': 'sequence<cruise_planner_msgs/AircraftType>', 'default_aircraft': 'string',
+}
 ERROR_CODES = {'NONE': 0, 'INVALID_REQUEST': 1, 'INFEASIBLE': 2, 'BUSY': 3, 'CANCELED': 4,
                'INTERNAL': 5}
 
@@ -83,6 +97,9 @@ def fields(msg_type):
     (PlanRoute.Request, PLAN_REQUEST),
     (PlanRoute.Response, PLAN_RESPONSE),
     (PlanRouteAction.Feedback, PLAN_FEEDBACK),
+    (AircraftType, AIRCRAFT_TYPE),
+    (ListAircraft.Request, {}),
+    (ListAircraft.Response, LIST_AIRCRAFT_RESPONSE),
 ], ids=lambda v: getattr(v, '__qualname__', None))
 def test_fields_are_the_contract(msg_type, expected):
     assert fields(msg_type) == list(expected.items())
