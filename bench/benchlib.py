@@ -319,6 +319,7 @@ TARGETS = {
     '5': ('spread of the per-1000-km cost across 500-15 000 km', '<=', 20.0, '%'),
     '6': ('batch throughput, 2 workers, both models', '>=', 500.0, 'plans/s'),
     '7': ('peak RSS of planner_node, 15 000 km at 1 s', '<=', 250.0, 'MB'),
+    '8': ('plan with an OpenAP type / the B747, same run (worst type)', '<=', 1.3, 'x'),
 }
 
 

@@ -19,7 +19,7 @@ import time
 import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
-           'bench_service', 'bench_memory', 'bench_batch')
+           'bench_service', 'bench_memory', 'bench_batch', 'bench_aircraft')
 
 
 def machine():
@@ -149,6 +149,12 @@ def table_rows(r):
         single('7', '  import floor (fresh interpreter)', m['import_floor_rss_mb'], 'MB')
         single('7', '  traced Python peak, plan+fill+serialize',
                m['traced_python_peak_mb']['plan_fill_serialize'], 'MB')
+    for group, label in (('same_flight', '11000 m M0.78'), ('typical_cruise', 'own cruise')):
+        f = r['bench_aircraft'][group]
+        figure('8', f'plan Zagreb-London, b747, {label}', f['plan_ms']['b747'], 'ms')
+        for name, ratio in f['ratio_to_b747'].items():
+            figure('8', f'  {name}, {label}', f['plan_ms'][name], 'ms')
+            single('8', f'    {name} / b747, same run', ratio, 'x')
     return rows
 
 
@@ -163,6 +169,7 @@ def target_values(r):
         '5': r['bench_scaling']['per_1000_km_spread_pct'],
         '6': r['bench_batch']['parallel_plans_per_s']['median'],
         '7': r['bench_memory']['peak_rss_mb']['median'],
+        '8': r['bench_aircraft']['worst_ratio'],
     }
 
 
@@ -188,7 +195,7 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '2': [('bench_service', 'profile_node_work_in_process')],
             '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
-            '6': [('bench_batch', 'profile')]}
+            '6': [('bench_batch', 'profile')], '8': [('bench_aircraft', 'profile')]}
 
 
 def main():

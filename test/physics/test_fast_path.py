@@ -15,18 +15,34 @@ import os
 import subprocess
 import sys
 
+from cruise_planner.config import load_aircraft
+from cruise_planner.physics import layout as L
 from cruise_planner.physics import plan
 import numpy as np
 import pytest
 
 
+def with_aircraft(request, name):
+    """Return the request flown by another aircraft: its reference mass and typical cruise."""
+    if name == request.aircraft:
+        return request
+    aircraft = load_aircraft(name)
+    return dataclasses.replace(request, aircraft=aircraft.name,
+                               mass_kg=aircraft.reference_mass_kg,
+                               cruise_altitude_m=aircraft.typical_cruise_altitude_m,
+                               mach=aircraft.typical_cruise_mach)
+
+
+@pytest.mark.parametrize('aircraft_id', ['b747', 'a359'])
 @pytest.mark.parametrize('wind', [(0.0, 0.0), (35.0, -15.0)])
-def test_rk4_equals_dop853(zagreb_london, b747, wind, settings):
+def test_rk4_equals_dop853(zagreb_london, wind, settings, aircraft_id):
     request = dataclasses.replace(
-        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'),
+        with_aircraft(zagreb_london, aircraft_id),
+        earth_models=('flat', 'sphere', 'rotating_sphere'),
         wind_east_mps=wind[0], wind_north_mps=wind[1])
-    fast = plan(request, b747, settings)
-    reference = plan(dataclasses.replace(request, integrator='adaptive'), b747,
+    aircraft = load_aircraft(aircraft_id)
+    fast = plan(request, aircraft, settings)
+    reference = plan(dataclasses.replace(request, integrator='adaptive'), aircraft,
                      dataclasses.replace(settings, adaptive_rtol=1e-12))
     for f, r in zip(fast.models, reference.models):
         ft, rt = f.trajectory, r.trajectory
@@ -52,7 +68,7 @@ from cruise_planner.physics.guidance import evaluate
 request = RouteRequest(**json.loads(sys.argv[1]))
 out = []
 for model in request.earth_models:
-    p, tables = kernel_parameters(request, load_aircraft('b747'), model,
+    p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model,
                                   PlannerSettings.from_parameters(load_planner_defaults()))
     y = initial_state(request, p)
     y[L.LATITUDE] += 0.01; y[L.COURSE] += 0.02; y[L.GAMMA] = 0.001; y[L.ALTITUDE] += 30
@@ -63,9 +79,11 @@ print(json.dumps(out))
 """
 
 
-def test_compiled_kernel_equals_interpreted_python(zagreb_london):
+@pytest.mark.parametrize('aircraft_id', ['b747', 'a359'])
+def test_compiled_kernel_equals_interpreted_python(zagreb_london, aircraft_id):
     request = dataclasses.replace(
-        zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'), wind_east_mps=20.0)
+        with_aircraft(zagreb_london, aircraft_id),
+        earth_models=('flat', 'sphere', 'rotating_sphere'), wind_east_mps=20.0)
     argument = json.dumps(dataclasses.asdict(request))
     results = []
     for disable in ('0', '1'):
@@ -74,5 +92,8 @@ def test_compiled_kernel_equals_interpreted_python(zagreb_london):
                                 check=True, capture_output=True, text=True).stdout
         results.append(np.array(json.loads(output)))
     compiled, interpreted = results
-    assert np.isfinite(compiled).all()
-    assert compiled == pytest.approx(interpreted, rel=1e-12, abs=1e-15)
+    # The elevator of an OpenAP type is NaN by design (no pitching-moment data).
+    elevator = L.STATE_SIZE + L.AUX_ELEVATOR
+    assert np.isfinite(np.delete(compiled, elevator, axis=1)).all()
+    assert np.isnan(compiled[:, elevator]).all() == (aircraft_id != 'b747')
+    assert compiled == pytest.approx(interpreted, rel=1e-12, abs=1e-15, nan_ok=True)
