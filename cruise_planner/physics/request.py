@@ -122,19 +122,11 @@ def validate_request(request, aircraft, max_samples):
                              f'{", ".join(INTEGRATORS)}')
 
     # Outside the modelled ranges the request is malformed; inside them but beyond this
-    # aircraft's limits it is well formed but not flyable by it (Infeasible).
+    # aircraft's limits it is well formed but not flyable by it (Infeasible, checked below).
     _within('cruise_altitude_m', altitude_m, MIN_ALTITUDE_M, MAX_ALTITUDE_M, 'm (ISA range)')
     if not 0.0 < mach <= MAX_MACH:
         raise InvalidRequest('mach', f'must be within (0, {MAX_MACH:g}] (subsonic cruise), '
                              f'got {mach:g}')
-    if altitude_m > aircraft.ceiling_m:
-        raise Infeasible('cruise_altitude_m', f'{altitude_m:g} m is above the ceiling of '
-                         f'{aircraft.name}, {aircraft.ceiling_m:g} m; must be within '
-                         f'[0, {aircraft.ceiling_m:g}] m')
-    if mach > aircraft.maximum_operating_mach:
-        raise Infeasible('mach', f'{mach:g} is above the maximum operating Mach of '
-                         f'{aircraft.name}; must be within (0, '
-                         f'{aircraft.maximum_operating_mach:g}]')
     _within('mass_kg', mass_kg, aircraft.operating_empty_mass_kg,
             aircraft.maximum_takeoff_mass_kg,
             f'kg (operating empty to maximum take-off mass of {aircraft.name})')
@@ -182,6 +174,15 @@ def validate_request(request, aircraft, max_samples):
         raise InvalidRequest('sample_interval_s', f'gives about {expected_samples} samples, more '
                              f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
                              'for this route')
+
+    if altitude_m > aircraft.ceiling_m:
+        raise Infeasible('cruise_altitude_m', f'{altitude_m:g} m is above the ceiling of '
+                         f'{aircraft.name}, {aircraft.ceiling_m:g} m; must be within '
+                         f'[0, {aircraft.ceiling_m:g}] m')
+    if mach > aircraft.maximum_operating_mach:
+        raise Infeasible('mach', f'{mach:g} is above the maximum operating Mach of '
+                         f'{aircraft.name}; must be within (0, '
+                         f'{aircraft.maximum_operating_mach:g}]')
 
     # Level-flight thrust required at the start against thrust available, both from the
     # aircraft's own performance model (the kernels the integration uses).
