@@ -215,6 +215,7 @@ TARGETS = {
     '6': ('batch throughput, 2 workers, both models', '>=', 500.0, 'plans/s'),
     '7': ('peak RSS of planner_node, 15 000 km at 1 s', '<=', 250.0, 'MB'),
     '8': ('plan time rotating_ellipsoid / rotating_sphere (worst route)', '<=', 1.5, 'x'),
+    '9': ('plan with an OpenAP type / the B747, same run (worst type)', '<=', 1.3, 'x'),
 }
 
 

@@ -20,7 +20,7 @@ import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
-           'bench_earth_models')
+           'bench_earth_models', 'bench_aircraft')
 
 
 def machine():
@@ -166,6 +166,12 @@ def table_rows(r):
         single('8', '  replay miss (flat, sphere, rotating_sphere)', _triple(
             *(route['replays'][m]['miss_m'] for m in ('flat', 'sphere', 'rotating_sphere'))),
             'm')
+    for group, label in (('same_flight', '11000 m M0.78'), ('typical_cruise', 'own cruise')):
+        f = r['bench_aircraft'][group]
+        figure('9', f'plan Zagreb-London, b747, {label}', f['plan_ms']['b747'], 'ms')
+        for name, ratio in f['ratio_to_b747'].items():
+            figure('9', f'  {name}, {label}', f['plan_ms'][name], 'ms')
+            single('9', f'    {name} / b747, same run', ratio, 'x')
     return rows
 
 
@@ -181,6 +187,7 @@ def target_values(r):
         '6': r['bench_batch']['parallel_plans_per_s']['median'],
         '7': r['bench_memory']['peak_rss_mb']['median'],
         '8': r['bench_earth_models']['worst_ratio'],
+        '9': r['bench_aircraft']['worst_ratio'],
     }
 
 
@@ -207,7 +214,7 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
             '6': [('bench_batch', 'profile')],
-            '8': [('bench_earth_models', 'profile')]}
+            '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')]}
 
 
 def main():

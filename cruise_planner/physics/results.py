@@ -172,12 +172,16 @@ class RoutePlan:
 
     ``replays``: each other model's plan flown in the rotating-ellipsoid world, when that
     model was requested (else empty).
+    ``notes`` come from the aircraft's data (what was missing and what is used instead);
+    ``unavailable_series`` names the trajectory series its model cannot give (all NaN).
     """
 
     request: object
     models: list
     comparisons: list
     replays: list = field(default_factory=list)
+    notes: tuple = ()
+    unavailable_series: tuple = ()
 
     def model(self, name):
         """Return the ModelResult of an Earth model by name."""
