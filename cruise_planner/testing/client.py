@@ -70,6 +70,8 @@ class PlanRouteClient:
             PlanRoute, interface.planner_endpoint(interface.PLAN_ROUTE_SERVICE, planner_node),
             qos_profile=qos)
         self.action_name = interface.planner_endpoint(interface.PLAN_ROUTE_ACTION, planner_node)
+        self._planner_node = planner_node
+        self._services = {}
         self.action = None
         if action:
             self.action = ActionClient(
@@ -161,6 +163,32 @@ class PlanRouteClient:
             self.service.remove_pending_request(future)
             raise TimeoutError(f'{self.service.srv_name} gave no answer within {timeout_s:g} s')
         return future.result()
+
+    # --- the planner's other services (list_aircraft, ...) ---------------------------------
+
+    def call_service(self, srv_type, name, request, timeout_s=60.0, attempt_s=3.0):
+        """
+        Call another service of the planner (``name`` relative to it, e.g. list_aircraft).
+
+        Its client is made on first use with ``interface.service_qos()``. A request that gets
+        no answer within ``attempt_s`` is sent again until ``timeout_s``: as for PlanRoute, a
+        response sent before the server has matched this client's reader is lost
+        (docs/design-notes.md, "The service handshake"), so use it for queries only.
+        """
+        key = (srv_type, name)
+        client = self._services.get(key)
+        if client is None:
+            client = self._services[key] = self.node.create_client(
+                srv_type, interface.planner_endpoint(name, self._planner_node),
+                qos_profile=interface.service_qos())
+        wait_until(client.service_is_ready, timeout_s, (), f'the service {client.srv_name}')
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            future = client.call_async(request)
+            if self.wait_for_future(future, min(attempt_s, max(0.0, deadline - time.monotonic()))):
+                return future.result()
+            client.remove_pending_request(future)
+        raise TimeoutError(f'{client.srv_name} gave no answer within {timeout_s:g} s')
 
     # --- the action -----------------------------------------------------------------------
 
