@@ -8,8 +8,9 @@ from pathlib import Path
 import subprocess
 import time
 
+from cruise_planner import fleet
 from cruise_planner import plots
-from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner.recording.bag_reader import read_plan_messages
 from cruise_planner.testing.environment import console_script
@@ -18,13 +19,22 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE_INTERVAL_S = 120.0
-CASES = {'zagreb_london': ('', 0.0), 'zagreb_london_wind': ('wind_', 40.0)}
-#: The demo requests all three models, in this order.
-MODELS = ('flat', 'sphere', 'rotating_sphere')
+#: The Earth-model cases: route_id -> (figure prefix, wind toward east [m/s]).
+EARTH_MODEL_CASES = {'zagreb_london': ('', 0.0), 'zagreb_london_wind': ('wind_', 40.0)}
+#: The demo requests every Earth model, in this order, for those cases.
+MODELS = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
 #: Every pair the planner compares, (reference, other) in request order.
-ALL_PAIRS = (('flat', 'sphere'), ('flat', 'rotating_sphere'), ('sphere', 'rotating_sphere'))
-#: The pairs the printed tables show: both against rotating_sphere (the seed's question).
-SHOWN_PAIRS = (('flat', 'rotating_sphere'), ('sphere', 'rotating_sphere'))
+ALL_PAIRS = tuple((a, b) for i, a in enumerate(MODELS) for b in MODELS[i + 1:])
+#: The pairs the printed tables show: the seed's question and the Earth's shape.
+SHOWN_PAIRS = (('flat', 'rotating_sphere'), ('sphere', 'rotating_sphere'),
+               ('rotating_sphere', 'rotating_ellipsoid'))
+#: The aircraft cases: the seed's B747 and two OpenAP types on two routes, one model.
+AIRCRAFT = ('b747', 'b744', 'a359')
+HEATHROW_DEG, KENNEDY_DEG = (51.4700, -0.4543), (40.6413, -73.7781)
+ROUTES = {'zagreb_london': None, 'london_new_york': (HEATHROW_DEG, KENNEDY_DEG)}
+AIRCRAFT_CASES = {f'{a}_{r}': (a, r) for r in ROUTES for a in AIRCRAFT}
+ALL_CASES = {**{c: MODELS for c in EARTH_MODEL_CASES},
+             **{c: ('rotating_ellipsoid',) for c in AIRCRAFT_CASES}}
 #: Summary fields that depend on the run, not on the request.
 RUN_DEPENDENT = ('compute_time_s', 'header')
 
@@ -64,8 +74,9 @@ def test_demo_runs_and_prints_the_summary(demo_run):
 @pytest.mark.timeout(120)
 def test_every_figure_file(demo_run):
     out_dir, _, _ = demo_run
-    expected = sorted(prefix + name for prefix, _ in CASES.values()
-                      for name in plots.FIGURE_NAMES)
+    expected = sorted([prefix + name for prefix, _ in EARTH_MODEL_CASES.values()
+                       for name in plots.FIGURE_NAMES]
+                      + [plots.REPLAY_FIGURE_NAME, f'london_new_york_{plots.REPLAY_FIGURE_NAME}'])
     assert sorted(p.name for p in (out_dir / 'figures').iterdir()) == expected
     for name in expected:
         data = (out_dir / 'figures' / name).read_bytes()
@@ -80,11 +91,12 @@ def test_summary_equals_the_service_response(demo_run):
     out_dir, _, _ = demo_run
     summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
     responses = json.loads((out_dir / 'responses.json').read_text(encoding='utf-8'))
-    assert set(summary['cases']) == set(CASES) == set(responses)
+    assert set(summary['cases']) == set(ALL_CASES) == set(responses)
     for route_id, response in responses.items():
         assert response['success'] is True
         case = summary['cases'][route_id]
-        assert [s['earth_model'] for s in response['summaries']] == list(MODELS)
+        models = ALL_CASES[route_id]
+        assert [s['earth_model'] for s in response['summaries']] == list(models)
         for message in response['summaries']:
             entry = case['models'][message['earth_model']]
             for key, value in message.items():
@@ -92,13 +104,13 @@ def test_summary_equals_the_service_response(demo_run):
                     assert entry[key] == value, (route_id, key)
             assert entry['route_id'] == route_id
         assert [(c['reference_model'], c['other_model']) for c in response['comparisons']] == \
-            list(ALL_PAIRS)
+            (list(ALL_PAIRS) if models == MODELS else [])
         assert len(case['comparisons']) == len(response['comparisons'])
         for mine, theirs in zip(case['comparisons'], response['comparisons']):
             for key, value in theirs.items():
                 assert mine[key] == value, key
-        for trajectory in response['trajectories']:
-            assert len(trajectory['time_s']) < 100  # the coarse sample interval was used
+        for trajectory in response['trajectories']:   # the coarse sample interval was used
+            assert trajectory['time_s'][1] - trajectory['time_s'][0] == SAMPLE_INTERVAL_S
     for model in MODELS:
         calm = summary['cases']['zagreb_london']['models'][model]
         windy = summary['cases']['zagreb_london_wind']['models'][model]
@@ -107,28 +119,38 @@ def test_summary_equals_the_service_response(demo_run):
         assert windy['flight_time_s'] > calm['flight_time_s']  # mostly a headwind
 
 
-def _independent_plan(wind_east_mps, route_id):
-    """physics.plan of the demo's request (three models, the rest from config/)."""
+def _independent_plan(route_id, replays=False):
+    """physics.plan of a demo case's request, resolved from config/ in this process."""
     defaults = load_planner_defaults()
     routes, _ = load_routes()
-    route = routes[defaults['default_route']]
-    (lat1, lon1), (lat2, lon2) = route.origin.position_deg, route.destination.position_deg
-    aircraft = load_aircraft(defaults['default_aircraft'])
+    default_route = routes[defaults['default_route']]
+    ends = (default_route.origin.position_deg, default_route.destination.position_deg)
+    aircraft_name, wind, models = defaults['default_aircraft'], 0.0, MODELS
+    if route_id in EARTH_MODEL_CASES:
+        wind = EARTH_MODEL_CASES[route_id][1]
+    elif route_id in AIRCRAFT_CASES:
+        aircraft_name, route = AIRCRAFT_CASES[route_id]
+        ends, models = ROUTES[route] or ends, ALL_CASES[route_id]
+    else:
+        ends = ROUTES[route_id] or ends        # a replay route: every model
+    aircraft = fleet.aircraft_named(aircraft_name)
+    # The seed's B747 flies the configured cruise; another type its own typical cruise.
+    own = aircraft.name != defaults['default_aircraft']
     request = RouteRequest(
-        lat1, lon1, lat2, lon2, defaults['default_cruise_altitude_m'], defaults['default_mach'],
-        aircraft.reference_mass_kg, aircraft.name, MODELS,
-        wind_east_mps=wind_east_mps, sample_interval_s=SAMPLE_INTERVAL_S,
-        integrator=defaults['default_integrator'], route_id=route_id)
-    settings = PlannerSettings.from_parameters(defaults)
-    return plan(request, aircraft, settings)
+        *ends[0], *ends[1],
+        aircraft.typical_cruise_altitude_m if own else defaults['default_cruise_altitude_m'],
+        aircraft.typical_cruise_mach if own else defaults['default_mach'],
+        aircraft.reference_mass_kg, aircraft.name, models, SAMPLE_INTERVAL_S,
+        defaults['default_integrator'], wind_east_mps=wind, route_id=route_id)
+    return plan(request, aircraft, PlannerSettings.from_parameters(defaults), replays=replays)
 
 
 @pytest.mark.timeout(120)
 def test_summary_equals_an_independent_physics_plan(demo_run):
     out_dir, _, _ = demo_run
     summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
-    for route_id, (_, wind) in CASES.items():
-        expected = _independent_plan(wind, route_id)
+    for route_id, models in ALL_CASES.items():
+        expected = _independent_plan(route_id)
         case = summary['cases'][route_id]
         for result in expected.models:
             entry = case['models'][result.earth_model]
@@ -143,8 +165,8 @@ def test_summary_equals_an_independent_physics_plan(demo_run):
                     assert entry_flat[key] == value, key
                 else:
                     assert entry_flat[key] == pytest.approx(value, rel=1e-12, abs=1e-9), key
-        assert [model.earth_model for model in expected.models] == list(MODELS)
-        assert sorted(case['models']) == sorted(MODELS)
+        assert [model.earth_model for model in expected.models] == list(models)
+        assert sorted(case['models']) == sorted(models)
         got = {(c['reference_model'], c['other_model']): c for c in case['comparisons']}
         for comparison in expected.comparisons:
             mine = comparison.as_dict()
@@ -170,10 +192,10 @@ def test_printed_pairs_equal_an_independent_physics_plan(demo_run):
     _, completed, _ = demo_run
     for reference, other in SHOWN_PAIRS:
         rows = _printed_rows(completed.stdout, f'{other} - {reference}')
-        assert len(rows) == len(CASES), (reference, other, rows)
-        for row, (route_id, (_, wind)) in zip(rows, CASES.items()):
+        assert len(rows) == len(EARTH_MODEL_CASES), (reference, other, rows)
+        for row, route_id in zip(rows, EARTH_MODEL_CASES):
             expected = {(c.reference_model, c.other_model): c
-                        for c in _independent_plan(wind, route_id).comparisons}
+                        for c in _independent_plan(route_id).comparisons}
             c = expected[(reference, other)]
             assert row == [f'{c.flight_time_difference_s:+.2f}', f'{c.fuel_difference_kg:+.2f}',
                            f'{c.arrival_separation_m:.1f}', f'{c.max_track_separation_m:.1f}',
@@ -195,17 +217,51 @@ def test_the_bag_is_readable_and_plots(demo_run, tmp_path):
     responses = json.loads((out_dir / 'responses.json').read_text(encoding='utf-8'))
     recorded = {(m.route_id, m.earth_model): m for topic, _, m in messages
                 if topic == '/cruise_planner/trajectory'}
-    assert set(recorded) == {(r, m) for r in CASES for m in MODELS}  # all three models
+    assert set(recorded) == {(r, m) for r, models in ALL_CASES.items() for m in models}
     for route_id, response in responses.items():
         for trajectory in response['trajectories']:
             message = recorded[(route_id, trajectory['earth_model'])]
             for name in TRAJECTORY_FIELDS:
-                np.testing.assert_array_equal(getattr(message, name), trajectory[name])
+                # JSON has no NaN: an OpenAP type's (NaN) elevator is null in responses.json.
+                expected = np.array([np.nan if v is None else v for v in trajectory[name]])
+                np.testing.assert_array_equal(getattr(message, name), expected)
     csvs = sorted(p.name for p in (out_dir / 'bag' / 'csv').glob('*.csv'))
-    assert csvs == sorted(f'{r}_{m}.csv' for r in CASES for m in MODELS)
+    assert csvs == sorted(f'{r}_{m}.csv' for r, models in ALL_CASES.items() for m in models)
     files = plots.plot_command(str(out_dir / 'bag'), str(tmp_path))
     assert sorted(Path(p).name for p in files) == sorted(
-        f'{r}_{n}' for r in CASES for n in plots.FIGURE_NAMES)
+        f'{r}_{n}' for r in ALL_CASES for n in plots.FIGURE_NAMES)
+
+
+@pytest.mark.timeout(120)
+def test_printed_aircraft_rows_equal_an_independent_physics_plan(demo_run):
+    """One row per aircraft and route, with the physics' time and fuel."""
+    _, completed, _ = demo_run
+    for route_id, (aircraft, route) in AIRCRAFT_CASES.items():
+        rows = [row for row in _printed_rows(completed.stdout, aircraft) if row[0] == route]
+        assert len(rows) == 1, (aircraft, route, rows)
+        summary = _independent_plan(route_id).model('rotating_ellipsoid').summary
+        assert rows[0][5] == f'{summary.flight_time_s / 60:.1f}', route_id
+        assert rows[0][6] == f'{summary.fuel_burned_kg:.0f}', route_id
+
+
+@pytest.mark.timeout(120)
+def test_replays_equal_an_independent_physics_plan(demo_run):
+    """The replay table: each simpler plan flown in the rotating-ellipsoid world."""
+    out_dir, completed, _ = demo_run
+    summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
+    assert set(summary['replays']) == set(ROUTES)
+    for route in ROUTES:
+        expected = _independent_plan(route, replays=True)
+        assert sorted(summary['replays'][route]) == ['flat', 'rotating_sphere', 'sphere']
+        for replay in expected.replays:
+            got = summary['replays'][route][replay.model]
+            assert got['miss_m'] == pytest.approx(replay.miss_m, rel=1e-9), (route, replay.model)
+            assert got['max_deviation_m'] == pytest.approx(replay.max_deviation_m, rel=1e-9)
+        rows = [row for row in _printed_rows(completed.stdout, route) if len(row) == 5]
+        assert [row[0] for row in rows] == ['flat', 'sphere', 'rotating_sphere'], rows
+        # Neglecting the rotation costs far more than neglecting the Earth's shape.
+        misses = {m: summary['replays'][route][m]['miss_m'] for m in ('sphere', 'rotating_sphere')}
+        assert misses['sphere'] > 20 * misses['rotating_sphere'], misses
 
 
 @pytest.mark.timeout(60)

@@ -48,6 +48,23 @@ def _is_default_route(request):
             and request.destination.latitude == 0.0 and request.destination.longitude == 0.0)
 
 
+def message_with(message_class, fields):
+    """
+    Return a new message of message_class with the given fields set.
+
+    ``fields`` maps dotted field names (``wind_mps.x``, ``origin.latitude``) to values; the
+    other fields keep the message's defaults (for a PlanRoute request: the node's defaults).
+    """
+    message = message_class()
+    for name, value in fields.items():
+        target = message
+        *parents, leaf = name.split('.')
+        for parent in parents:
+            target = getattr(target, parent)
+        setattr(target, leaf, value)
+    return message
+
+
 def to_inputs(request) -> RequestInputs:
     """
     Return the RequestInputs of a PlanRoute request or goal message (they have the same fields).

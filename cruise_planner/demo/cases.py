@@ -1,27 +1,46 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-What the demo plans: the two cases, the three Earth models and the pairs it compares.
+What the demo plans: its cases, the Earth models, the pairs it compares and the replays.
 
-The wind case: a constant westerly of 40 m/s (air moving toward the east, wind_mps.x = +40),
-a typical jet-stream wind at 11 km over Europe in winter. Zagreb-London flies west-north-west,
-so it is mostly a headwind (about 33 m/s) with a crosswind from the south-west (about 22 m/s):
-longer flight, more fuel, and a heading that differs from the course.
+Every case is one PlanRoute request through the service; the fields a case does not name are
+the node's defaults (Zagreb-London, B747, 11000 m, Mach 0.9). Three groups:
 
-The models are requested explicitly, in this order; the planner compares every pair in
-request order (the earlier one is the reference). The seed compares the model without
-Coriolis with the one with it (its Figures 5.1-5.6); the demo shows that pair and the flat
-plan against the rotating sphere.
+- ``earth models``: the seed's question. Zagreb-London calm and in a constant westerly of
+  40 m/s (air moving toward the east, wind_mps.x = +40), a typical jet-stream wind at 11 km
+  over Europe in winter: on this west-north-west route mostly a headwind (about 33 m/s) with
+  a crosswind from the south-west (about 22 m/s), so a longer flight, more fuel, and a heading
+  that differs from the course. Every Earth model, in request order; the planner compares
+  every pair (the earlier one is the reference) and the tables show ``SHOWN_PAIRS``.
+- ``aircraft``: the seed's B747 beside two OpenAP types on Zagreb-London and across the
+  Atlantic, on the most complete model (rotating WGS-84 ellipsoid), each at its own typical
+  cruise.
+- replays (in process, not through the service, which has no replays): each simpler model's
+  Zagreb-London and London-New York plan flown open loop in the rotating-ellipsoid world.
 """
 
+from dataclasses import dataclass, field
+from typing import Mapping, Optional, Tuple
+
+#: Every Earth model of the seed's question, in request order.
+MODELS = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
+#: The model the aircraft cases are planned with.
+FLEET_MODEL = 'rotating_ellipsoid'
 #: The wind case's constant wind (see the module docstring), m/s toward east and north.
 WIND_EAST_MPS = 40.0
 WIND_NORTH_MPS = 0.0
-#: (route_id, figure file prefix) of the calm case and of the wind case.
-CASES = (('zagreb_london', ''), ('zagreb_london_wind', 'wind_'))
-WIND_CASE = 'zagreb_london_wind'
-#: Earth models of every request, in request order.
-MODELS = ('flat', 'sphere', 'rotating_sphere')
+#: London Heathrow and New York JFK, aerodrome reference points (deg).
+HEATHROW_DEG = (51.4700, -0.4543)
+KENNEDY_DEG = (40.6413, -73.7781)
+#: The transatlantic route of the aircraft cases and the replays, as request fields.
+TRANSATLANTIC = {'origin.latitude': HEATHROW_DEG[0], 'origin.longitude': HEATHROW_DEG[1],
+                 'destination.latitude': KENNEDY_DEG[0],
+                 'destination.longitude': KENNEDY_DEG[1]}
+#: The aircraft of the aircraft cases: the seed's, and two OpenAP types.
+FLEET = ('b747', 'b744', 'a359')
+#: The routes of the aircraft cases and of the replays: name -> request fields.
+ROUTES = {'zagreb_london': {}, 'london_new_york': TRANSATLANTIC}
+
 #: The compared pairs (reference, other) the tables show, and what each difference shows.
 SHOWN_PAIRS = {
     ('flat', 'rotating_sphere'):
@@ -31,9 +50,49 @@ SHOWN_PAIRS = {
         "the Earth's rotation alone, the seed's comparison without and with Coriolis (both "
         'hold the great circle; the rotating one banks against Coriolis, and its weight '
         'changes with its speed toward east or west: Eötvös)',
+    ('rotating_sphere', 'rotating_ellipsoid'):
+        "the Earth's shape: the WGS-84 geodesic against the great circle of the 6371 km "
+        'sphere (longer here by 0.24 %), with geodetic latitude and WGS-84 gravity',
 }
 
 
-def wind_of(route_id):
-    """Return the (east, north) wind of a case, m/s."""
-    return (WIND_EAST_MPS, WIND_NORTH_MPS) if route_id == WIND_CASE else (0.0, 0.0)
+@dataclass(frozen=True)
+class Case:
+    """One request of the demo: its id, group, request fields and Earth models."""
+
+    route_id: str
+    group: str
+    fields: Mapping = field(default_factory=dict)
+    models: Tuple[str, ...] = MODELS
+    #: File-name prefix of the case's figures; None: the case draws none.
+    figure_prefix: Optional[str] = None
+
+    def wind_mps(self):
+        """Return the case's (east, north) wind, m/s."""
+        return (float(self.fields.get('wind_mps.x', 0.0)),
+                float(self.fields.get('wind_mps.y', 0.0)))
+
+
+EARTH_MODEL_GROUP = 'earth models'
+AIRCRAFT_GROUP = 'aircraft'
+CALM_CASE = 'zagreb_london'
+WIND_CASE = 'zagreb_london_wind'
+CASES = (
+    Case(CALM_CASE, EARTH_MODEL_GROUP, figure_prefix=''),
+    Case(WIND_CASE, EARTH_MODEL_GROUP,
+         {'wind_mps.x': WIND_EAST_MPS, 'wind_mps.y': WIND_NORTH_MPS}, figure_prefix='wind_'),
+) + tuple(
+    Case(f'{aircraft}_{route}', AIRCRAFT_GROUP, {'aircraft': aircraft, **fields},
+         (FLEET_MODEL,))
+    for route, fields in ROUTES.items() for aircraft in FLEET)
+
+
+def cases_of(group):
+    """Return the cases of a group, in order."""
+    return [case for case in CASES if case.group == group]
+
+
+def aircraft_case(aircraft, route):
+    """Return the aircraft case of an aircraft and a route name."""
+    return next(case for case in cases_of(AIRCRAFT_GROUP)
+                if case.route_id == f'{aircraft}_{route}')

@@ -1,7 +1,10 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The demo's figures: every model of each case's response, drawn by :mod:`cruise_planner.plots`.
+The demo's figures, drawn by :mod:`cruise_planner.plots`.
+
+Every model of each Earth-model case's response, and the replays of each route in the
+rotating-ellipsoid world.
 
 The great circle is drawn between the ends of the configured route the plan flew: the
 requests leave origin and destination at zero, so the node plans its ``default_route``. The
@@ -11,7 +14,7 @@ route's ends and names are drawn.
 """
 
 from cruise_planner.demo import DemoError
-from cruise_planner.demo.cases import CASES, WIND_CASE, WIND_EAST_MPS
+from cruise_planner.demo.cases import CALM_CASE, CASES
 
 
 def plot_models(response):
@@ -36,21 +39,32 @@ def route_ends(response):
                                known.name, known.origin.name, known.destination.name)
 
 
-def figure_title(response, route_id):
+def figure_title(response, case):
     """Title suffix of a case's figures: route, aircraft, altitude, Mach, wind."""
     summary = response.summaries[0]
-    wind = ('no wind' if route_id != WIND_CASE else
-            f'wind {WIND_EAST_MPS:g} m/s from the west')
-    return (f'{route_id}, {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
+    east, north = case.wind_mps()
+    wind = 'no wind' if not east and not north else (
+        f'wind {east:g} m/s from the west' if not north else f'wind ({east:+g}, {north:+g}) m/s')
+    return (f'{case.route_id}, {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
             f'Mach {summary.mach:g}, {wind}')
 
 
-def draw(responses, figure_dir):
-    """Draw every figure of both cases into figure_dir; return the files written."""
+def replay_prefix(route):
+    """File-name prefix of a route's replay figure: none for the seed's route."""
+    return '' if route == CALM_CASE else f'{route}_'
+
+
+def draw(responses, replays, figure_dir):
+    """Draw the cases' figures and the replays' ({route: RoutePlan}); the files written."""
     from cruise_planner import plots
     files = []
-    for route_id, prefix in CASES:
-        response = responses[route_id]
-        files += plots.draw_all(plot_models(response), str(figure_dir), prefix,
-                                route_ends(response), figure_title(response, route_id))
+    for case in CASES:
+        if case.figure_prefix is None:
+            continue
+        response = responses[case.route_id]
+        files += plots.draw_all(plot_models(response), str(figure_dir), case.figure_prefix,
+                                route_ends(response), figure_title(response, case))
+    for route, route_plan in replays.items():
+        files.append(plots.draw_replays(route_plan, str(figure_dir), prefix=replay_prefix(route),
+                                        title=f'{route}, {route_plan.request.aircraft.upper()}'))
     return files

@@ -50,8 +50,9 @@ def check_bag(bag_dir, responses):
                 raise DemoError(f'the bag has no {message.earth_model} trajectory of {route_id}')
             trajectory, summary = recorded[message.earth_model]
             for name in TRAJECTORY_FIELDS:
+                # equal_nan: an OpenAP type's elevator is NaN by design (no moment data).
                 if not np.array_equal(getattr(trajectory, name), np.asarray(
-                        getattr(message, name))):
+                        getattr(message, name)), equal_nan=True):
                     raise DemoError(f"the bag's {route_id}/{message.earth_model} {name} "
                                     'differs from the service response')
             if summary is None:

@@ -19,7 +19,7 @@ import traceback
 
 from cruise_planner import interface
 from cruise_planner.demo import DemoError
-from cruise_planner.demo.cases import CASES, MODELS, wind_of
+from cruise_planner.demo.cases import CASES
 from cruise_planner.demo.progress import Progress, say
 from cruise_planner.testing.processes import ProcessExited, wait_until
 
@@ -86,7 +86,12 @@ def start_nodes(processes, domain_id, params_file, bag_dir, log_dir):
     from cruise_planner.testing.environment import ros_environment
     from cruise_planner.testing.processes import start_logger, start_planner
     env = ros_environment(domain_id, log_dir)
-    processes.append(start_planner(env, log_dir / 'planner_node.log', params_file=params_file))
+    # The logger is seen subscribed before its subscriptions are matched to the planner's
+    # publishers; a transient-local history that holds every plan message of the demo gives
+    # it the plans published in between.
+    depth = sum(len(case.models) for case in CASES)
+    processes.append(start_planner(env, log_dir / 'planner_node.log',
+                                   '-p', f'history_depth:={depth}', params_file=params_file))
     processes.append(start_logger(env, log_dir / 'logger_node.log', bag_dir,
                                   params_file=params_file))
 
@@ -113,17 +118,31 @@ def wait_ready(client, processes, tick):
                             'ROS_DOMAIN_ID (another demo or test?): pass --domain-id')
 
 
-def plan(client, route_id, sample_interval_s):
-    """Call the service for a case: the three models, its wind, all else the node's defaults."""
+def plan(client, case, sample_interval_s):
+    """Call the service for a case: its fields and models, all else the node's defaults."""
+    from cruise_planner.conversion.messages import message_with
     from cruise_planner_msgs.srv import PlanRoute
-    request = PlanRoute.Request(route_id=route_id, earth_models=list(MODELS),
-                                sample_interval_s=float(sample_interval_s))
-    request.wind_mps.x, request.wind_mps.y = wind_of(route_id)
+    request = message_with(PlanRoute.Request, {
+        **case.fields, 'route_id': case.route_id, 'earth_models': list(case.models),
+        'sample_interval_s': float(sample_interval_s)})
     response = client.call(request, CALL_TIMEOUT_S)
     if not response.success:
-        raise DemoError(f'{client.service.srv_name} refused {route_id}: error_code '
+        raise DemoError(f'{client.service.srv_name} refused {case.route_id}: error_code '
                         f'{response.error_code}: {response.message}')
     return response
+
+
+def describe(case):
+    """Return a short description of a case's request fields, for the progress line."""
+    east, north = case.wind_mps()
+    parts = [f'aircraft {case.fields["aircraft"]}'] if 'aircraft' in case.fields else []
+    if 'origin.latitude' in case.fields:
+        parts.append(f'({case.fields["origin.latitude"]:g}, {case.fields["origin.longitude"]:g})'
+                     f' to ({case.fields["destination.latitude"]:g}, '
+                     f'{case.fields["destination.longitude"]:g})')
+    if east or north:
+        parts.append(f'wind x={east:+g} y={north:+g} m/s')
+    return ', '.join(parts + [', '.join(case.models)])
 
 
 def stop_nodes(processes, progress, ready):
@@ -141,7 +160,7 @@ def stop_nodes(processes, progress, ready):
 
 def run(arguments, domain_id):
     """Run every step; return the summary data. Raises DemoError naming a failed step."""
-    from cruise_planner.demo import recording, summary
+    from cruise_planner.demo import recording, replays, summary
     from cruise_planner.testing.client import PlanRouteClient
     from cruise_planner.testing.processes import planner_params_file
     progress = Progress()
@@ -164,17 +183,17 @@ def run(arguments, domain_id):
                           'subscribed')
             ready = True
         timings['startup'] = progress.elapsed()
-        for route_id, _ in CASES:
-            wind = wind_of(route_id)
-            with progress.stage(f'planning {route_id} (wind x={wind[0]:+g} y={wind[1]:+g} '
-                                'm/s) via the service') as stage:
+        for case in CASES:
+            with progress.stage(f'planning {case.route_id} ({case.group}: '
+                                f'{describe(case)}) via the service') as stage:
                 begin = time.monotonic()
-                response = plan(client, route_id, arguments.sample_interval_s)
-                timings[f'call_{route_id}'] = time.monotonic() - begin
-                responses[route_id] = response
+                response = plan(client, case, arguments.sample_interval_s)
+                timings[f'call_{case.route_id}'] = time.monotonic() - begin
+                responses[case.route_id] = response
                 stage.note = ': ' + ', '.join(
                     f'{t.earth_model} {len(t.time_s)} samples' for t in response.trajectories)
-        with progress.stage('waiting for the logger to record both plans') as stage:
+        with progress.stage(f'waiting for the logger to record all {len(CASES)} '
+                            'plans') as stage:
             csvs = recording.wait_recorded(bag_dir, responses, processes, RECORD_TIMEOUT_S)
             stage.note = f': {len(csvs)} CSVs in {_shown(bag_dir / "csv")}'
     finally:
@@ -189,11 +208,16 @@ def run(arguments, domain_id):
     with progress.stage(f'reading the bag back ({_shown(bag_dir)})') as stage:
         count = recording.check_bag(bag_dir, responses)
         stage.note = f': {count} trajectories, equal to the responses'
+    with progress.stage('replaying each simpler plan in the rotating-ellipsoid world '
+                        '(in process)') as stage:
+        flown = replays.fly(arguments.sample_interval_s)
+        stage.note = ': ' + ', '.join(f'{route} ({len(route_plan.replays)} replays)'
+                                      for route, route_plan in flown.items())
     with progress.stage(f'drawing the figures into {_shown(figure_dir)}') as stage:
-        files = figures.draw(responses, figure_dir)
+        files = figures.draw(responses, flown, figure_dir)
         stage.note = f': {len(files)} PNG files'
     timings['total_before_summary'] = progress.elapsed()
-    data = summary.summary_data(responses, files, out_dir, bag_dir, csvs, timings)
+    data = summary.summary_data(responses, flown, files, out_dir, bag_dir, csvs, timings)
     (out_dir / 'responses.json').write_text(json.dumps(
         {route_id: summary.message_to_dict(r) for route_id, r in responses.items()}),
         encoding='utf-8')

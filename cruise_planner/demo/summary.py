@@ -3,16 +3,19 @@
 """
 The demo's summary: the content of ``summary.json`` and the tables of ``summary.md``.
 
-summary.json holds every number unchanged from the responses (all compared pairs);
-summary.md has per case a table of the models and one of the pairs of ``cases.SHOWN_PAIRS``,
-and the wind's effect.
+summary.json holds every number unchanged from the responses (all compared pairs) and from
+the in-process replays; summary.md has per Earth-model case a table of the models and one of
+the pairs of ``cases.SHOWN_PAIRS``, the wind's effect, a table of the aircraft cases and one
+of the replays.
 """
 
 import array
 import math
 import os
 
-from cruise_planner.demo.cases import CASES, MODELS, SHOWN_PAIRS, wind_of
+from cruise_planner.demo.cases import (
+    AIRCRAFT_GROUP, CALM_CASE, CASES, cases_of, EARTH_MODEL_GROUP, FLEET_MODEL, MODELS,
+    SHOWN_PAIRS, WIND_CASE)
 
 #: Summary fields shown in the table: (key, header, unit conversion, format).
 TABLE_COLUMNS = (
@@ -30,6 +33,21 @@ COMPARISON_COLUMNS = (
     ('arrival_separation_m', 'arrival separation [m]', 1.0, '{:.1f}'),
     ('max_track_separation_m', 'max track separation [m]', 1.0, '{:.1f}'),
     ('max_bank_difference_rad', 'max bank difference [deg]', 180.0 / math.pi, '{:+.4f}'),
+)
+AIRCRAFT_COLUMNS = (
+    ('cruise_altitude_m', 'cruise [m]', 1.0, '{:.0f}'),
+    ('mach', 'Mach', 1.0, '{:.2f}'),
+    ('initial_mass_kg', 'mass [kg]', 1.0, '{:.0f}'),
+    ('geodesic_distance_m', 'geodesic [km]', 1e-3, '{:.1f}'),
+    ('flight_time_s', 'flight time [min]', 1.0 / 60.0, '{:.1f}'),
+    ('fuel_burned_kg', 'fuel [kg]', 1.0, '{:.0f}'),
+    ('fuel_per_100_km_kg', 'fuel per 100 km [kg]', 1.0, '{:.1f}'),
+)
+REPLAY_COLUMNS = (
+    ('miss_m', 'ends from the destination [km]', 1e-3, '{:.2f}'),
+    ('end_cross_track_m', 'cross-track at the end [km]', 1e-3, '{:+.2f}'),
+    ('end_along_track_to_go_m', 'to go at the end [km]', 1e-3, '{:+.2f}'),
+    ('max_deviation_m', 'max deviation [km]', 1e-3, '{:.2f}'),
 )
 
 
@@ -52,25 +70,33 @@ def pair_name(comparison):
     return f"{comparison['other_model']} - {comparison['reference_model']}"
 
 
-def summary_data(responses, figures, out_dir, bag_dir, csvs, timings):
-    """Build summary.json's content: every number taken unchanged from the responses."""
-    cases = {}
-    for route_id, response in responses.items():
-        models = {}
-        for summary in response.summaries:
-            entry = message_to_dict(summary)
-            entry.pop('header', None)
-            entry['mean_bank_deg'] = math.degrees(summary.mean_bank_angle_rad)
-            entry['max_abs_bank_deg'] = math.degrees(summary.max_abs_bank_angle_rad)
-            models[summary.earth_model] = entry
-        comparisons = [message_to_dict(c) for c in response.comparisons]
-        for comparison in comparisons:
-            comparison['max_bank_difference_deg'] = math.degrees(
-                comparison['max_bank_difference_rad'])
-        wind = wind_of(route_id)
-        cases[route_id] = {'wind_mps': {'x_east': wind[0], 'y_north': wind[1]},
-                           'models': models, 'comparisons': comparisons}
-    calm, windy = (cases[route_id]['models'] for route_id, _ in CASES)
+def _case_data(case, response):
+    models = {}
+    for summary in response.summaries:
+        entry = message_to_dict(summary)
+        entry.pop('header', None)
+        entry['mean_bank_deg'] = math.degrees(summary.mean_bank_angle_rad)
+        entry['max_abs_bank_deg'] = math.degrees(summary.max_abs_bank_angle_rad)
+        entry['fuel_per_100_km_kg'] = summary.fuel_burned_kg / summary.geodesic_distance_m * 1e5
+        models[summary.earth_model] = entry
+    comparisons = [message_to_dict(c) for c in response.comparisons]
+    for comparison in comparisons:
+        comparison['max_bank_difference_deg'] = math.degrees(
+            comparison['max_bank_difference_rad'])
+    east, north = case.wind_mps()
+    return {'group': case.group, 'fields': dict(case.fields),
+            'wind_mps': {'x_east': east, 'y_north': north}, 'models': models,
+            'comparisons': comparisons}
+
+
+def summary_data(responses, replays, figures, out_dir, bag_dir, csvs, timings):
+    """
+    Build summary.json's content: every number taken unchanged from the responses.
+
+    ``replays`` is {route: RoutePlan} of the in-process replays (demo.replays.fly).
+    """
+    cases = {case.route_id: _case_data(case, responses[case.route_id]) for case in CASES}
+    calm, windy = cases[CALM_CASE]['models'], cases[WIND_CASE]['models']
     wind_effect = {name: {
         'flight_time_difference_s': windy[name]['flight_time_s'] - calm[name]['flight_time_s'],
         'fuel_difference_kg': windy[name]['fuel_burned_kg'] - calm[name]['fuel_burned_kg']}
@@ -80,42 +106,46 @@ def summary_data(responses, figures, out_dir, bag_dir, csvs, timings):
                          '(wind_mps.x = +40), mostly a headwind on Zagreb-London',
             'shown_pairs': {pair_name({'reference_model': reference, 'other_model': other}):
                             meaning for (reference, other), meaning in SHOWN_PAIRS.items()},
+            'replays': {route: {replay.model: {key: getattr(replay, key) for key, *_ in
+                                               REPLAY_COLUMNS + (('flight_time_s',),)}
+                                for replay in route_plan.replays}
+                        for route, route_plan in replays.items()},
             'files': {'bag': os.path.relpath(bag_dir, out_dir),
                       'csv': [os.path.relpath(p, out_dir) for p in csvs],
                       'figures': [os.path.relpath(p, out_dir) for p in figures]},
             'timings_s': timings}
 
 
-def _table(rows, columns, first_header):
-    header = [first_header] + [title for _, title, _, _ in columns]
-    lines = [header] + [[name] + [fmt.format(values[key] * scale)
-                                  for key, _, scale, fmt in columns]
-                        for name, values in rows]
+def _table(rows, columns, first_headers):
+    """Return a markdown table of rows (first cells, values mapping), first cells left."""
+    first_headers = [first_headers] if isinstance(first_headers, str) else list(first_headers)
+    header = first_headers + [title for _, title, _, _ in columns]
+    lines = [header] + [([names] if isinstance(names, str) else list(names))
+                        + [fmt.format(values[key] * scale) for key, _, scale, fmt in columns]
+                        for names, values in rows]
     widths = [max(len(line[i]) for line in lines) for i in range(len(header))]
-    out = ['| ' + ' | '.join(cell.ljust(widths[i]) if i == 0 else cell.rjust(widths[i])
+    left = len(first_headers)
+    out = ['| ' + ' | '.join(cell.ljust(widths[i]) if i < left else cell.rjust(widths[i])
                              for i, cell in enumerate(line)) + ' |' for line in lines]
-    out.insert(1, '|' + '|'.join('-' * (w + 1) + (':' if i else '-')
+    out.insert(1, '|' + '|'.join('-' * (w + 1) + (':' if i >= left else '-')
                                  for i, w in enumerate(widths)) + '|')
     return '\n'.join(out)
 
 
-def summary_markdown(data):
-    """summary.md: per case a table per model, the compared pairs; the wind's effect."""
-    lines = ['# cruise_planner demo: Zagreb-London through the ROS nodes', '',
-             f'Earth models: {", ".join(MODELS)}. The differences compare two pairs:']
-    lines += [f'- `{name}`: {meaning}.' for name, meaning in data['shown_pairs'].items()]
-    lines.append('')
-    for route_id, case in data['cases'].items():
-        first = next(iter(case['models'].values()))
-        wind = case['wind_mps']
+def _earth_model_sections(data):
+    lines = []
+    for case in cases_of(EARTH_MODEL_GROUP):
+        entry = data['cases'][case.route_id]
+        first = next(iter(entry['models'].values()))
+        wind = entry['wind_mps']
         wind_text = ('no wind' if not wind['x_east'] and not wind['y_north'] else
                      f"constant wind x = {wind['x_east']:+g} m/s (east), "
                      f"y = {wind['y_north']:+g} m/s (north)")
-        lines += [f'## {route_id}: {first["aircraft"].upper()}, '
+        lines += [f'## {case.route_id}: {first["aircraft"].upper()}, '
                   f'{first["cruise_altitude_m"]:g} m, Mach {first["mach"]:g}, '
                   f'{first["initial_mass_kg"]:g} kg, {wind_text}', '',
-                  _table(case['models'].items(), TABLE_COLUMNS, 'model'), '']
-        shown = {pair_name(c): c for c in case['comparisons']}
+                  _table(entry['models'].items(), TABLE_COLUMNS, 'model'), '']
+        shown = {pair_name(c): c for c in entry['comparisons']}
         rows = [(name, shown[name]) for name in data['shown_pairs'] if name in shown]
         if rows:
             lines += ['Differences between the models (other minus reference):', '',
@@ -125,8 +155,41 @@ def summary_markdown(data):
     for name, effect in data['wind_effect'].items():
         lines.append(f"| {name} | {effect['flight_time_difference_s']:+.1f} | "
                      f"{effect['fuel_difference_kg']:+.1f} |")
-    lines += ['', f"Wind case: {data['wind_case']}.", '',
-              'Figures: ' + ', '.join(f'`{p}`' for p in data['files']['figures']), '',
+    return lines + ['', f"Wind case: {data['wind_case']}.", '']
+
+
+def _aircraft_section(data):
+    rows = []
+    for case in cases_of(AIRCRAFT_GROUP):
+        entry = data['cases'][case.route_id]
+        values = entry['models'][FLEET_MODEL]
+        route = case.route_id[len(values['aircraft']) + 1:]
+        rows.append(((values['aircraft'], route), values))
+    return [f'## Aircraft types ({FLEET_MODEL}, each at its own typical cruise and reference '
+            'mass)', '', _table(rows, AIRCRAFT_COLUMNS, ('aircraft', 'route')), '',
+            "b747 is the seed's aircraft (its own aero data); b744 and a359 are OpenAP types "
+            '(drag polar, thrust and fuel-flow models from OpenAP).', '']
+
+
+def _replay_section(data):
+    rows = [((route, model), values) for route, flown in data['replays'].items()
+            for model, values in flown.items()]
+    return ['## Each simpler plan flown in the rotating WGS-84 world (open loop: its thrust, '
+            'lift coefficient and bank against time)', '',
+            _table(rows, REPLAY_COLUMNS, ('route', 'plan of')), '',
+            "What neglecting the Earth's rotation and shape costs: the flat and sphere plans "
+            "drift to the right of the geodesic under Coriolis; the rotating sphere's plan misses by "
+            'what the ellipsoid changes.', '']
+
+
+def summary_markdown(data):
+    """summary.md: the Earth-model cases, the wind's effect, the aircraft, the replays."""
+    lines = ['# cruise_planner demo: Zagreb-London through the ROS nodes', '',
+             f'Earth models: {", ".join(MODELS)}. The differences compare these pairs:']
+    lines += [f'- `{name}`: {meaning}.' for name, meaning in data['shown_pairs'].items()]
+    lines.append('')
+    lines += _earth_model_sections(data) + _aircraft_section(data) + _replay_section(data)
+    lines += ['Figures: ' + ', '.join(f'`{p}`' for p in data['files']['figures']), '',
               f"Bag: `{data['files']['bag']}`; CSVs: "
               + ', '.join(f'`{p}`' for p in data['files']['csv']), '']
     return '\n'.join(lines)

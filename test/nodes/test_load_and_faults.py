@@ -153,14 +153,7 @@ def example_each(cases):
 
 def to_message(values, cls=PlanRoute.Request):
     """Build a request message from {dotted field: value}."""
-    message = cls()
-    for name, value in values.items():
-        target = message
-        *parents, leaf = name.split('.')
-        for parent in parents:
-            target = getattr(target, parent)
-        setattr(target, leaf, value)
-    return message
+    return convert.message_with(cls, values)
 
 
 class LocalPlanner:
