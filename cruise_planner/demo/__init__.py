@@ -1,7 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The demo (``cruise-planner demo``, ``make demo``): the seed's case and more, through the ROS nodes.
+The demo (``cruise-planner demo``, ``make demo``): the seed's case and more, through ROS.
 
 Steps, each printed as one line with the elapsed time (:mod:`.run`):
 

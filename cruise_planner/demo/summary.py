@@ -178,8 +178,8 @@ def _replay_section(data):
             'lift coefficient and bank against time)', '',
             _table(rows, REPLAY_COLUMNS, ('route', 'plan of')), '',
             "What neglecting the Earth's rotation and shape costs: the flat and sphere plans "
-            "drift to the right of the geodesic under Coriolis; the rotating sphere's plan misses by "
-            'what the ellipsoid changes.', '']
+            "drift to the right of the geodesic under Coriolis; the rotating sphere's plan "
+            'misses by what the ellipsoid changes.', '']
 
 
 def summary_markdown(data):
