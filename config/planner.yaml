@@ -15,3 +15,5 @@ cruise_planner:
     history_depth: 10
     path_frame_id: route_enu
     path_max_poses: 2000              # nav_msgs/Path per model thinned to this many poses; 0 = all
+    weather_dir: ''                   # folder of the GRIB2/NetCDF files requests name by weather_id; '' = none
+    weather_cache_mb: 2048            # memory the loaded weather fields may take (least recently used evicted)

@@ -4,13 +4,17 @@
 Command line: ``cruise-planner plan`` (plan a route) and ``cruise-planner plot`` (figures).
 
 ``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
-given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere). Bad input exits
+given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere). ``--weather FILE``
+plans through a GRIB or NetCDF weather file (``--departure-time``, UTC, defaults to its first
+time); ``--isa-deviation-k`` warms or cools the ISA, with or without a file. Bad input exits
 with code 2 and one line on stderr naming the field.
 """
 
 import argparse
+from datetime import datetime, timezone
 import json
 import math
+import os
 import sys
 
 from cruise_planner.config import load_aircraft
@@ -21,9 +25,10 @@ from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
+from cruise_planner.physics.weather import format_time_utc
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import RequestInputs
-from cruise_planner.resolver import resolve_request
+from cruise_planner.resolver import resolve_inputs
 
 PROGRAM = 'cruise-planner'
 _POSITION_OPTIONS = ('--origin', '--destination')
@@ -47,6 +52,20 @@ def _position(text):
     except ValueError:
         raise argparse.ArgumentTypeError(
             f'expected LAT,LON in decimal degrees, got {text!r}') from None
+
+
+def _utc_time(text):
+    value = text.strip()
+    if value[-1:] in ('Z', 'z'):
+        value = value[:-1] + '+00:00'
+    try:
+        moment = datetime.fromisoformat(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f'expected a UTC time such as 2017-10-18T12:00Z, got {text!r}') from None
+    if moment.tzinfo is None:
+        moment = moment.replace(tzinfo=timezone.utc)
+    return moment.timestamp()
 
 
 def _models(text):
@@ -86,6 +105,15 @@ def build_parser():
                              help='constant wind toward east, m/s')
     plan_parser.add_argument('--wind-north-mps', type=float, default=0.0,
                              help='constant wind toward north, m/s')
+    plan_parser.add_argument('--weather', metavar='FILE',
+                             help='plan through a GRIB2 or NetCDF weather file (u, v and '
+                                  'optionally t on pressure levels)')
+    plan_parser.add_argument('--departure-time', type=_utc_time, metavar='UTC',
+                             help='departure, e.g. 2017-10-18T12:00Z (default: the weather '
+                                  "file's first time)")
+    plan_parser.add_argument('--isa-deviation-k', type=float, default=0.0, metavar='DT',
+                             help='ISA temperature deviation, K (where no weather file gives '
+                                  'the temperature)')
     plan_parser.add_argument('--models', type=_models,
                              help=f'comma-separated Earth models of {", ".join(MODEL_NAMES)}')
     plan_parser.add_argument('--integrator', help='rk4 (fast, default) or adaptive (DOP853)')
@@ -106,7 +134,10 @@ def inputs_from_arguments(arguments) -> RequestInputs:
         mach=arguments.mach, mass_kg=arguments.mass_kg, aircraft=arguments.aircraft,
         earth_models=arguments.models, wind_east_mps=arguments.wind_east_mps,
         wind_north_mps=arguments.wind_north_mps, sample_interval_s=arguments.sample_interval_s,
-        integrator=arguments.integrator)
+        integrator=arguments.integrator,
+        weather_id=os.path.basename(arguments.weather) if arguments.weather else None,
+        departure_unix_time_s=arguments.departure_time,
+        isa_deviation_k=arguments.isa_deviation_k)
 
 
 def format_table(route_plan):
@@ -130,15 +161,39 @@ def format_table(route_plan):
                      f'{c.arrival_separation_m / 1000:.2f} km, max track separation '
                      f'{c.max_track_separation_m / 1000:.2f} km, max bank difference '
                      f'{math.degrees(c.max_bank_difference_rad):.4f} deg')
+    request = route_plan.request
+    if request.weather_id or request.isa_deviation_k:
+        lines.append(_air_line(request))
+        for result in route_plan.models:
+            s = result.summary
+            lines.append(f'{s.earth_model}: mean wind component {s.mean_wind_component_mps:+.1f}'
+                         f' m/s (+ tailwind), mean true airspeed {s.mean_true_airspeed_mps:.1f}'
+                         ' m/s')
     return '\n'.join(lines)
+
+
+def _air_line(request):
+    parts = []
+    if request.weather_id:
+        parts.append(f'weather {request.weather_id}')
+    if request.departure_unix_time_s is not None:
+        parts.append(f'departure {format_time_utc(request.departure_unix_time_s)}')
+    if request.isa_deviation_k:
+        parts.append(f'ISA {request.isa_deviation_k:+g} K')
+    return 'air: ' + ', '.join(parts)
 
 
 def _run_plan(arguments):
     parameters = load_planner_defaults()
     defaults = RequestDefaults.from_parameters(parameters, load_routes()[0])
-    request, aircraft = resolve_request(inputs_from_arguments(arguments), defaults,
-                                        load_aircraft)
-    route_plan = plan(request, aircraft, PlannerSettings.from_parameters(parameters))
+
+    def weather_named(weather_id):
+        from cruise_planner.weather.reader import read_weather
+        return read_weather(arguments.weather, name=weather_id)
+    resolved = resolve_inputs(inputs_from_arguments(arguments), defaults, load_aircraft,
+                              weather_named)
+    route_plan = plan(resolved.request, resolved.aircraft,
+                      PlannerSettings.from_parameters(parameters), weather=resolved.weather)
     if arguments.json:
         json.dump(plan_to_dict(route_plan), sys.stdout, allow_nan=False)
         sys.stdout.write('\n')

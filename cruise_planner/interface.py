@@ -31,6 +31,7 @@ TRAJECTORY_TOPIC = 'trajectory'
 HEADING_TOPIC = 'heading'
 SUMMARY_TOPIC = 'summary'
 PATH_TOPIC_PREFIX = 'path'
+LIST_WEATHER_SERVICE = 'list_weather'
 
 #: The plan topics the logger can record: short name -> message type (package/msg/Name).
 RECORDABLE_TOPICS = {
@@ -65,6 +66,7 @@ PLAN_ROUTE_ACTION_NAME = planner_endpoint(PLAN_ROUTE_ACTION)
 TRAJECTORY_TOPIC_NAME = planner_endpoint(TRAJECTORY_TOPIC)
 HEADING_TOPIC_NAME = planner_endpoint(HEADING_TOPIC)
 SUMMARY_TOPIC_NAME = planner_endpoint(SUMMARY_TOPIC)
+LIST_WEATHER_SERVICE_NAME = planner_endpoint(LIST_WEATHER_SERVICE)
 
 
 class ErrorCode(enum.IntEnum):

@@ -106,6 +106,8 @@ def summary_from_message(message):
         mean_drag_coefficient=float(message.mean_drag_coefficient),
         mean_airspeed_mps=float(message.mean_airspeed_mps),
         mean_ground_speed_mps=float(message.mean_ground_speed_mps),
+        mean_true_airspeed_mps=float(message.mean_true_airspeed_mps),
+        mean_wind_component_mps=float(message.mean_wind_component_mps),
         max_thrust_fraction=float(message.max_thrust_fraction),
         integrator=str(message.integrator), step_count=int(message.step_count),
         compute_time_s=float(message.compute_time_s))

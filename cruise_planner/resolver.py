@@ -7,16 +7,20 @@ The command line, the planner node (service and action) and a batch row each tur
 into :class:`RequestInputs`, in which ``None`` means "not given". :func:`resolve_request` fills
 every gap from :class:`RequestDefaults` (the planner parameters of ``config/planner.yaml``, or
 the node's current values of them) and looks the aircraft up, giving a fully specified
-:class:`~cruise_planner.physics.request.RouteRequest`. Nothing is range-checked here: values
-are passed through unchanged, so that ``physics.validate_request``, the one place for range
-checks, names the field.
+:class:`~cruise_planner.physics.request.RouteRequest`; :func:`resolve_inputs` also resolves
+the weather field a request names, through a callable as for the aircraft (the CLI reads a
+path, the node a file of its weather directory through its cache). Nothing is range-checked
+here: values are passed through unchanged, so that ``physics.validate_request``, the one
+place for range checks, names the field.
 """
 
 from dataclasses import dataclass
 from typing import Callable, Mapping, Optional, Tuple
 
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.request import RouteRequest
+from cruise_planner.physics.weather import WeatherField
 
 #: route_id of a request that names its own ends but no id.
 CUSTOM_ROUTE_ID = 'route'
@@ -40,6 +44,9 @@ class RequestInputs:
     wind_north_mps: float = 0.0
     sample_interval_s: Optional[float] = None
     integrator: Optional[str] = None
+    weather_id: Optional[str] = None
+    departure_unix_time_s: Optional[float] = None
+    isa_deviation_k: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -81,17 +88,50 @@ def _given(value, default):
     return default if value is None else value
 
 
+@dataclass(frozen=True)
+class ResolvedRequest:
+    """A fully specified request with what it names: its aircraft and its weather field."""
+
+    request: RouteRequest
+    aircraft: Aircraft
+    weather: Optional[WeatherField] = None
+
+
 def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
                     aircraft_named: Callable[[str], Aircraft]) -> Tuple[RouteRequest, Aircraft]:
     """
     Fill the gaps of ``inputs`` from ``defaults``; return the RouteRequest and its Aircraft.
 
+    As :func:`resolve_inputs` for a caller without weather fields (a weather_id is then
+    InvalidRequest).
+    """
+    resolved = resolve_inputs(inputs, defaults, aircraft_named)
+    return resolved.request, resolved.aircraft
+
+
+def resolve_inputs(inputs: RequestInputs, defaults: RequestDefaults,
+                   aircraft_named: Callable[[str], Aircraft],
+                   weather_named: Optional[Callable[[str], WeatherField]] = None
+                   ) -> ResolvedRequest:
+    """
+    Fill the gaps of ``inputs`` from ``defaults``; return the request, aircraft and weather.
+
     A missing end of the route is the default route's end; a request that gives neither
     flies the default route and takes its name as route id. ``aircraft_named(name)`` returns
     the Aircraft of a name or raises InvalidRequest naming ``aircraft``; the mass defaults to
-    that aircraft's reference mass.
+    that aircraft's reference mass. ``weather_named(weather_id)`` returns the WeatherField of
+    an id or raises InvalidRequest naming ``weather_id`` (None: this caller has no weather
+    fields); the departure time defaults to the field's first time.
     """
     aircraft = aircraft_named(_given(inputs.aircraft, defaults.aircraft))
+    weather = None
+    if inputs.weather_id is not None:
+        if weather_named is None:
+            raise InvalidRequest('weather_id', 'weather fields are not available here')
+        weather = weather_named(inputs.weather_id)
+    departure_s = inputs.departure_unix_time_s
+    if departure_s is None and weather is not None:
+        departure_s = weather.first_unix_time_s
     origin = _given(inputs.origin_deg, defaults.origin_deg)
     destination = _given(inputs.destination_deg, defaults.destination_deg)
     own_route = inputs.origin_deg is not None or inputs.destination_deg is not None
@@ -107,5 +147,6 @@ def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
         sample_interval_s=_given(inputs.sample_interval_s, defaults.sample_interval_s),
         integrator=_given(inputs.integrator, defaults.integrator),
         wind_east_mps=inputs.wind_east_mps, wind_north_mps=inputs.wind_north_mps,
-        route_id=route_id)
-    return request, aircraft
+        route_id=route_id, weather_id=_given(inputs.weather_id, ''),
+        departure_unix_time_s=departure_s, isa_deviation_k=inputs.isa_deviation_k)
+    return ResolvedRequest(request, aircraft, weather)

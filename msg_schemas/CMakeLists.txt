@@ -14,7 +14,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/HeadingProfile.msg"
   "msg/RouteSummary.msg"
   "msg/ModelComparison.msg"
+  "msg/WeatherInfo.msg"
   "srv/PlanRoute.srv"
+  "srv/ListWeather.srv"
   "action/PlanRoute.action"
   DEPENDENCIES action_msgs builtin_interfaces geometry_msgs std_msgs
 )

@@ -6,7 +6,8 @@ Conversion between cruise_planner_msgs messages and the physics core's plain typ
 No node and no I/O here. A PlanRoute request (service request or action goal: the same
 fields) becomes :class:`~cruise_planner.resolver.RequestInputs` (zero or empty means "not
 given"); a :class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary /
-ModelComparison messages and one nav_msgs/Path per model.
+ModelComparison messages and one nav_msgs/Path per model; a weather directory's
+:class:`~cruise_planner.weather.cache.WeatherInfo` list becomes a ListWeather response.
 
 Two fast paths, each tested equal to the readable form: float64[] fields are filled from
 ``ndarray.tobytes()`` through ``array.array('d', ...)``, and nav_msgs/Path is written as CDR
@@ -22,7 +23,7 @@ from cruise_planner.interface import ErrorCode
 from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.resolver import RequestInputs
 from cruise_planner_msgs.msg import (
-    GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
+    GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory, WeatherInfo)
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
@@ -46,13 +47,27 @@ def _is_default_route(request):
             and request.destination.latitude == 0.0 and request.destination.longitude == 0.0)
 
 
+def time_to_unix_s(stamp):
+    """Return a builtin_interfaces/Time as seconds since the Unix epoch; None for zero."""
+    if stamp.sec == 0 and stamp.nanosec == 0:
+        return None
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def unix_s_to_time(seconds):
+    """Return a builtin_interfaces/Time of seconds since the Unix epoch (to the nanosecond)."""
+    total_ns = int(round(float(seconds) * 1e9))
+    return Time(sec=int(total_ns // 1_000_000_000), nanosec=int(total_ns % 1_000_000_000))
+
+
 def to_inputs(request) -> RequestInputs:
     """
     Return the RequestInputs of a PlanRoute request or goal message (they have the same fields).
 
     The interface's convention: a zero number or an empty string/list is "not given" (None);
-    origin and destination both at (0, 0) are the default route. Anything else, NaN and
-    negative values included, passes unchanged to the validation, which names the field.
+    origin and destination both at (0, 0) are the default route; a departure_time of zero
+    is the weather field's first time. Anything else, NaN and negative values included,
+    passes unchanged to the validation, which names the field.
     """
     def given(value):
         return None if value == 0.0 or value == '' else value
@@ -68,7 +83,9 @@ def to_inputs(request) -> RequestInputs:
         earth_models=tuple(request.earth_models) if len(request.earth_models) else None,
         wind_east_mps=float(request.wind_mps.x), wind_north_mps=float(request.wind_mps.y),
         sample_interval_s=given(request.sample_interval_s),
-        integrator=given(request.integrator))
+        integrator=given(request.integrator), weather_id=given(request.weather_id),
+        departure_unix_time_s=time_to_unix_s(request.departure_time),
+        isa_deviation_k=float(request.isa_deviation_k))
 
 
 def make_header(stamp=None, frame_id=''):
@@ -218,6 +235,21 @@ def fill_result(result, route_plan, header):
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
     result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
     return result
+
+
+def weather_info_msg(info):
+    """Return a cruise_planner_msgs/WeatherInfo of a weather.cache.WeatherInfo."""
+    return WeatherInfo(
+        weather_id=info.weather_id, file_format=info.file_format,
+        size_bytes=int(info.size_bytes), readable=bool(info.readable), problem=info.problem,
+        south_latitude_deg=float(info.south_latitude_deg),
+        north_latitude_deg=float(info.north_latitude_deg),
+        west_longitude_deg=float(info.west_longitude_deg),
+        east_longitude_deg=float(info.east_longitude_deg),
+        global_longitude=bool(info.global_longitude),
+        pressure_levels_pa=float_array(info.pressure_levels_pa),
+        times=[unix_s_to_time(t) for t in info.unix_times_s],
+        has_temperature=bool(info.has_temperature))
 
 
 def fill_error(result, code, message):

@@ -11,7 +11,15 @@ Interfaces (``~`` is ``/cruise_planner``):
   cancelling stops the integration at the next chunk of samples;
 - topics ``~/trajectory``, ``~/heading``, ``~/summary`` (one message per requested model per
   plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
-  (``interface.plan_topic_qos``) so that late subscribers get the latest plans.
+  (``interface.plan_topic_qos``) so that late subscribers get the latest plans;
+- service ``~/list_weather`` (cruise_planner_msgs/srv/ListWeather): the weather files of the
+  ``weather_dir`` parameter and what each covers.
+
+Weather: a request's ``weather_id`` names a file of ``weather_dir``; anything else (a path,
+``..``, a link out of the directory) is INVALID_REQUEST and logged as a warning. Fields are
+read once per file version and kept in a cache of at most ``weather_cache_mb``
+(``weather.cache.WeatherCache``); the weather readers (xarray, cfgrib) are imported on the
+first request that needs them, so a node that plans without weather never loads them.
 
 Concurrency: the service and the action share one reentrant callback group, so under the
 MultiThreadedExecutor of spin.run_node a long plan does not block a short one (the compiled
@@ -42,12 +50,14 @@ from cruise_planner.nodes.spin import run_node
 from cruise_planner.physics import (
     MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.request import (
     INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S)
-from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_request
+from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_inputs
+from cruise_planner.weather.cache import WeatherCache
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
-from cruise_planner_msgs.srv import PlanRoute
+from cruise_planner_msgs.srv import ListWeather, PlanRoute
 from nav_msgs.msg import Path
 import numpy as np
 from rcl_interfaces.msg import (
@@ -120,6 +130,12 @@ PARAMETERS = (
     ('path_max_poses', _int(
         'Most poses per published nav_msgs/Path (evenly thinned, ends kept); 0 = every '
         'sample', 0, 1000000)),
+    ('weather_dir', _text(
+        'Directory of the weather files (GRIB2, NetCDF) requests name by weather_id; empty: '
+        'no weather', read_only=True)),
+    ('weather_cache_mb', _int(
+        'Memory the loaded weather fields may take [MiB]; least recently used ones are '
+        'dropped', 1, 1000000, read_only=True)),
 )
 
 
@@ -168,6 +184,9 @@ class PlannerNode(Node):
                 raise ValueError(f'invalid parameter {name!r}: {error}') from None
             except TypeError as error:
                 raise ValueError(f'invalid parameter {name!r}: {error}') from None
+        self._weather = WeatherCache(
+            self.get_parameter('weather_dir').value,
+            self.get_parameter('weather_cache_mb').value * 2 ** 20)
         self._warm_up()
 
         depth = self.get_parameter('history_depth').value
@@ -194,6 +213,9 @@ class PlannerNode(Node):
             callback_group=group, result_timeout=RESULT_TIMEOUT_S,
             goal_service_qos_profile=service_qos, result_service_qos_profile=service_qos,
             cancel_service_qos_profile=service_qos)
+        self._list_weather_service = self.create_service(
+            ListWeather, own(interface.LIST_WEATHER_SERVICE), self._on_list_weather,
+            qos_profile=service_qos, callback_group=group)
         self.get_logger().info(
             f'ready: {self.get_fully_qualified_name()}/plan_route (service) and '
             f'{self.get_fully_qualified_name()}/plan_route_action (action); at most '
@@ -204,8 +226,8 @@ class PlannerNode(Node):
         started = time.perf_counter()
         defaults, settings = self._snapshot()
         try:
-            request, aircraft = resolve_request(RequestInputs(), defaults, self._aircraft)
-            plan(request, aircraft, settings)
+            resolved = resolve_inputs(RequestInputs(), defaults, self._aircraft)
+            plan(resolved.request, resolved.aircraft, settings)
         except PlanningError as error:
             raise ValueError(f'the default parameters do not give a valid plan: {error}') \
                 from None
@@ -252,6 +274,15 @@ class PlannerNode(Node):
             if name not in self._aircraft_cache:
                 self._aircraft_cache[name] = config.load_aircraft(name)
             return self._aircraft_cache[name]
+
+    def _weather_field(self, weather_id):
+        """Return the field of a request's weather_id; rejected ids are logged (a warning)."""
+        try:
+            self._weather.path_of(weather_id)
+        except InvalidRequest as error:
+            self.get_logger().warning(f'weather_id rejected: {error.reason}')
+            raise
+        return self._weather.field(weather_id)
 
     def _acquire_slot(self):
         cap = self.get_parameter('max_concurrent_requests').value
@@ -304,10 +335,11 @@ class PlannerNode(Node):
     def _plan_into(self, request, result, progress_factory):
         defaults, settings = self._snapshot()
         try:
-            route, aircraft = resolve_request(convert.to_inputs(request), defaults,
-                                              self._aircraft)
-            progress = (progress_factory or self._service_progress)(route)
-            route_plan = plan(route, aircraft, settings, progress=progress)
+            resolved = resolve_inputs(convert.to_inputs(request), defaults, self._aircraft,
+                                      self._weather_field)
+            progress = (progress_factory or self._service_progress)(resolved.request)
+            route_plan = plan(resolved.request, resolved.aircraft, settings,
+                              weather=resolved.weather, progress=progress)
         except PlanningError as error:
             convert.fill_error(result, error_code_of(error), str(error))
             return
@@ -341,6 +373,34 @@ class PlannerNode(Node):
     def _on_service(self, request, response):
         """Answer a PlanRoute service request."""
         return self._serve('service', request, response)
+
+    def _on_list_weather(self, request, response):
+        """Answer a ListWeather request: the files of weather_dir and what each covers."""
+        started = time.perf_counter()
+        try:
+            directory = self._weather.directory
+            if not directory:
+                response.success = False
+                response.message = 'no weather directory: the parameter weather_dir is empty'
+            elif not os.path.isdir(directory):
+                response.success = False
+                response.message = f'weather_dir {directory!r} is not a readable directory'
+            else:
+                response.fields = [convert.weather_info_msg(info)
+                                   for info in self._weather.infos()]
+                response.success = True
+                response.message = ''
+        except Exception as error:  # noqa: B902 - the node must never die of a request
+            self.get_logger().error(f'list_weather: internal error: {error!r}')
+            self.get_logger().error(_traceback())
+            response.success = False
+            response.message = f'internal error: {type(error).__name__}: {error}'
+            response.fields = []
+        self.get_logger().info(
+            f'list_weather: {len(response.fields)} files, '
+            f'{"OK" if response.success else response.message} in '
+            f'{(time.perf_counter() - started) * 1e3:.1f} ms')
+        return response
 
     def _on_goal(self, goal_handle):
         """Execute a PlanRoute action goal: plan with feedback; honour cancel requests."""

@@ -76,6 +76,7 @@ P_MACH = 60               # commanded Mach
 P_ALTITUDE = 61           # commanded altitude, m
 P_WIND_EAST = 62          # m/s, constant wind toward east
 P_WIND_NORTH = 63         # m/s, constant wind toward north
+P_ISA_DEVIATION = 64      # K, added to the ISA temperature (where no field gives it)
 # Geometry of the active leg (the whole route for a one-leg plan), 80-109.
 P_ORIGIN = 80             # 3 components: unit vector of the leg's start, Earth-fixed
 P_NORMAL = 83             # 3 components: unit normal of the great-circle plane (start x end)
@@ -97,6 +98,24 @@ P_FIXED_TANGENTIAL = 131  # m/s^2, (T - D)/m when open loop
 P_FIXED_LIFT = 132        # m/s^2, L/m when open loop
 P_FIXED_BANK = 133        # rad, bank when open loop
 # Offsets (into ``tables``) and sizes of the tables, 140-169.
+# The weather field (physics/weather.py packs it): axes and data in ``tables``, latitude,
+# log-pressure and time as ascending axes, longitude as a regular axis given by its start
+# and step; data indexed [time, level, latitude, longitude, variable] with the variables
+# u, v (and t when the field has it).
+P_WEATHER = 140                   # 1.0: the air comes from the field; 0.0: ISA + constant wind
+P_WEATHER_LATITUDE_OFFSET = 141   # latitudes, rad, ascending
+P_WEATHER_LATITUDE_COUNT = 142
+P_WEATHER_LONGITUDE_START = 143   # rad, the first column's longitude
+P_WEATHER_LONGITUDE_STEP = 144    # rad, > 0
+P_WEATHER_LONGITUDE_COUNT = 145
+P_WEATHER_LONGITUDE_PERIODIC = 146  # 1.0: the columns go round the globe (last -> first)
+P_WEATHER_LEVEL_OFFSET = 147      # ln(pressure / Pa), ascending
+P_WEATHER_LEVEL_COUNT = 148
+P_WEATHER_TIME_OFFSET = 149       # s after the field's first time, ascending
+P_WEATHER_TIME_COUNT = 150        # 1: a steady field (valid at any time)
+P_WEATHER_DATA_OFFSET = 151
+P_WEATHER_VARIABLES = 152         # 2 (u, v: temperature from the ISA) or 3 (u, v, t)
+P_WEATHER_TIME_SHIFT = 153        # s, departure time minus the field's first time
 PARAMETER_SIZE = 170
 
 #: The ``tables`` argument of a plan that needs none (kernels never read it then).

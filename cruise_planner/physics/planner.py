@@ -5,7 +5,9 @@ The one public entry point of the physics core: a RouteRequest in, a RoutePlan o
 
 ``plan`` validates the request, integrates each requested Earth model from the origin to
 the arrival event, turns the state history into the published time series and summary, and
-compares the models. Nothing here reads files or knows about ROS.
+compares the models. A weather field (physics.weather.WeatherField) is an argument beside the
+aircraft: packed once when it is made, its table is shared by every plan through it. Nothing
+here reads files or knows about ROS.
 """
 
 from dataclasses import dataclass
@@ -15,11 +17,17 @@ from typing import Callable, Mapping, Optional
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
+from cruise_planner.physics.air import air_at
+from cruise_planner.physics.air import air_at_start
+from cruise_planner.physics.air import air_parameters
+from cruise_planner.physics.air import departure_time_s
+from cruise_planner.physics.air import first_uncovered_sample
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.earth import EARTH_RATE_RADPS
 from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import INTEGRATORS
@@ -31,6 +39,7 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 
@@ -67,11 +76,12 @@ class PlannerSettings:
 
 
 def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH_RATE_RADPS,
-                      gravity_model=None, centripetal=False):
+                      gravity_model=None, centripetal=False, weather=None):
     """
     Pack a request, an aircraft and an Earth model into the kernel's arrays: (params, tables).
 
-    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table.
+    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table, and the weather field's
+    own (shared, read-only) table for a plan through ``weather``.
     """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
@@ -103,8 +113,7 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_LAPSE] = aircraft.thrust_lapse_density_exponent
     p[L.P_MACH] = request.mach
     p[L.P_ALTITUDE] = request.cruise_altitude_m
-    p[L.P_WIND_EAST] = request.wind_east_mps
-    p[L.P_WIND_NORTH] = request.wind_north_mps
+    tables = air_parameters(p, request, weather)
     origin = geodesy.unit_vector(lat1, lon1)
     destination = geodesy.unit_vector(lat2, lon2)
     normal = geodesy.cross3(origin, destination)
@@ -124,33 +133,52 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=EARTH
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
     p[L.P_AIRCRAFT_MODEL] = L.AIRCRAFT_SEED
-    return p, L.NO_TABLES
+    return p, tables
 
 
-def initial_state(request, params):
-    """Level flight at the origin on the great-circle course, airspeed at the commanded Mach."""
+def initial_state(request, params, tables=L.NO_TABLES):
+    """
+    Level flight at the origin on the great-circle course, airspeed at the commanded Mach.
+
+    The airspeed and the wind are those of the air the kernel sees there at departure
+    (``air.air_at``): the field's temperature and wind when params/tables carry one.
+    """
     course = params[L.P_INITIAL_COURSE]
-    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
-    airspeed = request.mach * sound_speed
-    wind_along = request.wind_east_mps * math.sin(course) + request.wind_north_mps * math.cos(
-        course)
-    wind_cross = request.wind_east_mps * math.cos(course) - request.wind_north_mps * math.sin(
-        course)
     y = np.zeros(L.STATE_SIZE)
-    y[L.SPEED] = wind_along + math.sqrt(airspeed ** 2 - wind_cross ** 2)
     y[L.COURSE] = course
     y[L.LONGITUDE] = math.radians(request.origin_longitude_deg)
     y[L.LATITUDE] = math.radians(request.origin_latitude_deg)
     y[L.ALTITUDE] = request.cruise_altitude_m
     y[L.MASS] = request.mass_kg
+    _, _, _, sound_speed, wind_e, wind_n = air_at(y, params, tables)
+    airspeed = request.mach * sound_speed
+    wind_along = wind_e * math.sin(course) + wind_n * math.cos(course)
+    wind_cross = wind_e * math.cos(course) - wind_n * math.sin(course)
+    y[L.SPEED] = wind_along + math.sqrt(airspeed ** 2 - wind_cross ** 2)
     return y
 
 
-def time_limit_s(request, params):
-    """Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min."""
-    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
-    wind = math.hypot(request.wind_east_mps, request.wind_north_mps)
-    slowest = request.mach * sound_speed - wind
+#: Lower bound of the slowest ground speed the time limit assumes, as a fraction of the TAS.
+_SLOWEST_FRACTION_OF_AIRSPEED = 0.25
+
+
+def time_limit_s(request, params, weather=None):
+    """
+    Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min.
+
+    Through a weather field the slowest ground speed is the TAS at the field's coldest
+    temperature less its strongest wind (at least a quarter of that TAS).
+    """
+    if weather is None:
+        airspeed = request.mach * air_at_start(request)[3]
+        slowest = airspeed - math.hypot(request.wind_east_mps, request.wind_north_mps)
+    else:
+        temperature_k, _, _, sound_speed = isa_state(request.cruise_altitude_m)
+        coldest_k = (weather.min_temperature_k if weather.has_temperature
+                     else temperature_k + request.isa_deviation_k)
+        airspeed = request.mach * sound_speed * math.sqrt(coldest_k / temperature_k)
+        slowest = max(airspeed - weather.max_wind_speed_mps,
+                      _SLOWEST_FRACTION_OF_AIRSPEED * airspeed)
     return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
 
 
@@ -164,7 +192,8 @@ def evaluate_states(states, params, tables):
     return aux
 
 
-def integrate_model(request, aircraft, model, settings, progress=None, arrays=None):
+def integrate_model(request, aircraft, model, settings, progress=None, arrays=None,
+                    weather=None):
     """
     Integrate one Earth model: returns (times_s, states, arrays, step_count).
 
@@ -172,13 +201,28 @@ def integrate_model(request, aircraft, model, settings, progress=None, arrays=No
     given.
     """
     if arrays is None:
-        arrays = kernel_parameters(request, aircraft, model, settings)
+        arrays = kernel_parameters(request, aircraft, model, settings, weather=weather)
     params, tables = arrays
-    y0 = initial_state(request, params)
+    y0 = initial_state(request, params, tables)
     method = INTEGRATORS[request.integrator]
     times, states, steps = method(y0, params, tables, request.sample_interval_s,
-                                  time_limit_s(request, params), settings, progress)
+                                  time_limit_s(request, params, weather), settings, progress)
     return times, states, arrays, steps
+
+
+def check_coverage(request, model, times, states, arrays, weather):
+    """Raise InvalidRequest (weather_id) at the first sample the weather field does not cover."""
+    if weather is None:
+        return
+    row = first_uncovered_sample(states, *arrays)
+    if row < 0:
+        return
+    y = states[row]
+    reason = weather.uncovered_reason(
+        math.degrees(y[L.LATITUDE]), math.degrees(y[L.LONGITUDE]),
+        isa_state(y[L.ALTITUDE])[1], departure_time_s(request, weather) + times[row])
+    raise InvalidRequest('weather_id', f'{model}: the flight leaves the weather field '
+                         f'{times[row]:.0f} s after departure: {reason}')
 
 
 def build_trajectory(request, times, states, arrays):
@@ -206,7 +250,10 @@ def build_trajectory(request, times, states, arrays):
         drag_coefficient=aux[:, L.AUX_CD], thrust_n=aux[:, L.AUX_THRUST],
         thrust_available_n=aux[:, L.AUX_THRUST_AVAILABLE], fuel_flow_kgps=aux[:, L.AUX_FUEL_FLOW],
         mass_kg=states[:, L.MASS].copy(), distance_m=states[:, L.DISTANCE].copy(),
-        cross_track_m=cross, distance_to_go_m=to_go)
+        cross_track_m=cross, distance_to_go_m=to_go,
+        wind_east_mps=aux[:, L.AUX_WIND_EAST], wind_north_mps=aux[:, L.AUX_WIND_NORTH],
+        temperature_k=aux[:, L.AUX_TEMPERATURE],
+        true_airspeed_mps=aux[:, L.AUX_AIRSPEED].copy())
 
 
 def _time_mean_weights(times):
@@ -232,9 +279,13 @@ def summarize(request, model, trajectory, steps, compute_time_s, distances_m=Non
     """Summary figures of one model's trajectory."""
     great_circle_m, geodesic_m = distances_m or route_distances_m(request)
     t = trajectory.time_s
+    weights = _time_mean_weights(t)
     mean_bank, mean_cl, mean_cd, mean_airspeed, mean_ground_speed = (np.stack([
         trajectory.bank_angle_rad, trajectory.lift_coefficient, trajectory.drag_coefficient,
-        trajectory.airspeed_mps, trajectory.ground_speed_mps]) @ _time_mean_weights(t)).tolist()
+        trajectory.airspeed_mps, trajectory.ground_speed_mps]) @ weights).tolist()
+    course = trajectory.course_rad
+    mean_wind = float((trajectory.wind_east_mps * np.sin(course)
+                       + trajectory.wind_north_mps * np.cos(course)) @ weights)
     return Summary(
         earth_model=model, aircraft=request.aircraft,
         cruise_altitude_m=request.cruise_altitude_m, mach=request.mach,
@@ -253,6 +304,8 @@ def summarize(request, model, trajectory, steps, compute_time_s, distances_m=Non
         mean_drag_coefficient=mean_cd,
         mean_airspeed_mps=mean_airspeed,
         mean_ground_speed_mps=mean_ground_speed,
+        mean_true_airspeed_mps=mean_airspeed,
+        mean_wind_component_mps=mean_wind,
         max_thrust_fraction=float(np.max(trajectory.thrust_n / trajectory.thrust_available_n)),
         integrator=request.integrator, step_count=int(steps), compute_time_s=compute_time_s)
 
@@ -285,15 +338,19 @@ def compare(reference, other):
 
 
 def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
+         weather: Optional[WeatherField] = None,
          progress: Optional[Callable[[str, float, float, float], bool]] = None) -> RoutePlan:
     """
     Plan a route for every requested Earth model.
 
+    ``weather`` is the field to fly through (None: the ISA, its deviation and the constant
+    wind of the request); it must cover the whole flight (InvalidRequest naming
+    ``weather_id`` and the point where the flight leaves it otherwise).
     ``progress(model, fraction_of_model, sim_time_s, distance_to_go_m)`` is called during
     the integration when given; returning False cancels (Canceled).
     Raises InvalidRequest or Infeasible naming the field at fault.
     """
-    validate_request(request, aircraft, settings.max_samples)
+    validate_request(request, aircraft, settings.max_samples, weather)
     distances_m = route_distances_m(request)
     results = []
     for model in request.earth_models:
@@ -302,7 +359,8 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         if progress is not None:
             callback = _model_progress(progress, model, request, aircraft, settings)
         times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
-                                                       progress=callback)
+                                                       progress=callback, weather=weather)
+        check_coverage(request, model, times, states, arrays, weather)
         trajectory = build_trajectory(request, times, states, arrays)
         if not np.isfinite(np.concatenate([getattr(trajectory, name)
                                            for name in TRAJECTORY_FIELDS])).all():

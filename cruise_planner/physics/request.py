@@ -10,11 +10,13 @@ ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the
 
 from dataclasses import dataclass
 import math
-from typing import Tuple
+from typing import Optional, Tuple
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics.aerodynamics import drag_coefficient
 from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
+from cruise_planner.physics.air import air_at_start
+from cruise_planner.physics.air import departure_time_s
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
@@ -24,6 +26,7 @@ from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.propulsion import thrust_available_n
+from cruise_planner.physics.weather import format_time_utc
 
 MAX_ROUTE_ID_LENGTH = 256
 MIN_ROUTE_LENGTH_M = 1000.0
@@ -31,6 +34,9 @@ MIN_ANTIPODE_CLEARANCE_M = 10000.0
 MAX_ROUTE_LATITUDE_DEG = 89.5
 MIN_SAMPLE_INTERVAL_S = 0.1
 MAX_SAMPLE_INTERVAL_S = 3600.0
+#: Largest ISA temperature deviation accepted, K (either sign).
+MAX_ISA_DEVIATION_K = 60.0
+MAX_WEATHER_ID_LENGTH = 255
 
 
 @dataclass(frozen=True)
@@ -38,7 +44,12 @@ class RouteRequest:
     """
     One planning request, fully specified: ``cruise_planner.resolver`` fills the defaults.
 
-    Only what is absent by nature has a value here: no wind, and the generic route id.
+    Only what is absent by nature has a value here: no wind, the generic route id, no weather
+    field, no departure time and the ISA itself. ``weather_id`` names the weather field the
+    plan is given (for the record; ``physics.plan`` takes the field itself);
+    ``departure_unix_time_s`` is in seconds since the Unix epoch (UTC), None meaning the
+    field's first time; ``isa_deviation_k`` is added to the ISA temperature where no field
+    gives the temperature.
     """
 
     origin_latitude_deg: float
@@ -55,6 +66,9 @@ class RouteRequest:
     wind_east_mps: float = 0.0
     wind_north_mps: float = 0.0
     route_id: str = 'route'
+    weather_id: str = ''
+    departure_unix_time_s: Optional[float] = None
+    isa_deviation_k: float = 0.0
 
 
 def _finite(name, value):
@@ -74,12 +88,14 @@ def _shorten(text, limit=40):
     return text if len(text) <= limit else text[:limit] + f'... ({len(text)} characters)'
 
 
-def validate_request(request, aircraft, max_samples):
+def validate_request(request, aircraft, max_samples, weather=None):
     """
     Check every field of a RouteRequest; raise InvalidRequest or Infeasible naming the culprit.
 
     ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
-    unknown name); ``max_samples`` the cap on samples per trajectory.
+    unknown name); ``max_samples`` the cap on samples per trajectory; ``weather`` the
+    WeatherField the plan flies through (None: the ISA and the constant wind), which must
+    cover the departure, both ends and the cruise level.
     """
     if not isinstance(request.route_id, str) or len(request.route_id) > MAX_ROUTE_ID_LENGTH:
         raise InvalidRequest('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
@@ -96,6 +112,14 @@ def validate_request(request, aircraft, max_samples):
     wind_e = _finite('wind_mps.x', request.wind_east_mps)
     wind_n = _finite('wind_mps.y', request.wind_north_mps)
     interval_s = _finite('sample_interval_s', request.sample_interval_s)
+    deviation_k = _finite('isa_deviation_k', request.isa_deviation_k)
+    _within('isa_deviation_k', deviation_k, -MAX_ISA_DEVIATION_K, MAX_ISA_DEVIATION_K, 'K')
+    if request.departure_unix_time_s is not None:
+        _finite('departure_time', request.departure_unix_time_s)
+    if (not isinstance(request.weather_id, str)
+            or len(request.weather_id) > MAX_WEATHER_ID_LENGTH):
+        raise InvalidRequest('weather_id', f'must be a string of at most '
+                             f'{MAX_WEATHER_ID_LENGTH} characters')
     _within('origin.latitude', lat1, -90.0, 90.0, 'deg')
     _within('origin.longitude', lon1, -180.0, 180.0, 'deg')
     _within('destination.latitude', lat2, -90.0, 90.0, 'deg')
@@ -154,13 +178,17 @@ def validate_request(request, aircraft, max_samples):
                 f'{end_deg:.1f} deg, beyond +/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route '
                 'without the flat model')
 
-    _, _, density, sound_speed = isa_state(altitude_m)
+    if weather is not None:
+        _check_weather(request, weather, (wind_e, wind_n), deviation_k)
+    # The air at the start, as the equations of motion will see it.
+    _, _, density, sound_speed, start_wind_e, start_wind_n = air_at_start(request, weather)
     airspeed = mach * sound_speed
-    wind = math.hypot(wind_e, wind_n)
+    wind = math.hypot(start_wind_e, start_wind_n)
     if wind >= airspeed:
-        raise InvalidRequest('wind_mps', f'wind speed must be below the airspeed '
+        where = 'wind_mps' if weather is None else 'weather_id'
+        raise InvalidRequest(where, f'wind speed must be below the airspeed '
                              f'{airspeed:.1f} m/s (Mach {mach:g} at {altitude_m:g} m), '
-                             f'got {wind:.1f} m/s')
+                             f'got {wind:.1f} m/s at the origin')
     expected_samples = int(length_m / (airspeed - wind) * 1.05 / interval_s) + 2
     if expected_samples > max_samples:
         shortest = length_m / (airspeed - wind) * 1.05 / (max_samples - 2)
@@ -181,3 +209,30 @@ def validate_request(request, aircraft, max_samples):
                          f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
                          f'available {available_n / 1000:.1f} kN at {altitude_m:g} m, '
                          f'Mach {mach:g}, {mass_kg:g} kg')
+
+
+def _check_weather(request, weather, constant_wind, deviation_k):
+    """Check that a weather field can serve the request: coverage of its start and ends."""
+    if constant_wind != (0.0, 0.0):
+        raise InvalidRequest('wind_mps', 'must be zero with a weather field (weather_id '
+                             f'{_shorten(request.weather_id)!r}): the field gives the wind')
+    if weather.has_temperature and deviation_k != 0.0:
+        raise InvalidRequest('isa_deviation_k', 'must be 0 with a weather field that has its '
+                             f'own temperature ({weather.name}); the deviation applies to '
+                             'the ISA only')
+    departure_s = departure_time_s(request, weather)
+    if not weather.covers_time(departure_s):
+        raise InvalidRequest('departure_time', f'{format_time_utc(departure_s)} is outside the '
+                             f'times of {weather.name}: {weather.bounds_text()}')
+    for name, lat, lon in (
+            ('origin', request.origin_latitude_deg, request.origin_longitude_deg),
+            ('destination', request.destination_latitude_deg,
+             request.destination_longitude_deg)):
+        if not weather.covers_position(lat, lon):
+            raise InvalidRequest(name, f'({lat:g}, {lon:g}) is outside the area of '
+                                 f'{weather.name}: {weather.bounds_text()}')
+    pressure_pa = isa_state(request.cruise_altitude_m)[1]
+    if not weather.covers_pressure(pressure_pa):
+        raise InvalidRequest('cruise_altitude_m', f'{request.cruise_altitude_m:g} m (pressure '
+                             f'altitude, {pressure_pa / 100:.1f} hPa) is outside the levels of '
+                             f'{weather.name}: {weather.bounds_text()}')

@@ -15,12 +15,19 @@ TRAJECTORY_FIELDS = (
     'airspeed_mps', 'ground_speed_mps', 'mach', 'flight_path_angle_rad', 'course_rad',
     'heading_rad', 'bank_angle_rad', 'angle_of_attack_rad', 'elevator_rad', 'lift_coefficient',
     'drag_coefficient', 'thrust_n', 'thrust_available_n', 'fuel_flow_kgps', 'mass_kg',
-    'distance_m', 'cross_track_m', 'distance_to_go_m')
+    'distance_m', 'cross_track_m', 'distance_to_go_m', 'wind_east_mps', 'wind_north_mps',
+    'temperature_k', 'true_airspeed_mps')
 
 
 @dataclass
 class Trajectory:
-    """Struct of arrays, all of one length; angles in rad, course/heading from north."""
+    """
+    Struct of arrays, all of one length; angles in rad, course/heading from north.
+
+    ``wind_east_mps`` / ``wind_north_mps`` and ``temperature_k`` are the air at the aircraft
+    (the weather field's, or the ISA and the constant wind); ``true_airspeed_mps`` equals
+    ``airspeed_mps`` (the air-relative speed), under the name of the weather outputs.
+    """
 
     time_s: np.ndarray
     latitude_deg: np.ndarray
@@ -46,6 +53,10 @@ class Trajectory:
     distance_m: np.ndarray
     cross_track_m: np.ndarray
     distance_to_go_m: np.ndarray
+    wind_east_mps: np.ndarray
+    wind_north_mps: np.ndarray
+    temperature_k: np.ndarray
+    true_airspeed_mps: np.ndarray
 
     def __len__(self):
         """Return the number of samples."""
@@ -63,7 +74,12 @@ class Trajectory:
 
 @dataclass
 class Summary:
-    """Summary figures of one model's trajectory (SI units, angles in rad)."""
+    """
+    Summary figures of one model's trajectory (SI units, angles in rad).
+
+    Means are over time. ``mean_wind_component_mps`` is the wind along the ground track
+    (positive: a tailwind); ``mean_true_airspeed_mps`` equals ``mean_airspeed_mps``.
+    """
 
     earth_model: str
     aircraft: str
@@ -86,6 +102,8 @@ class Summary:
     mean_drag_coefficient: float
     mean_airspeed_mps: float
     mean_ground_speed_mps: float
+    mean_true_airspeed_mps: float
+    mean_wind_component_mps: float
     max_thrust_fraction: float
     integrator: str
     step_count: int

@@ -45,6 +45,10 @@ float64 mean_drag_coefficient
 float64 mean_airspeed_mps
 # Mean ground speed [m/s].
 float64 mean_ground_speed_mps
+# Mean true airspeed [m/s] (the same as mean_airspeed_mps).
+float64 mean_true_airspeed_mps
+# Mean wind component along the ground track [m/s], positive for a tailwind.
+float64 mean_wind_component_mps
 # Largest ratio of thrust required to thrust available [-].
 float64 max_thrust_fraction
 

@@ -61,3 +61,11 @@ float64[] distance_m
 float64[] cross_track_m
 # Ground distance remaining to the destination [m].
 float64[] distance_to_go_m
+# Wind at the aircraft [m/s], toward east (the weather field's, or the constant wind).
+float64[] wind_east_mps
+# Wind at the aircraft [m/s], toward north.
+float64[] wind_north_mps
+# Air temperature at the aircraft [K] (the weather field's, or the ISA plus its deviation).
+float64[] temperature_k
+# True airspeed [m/s] (the same as airspeed_mps): Mach x the speed of sound at temperature_k.
+float64[] true_airspeed_mps

@@ -10,6 +10,8 @@ from cruise_planner_msgs.msg import HeadingProfile
 from cruise_planner_msgs.msg import ModelComparison
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.msg import Trajectory
+from cruise_planner_msgs.msg import WeatherInfo
+from cruise_planner_msgs.srv import ListWeather
 from cruise_planner_msgs.srv import PlanRoute
 import numpy as np
 import pytest
@@ -23,7 +25,8 @@ TRAJECTORY_ARRAYS = [
     'airspeed_mps', 'ground_speed_mps', 'mach', 'flight_path_angle_rad', 'course_rad',
     'heading_rad', 'bank_angle_rad', 'angle_of_attack_rad', 'elevator_rad', 'lift_coefficient',
     'drag_coefficient', 'thrust_n', 'thrust_available_n', 'fuel_flow_kgps', 'mass_kg',
-    'distance_m', 'cross_track_m', 'distance_to_go_m',
+    'distance_m', 'cross_track_m', 'distance_to_go_m', 'wind_east_mps', 'wind_north_mps',
+    'temperature_k', 'true_airspeed_mps',
 ]
 HEADING_ARRAYS = [
     'time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
@@ -39,7 +42,8 @@ ROUTE_SUMMARY = {
     'max_abs_cross_track_m': 'double', 'mean_bank_angle_rad': 'double',
     'max_abs_bank_angle_rad': 'double', 'mean_lift_coefficient': 'double',
     'mean_drag_coefficient': 'double', 'mean_airspeed_mps': 'double',
-    'mean_ground_speed_mps': 'double', 'max_thrust_fraction': 'double',
+    'mean_ground_speed_mps': 'double', 'mean_true_airspeed_mps': 'double',
+    'mean_wind_component_mps': 'double', 'max_thrust_fraction': 'double',
     'integrator': 'string', 'step_count': 'uint32', 'compute_time_s': 'double',
 }
 MODEL_COMPARISON = {
@@ -54,6 +58,8 @@ PLAN_REQUEST = {
     'cruise_altitude_m': 'double', 'mach': 'double', 'mass_kg': 'double',
     'aircraft': 'string', 'earth_models': 'sequence<string>',
     'wind_mps': 'geometry_msgs/Vector3', 'sample_interval_s': 'double', 'integrator': 'string',
+    'weather_id': 'string', 'departure_time': 'builtin_interfaces/Time',
+    'isa_deviation_k': 'double',
 }
 PLAN_RESPONSE = {
     'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
@@ -64,6 +70,18 @@ PLAN_RESPONSE = {
 PLAN_FEEDBACK = {
     'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
     'distance_to_go_m': 'double',
+}
+WEATHER_INFO = {
+    'weather_id': 'string', 'file_format': 'string', 'size_bytes': 'uint64',
+    'readable': 'boolean', 'problem': 'string', 'south_latitude_deg': 'double',
+    'north_latitude_deg': 'double', 'west_longitude_deg': 'double',
+    'east_longitude_deg': 'double', 'global_longitude': 'boolean',
+    'pressure_levels_pa': 'sequence<double>', 'times': 'sequence<builtin_interfaces/Time>',
+    'has_temperature': 'boolean',
+}
+LIST_WEATHER_RESPONSE = {
+    'success': 'boolean', 'message': 'string',
+    'fields': 'sequence<cruise_planner_msgs/WeatherInfo>',
 }
 ERROR_CODES = {'NONE': 0, 'INVALID_REQUEST': 1, 'INFEASIBLE': 2, 'BUSY': 3, 'CANCELED': 4,
                'INTERNAL': 5}
@@ -83,6 +101,9 @@ def fields(msg_type):
     (PlanRoute.Request, PLAN_REQUEST),
     (PlanRoute.Response, PLAN_RESPONSE),
     (PlanRouteAction.Feedback, PLAN_FEEDBACK),
+    (WeatherInfo, WEATHER_INFO),
+    (ListWeather.Request, {}),
+    (ListWeather.Response, LIST_WEATHER_RESPONSE),
 ], ids=lambda v: getattr(v, '__qualname__', None))
 def test_fields_are_the_contract(msg_type, expected):
     assert fields(msg_type) == list(expected.items())
@@ -108,6 +129,8 @@ def test_defaults_are_zero_and_empty():
     assert (request.origin.latitude, request.origin.longitude) == (0.0, 0.0)
     assert request.mach == 0.0 and request.mass_kg == 0.0 and request.sample_interval_s == 0.0
     assert list(request.earth_models) == [] and request.aircraft == '' and request.integrator == ''
+    assert request.weather_id == '' and request.isa_deviation_k == 0.0
+    assert (request.departure_time.sec, request.departure_time.nanosec) == (0, 0)
 
 
 def test_trajectory_with_10000_samples_round_trips_through_cdr():
