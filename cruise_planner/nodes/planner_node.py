@@ -186,7 +186,7 @@ class PlannerNode(Node):
                 raise ValueError(f'invalid parameter {name!r}: {error}') from None
         self._weather = WeatherCache(
             self.get_parameter('weather_dir').value,
-            self.get_parameter('weather_cache_mb').value * 2 ** 20)
+            self.get_parameter('weather_cache_mb').value * 2 ** 20, on_load=self._log_load)
         self._warm_up()
 
         depth = self.get_parameter('history_depth').value
@@ -283,6 +283,11 @@ class PlannerNode(Node):
             self.get_logger().warning(f'weather_id rejected: {error.reason}')
             raise
         return self._weather.field(weather_id)
+
+    def _log_load(self, weather_id, field, seconds):
+        self.get_logger().info(
+            f'weather: loaded {_shorten(weather_id)} ({field.nbytes / 2 ** 20:.1f} MiB, '
+            f'{field.bounds_text()}) in {seconds:.2f} s')
 
     def _acquire_slot(self):
         cap = self.get_parameter('max_concurrent_requests').value

@@ -15,19 +15,74 @@ a state, so that the source of the air changes in one place. The parameter vecto
 Altitude is flown as pressure altitude (a flight level): the ISA pressure at the state's
 altitude is the pressure the aircraft holds, and it picks the field's level. Density is
 p / (R T) and the speed of sound sqrt(gamma R T) at the air's own temperature, so the true
-airspeed at a Mach number is Mach x that speed of sound.
+airspeed at a Mach number is Mach x that speed of sound. :func:`air_and_rates_at` also gives
+how fast the air changes along the flight through a field, for the guidance's feed-forward.
 """
 
 import math
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import GAS_CONSTANT_JPKGK
+from cruise_planner.physics.atmosphere import geopotential_altitude_m
 from cruise_planner.physics.atmosphere import HEAT_CAPACITY_RATIO
 from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.atmosphere import STANDARD_GRAVITY_MPS2
+from cruise_planner.physics.atmosphere import TROPOPAUSE_GEOPOTENTIAL_M
+from cruise_planner.physics.atmosphere import TROPOSPHERE_LAPSE_KPM
+from cruise_planner.physics.earth import ISA_EARTH_RADIUS_M
 from cruise_planner.physics.weather import covers
-from cruise_planner.physics.weather import weather_at
+from cruise_planner.physics.weather import weather_and_rates_at
 from numba import njit
 import numpy as np
+
+
+@njit(cache=True, error_model='numpy')
+def air_and_rates_at(y, p, tables):
+    """
+    Return the air at state y and how fast it changes along the flight.
+
+    (temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_east_mps,
+    wind_north_mps, temperature_rate_kps, wind_east_rate_mps2, wind_north_rate_mps2): the
+    rates are those the aircraft meets moving at its ground velocity through the weather
+    field (its change in time and its advection); zero without a field.
+    """
+    temperature_k, pressure_pa, density_kgpm3, sound_speed_mps = isa_state(y[L.ALTITUDE])
+    if p[L.P_WEATHER] == 0.0:
+        wind_e, wind_n = p[L.P_WIND_EAST], p[L.P_WIND_NORTH]
+        deviation_k = p[L.P_ISA_DEVIATION]
+        if deviation_k == 0.0:
+            return (temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_e, wind_n,
+                    0.0, 0.0, 0.0)
+        temperature_k += deviation_k
+        temperature_rate = wind_e_rate = wind_n_rate = 0.0
+    else:
+        speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
+        altitude = y[L.ALTITUDE]
+        radius = p[L.P_RADIUS] + altitude
+        ground_speed = speed * math.cos(gamma)
+        climb_rate = speed * math.sin(gamma)
+        # ISA hydrostatics: d ln p / dh = -g0 / (R T) dH/dh, H the geopotential altitude.
+        h_factor = ISA_EARTH_RADIUS_M / (ISA_EARTH_RADIUS_M + altitude)
+        geopotential_rate = climb_rate * h_factor * h_factor
+        (wind_e, wind_n, field_temperature_k, wind_e_rate, wind_n_rate, field_temperature_rate,
+         _) = weather_and_rates_at(
+            y[L.LATITUDE], y[L.LONGITUDE], pressure_pa, y[L.TIME] + p[L.P_WEATHER_TIME_SHIFT],
+            ground_speed * math.cos(course) / radius,
+            ground_speed * math.sin(course) / (radius * math.cos(y[L.LATITUDE])),
+            -STANDARD_GRAVITY_MPS2 * geopotential_rate / (GAS_CONSTANT_JPKGK * temperature_k),
+            p, tables)
+        if p[L.P_WEATHER_VARIABLES] > 2.0:
+            temperature_k = field_temperature_k
+            temperature_rate = field_temperature_rate
+        else:
+            below_tropopause = geopotential_altitude_m(altitude) < TROPOPAUSE_GEOPOTENTIAL_M
+            temperature_k += p[L.P_ISA_DEVIATION]
+            temperature_rate = TROPOSPHERE_LAPSE_KPM * geopotential_rate if below_tropopause \
+                else 0.0
+    density_kgpm3 = pressure_pa / (GAS_CONSTANT_JPKGK * temperature_k)
+    sound_speed_mps = math.sqrt(HEAT_CAPACITY_RATIO * GAS_CONSTANT_JPKGK * temperature_k)
+    return (temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_e, wind_n,
+            temperature_rate, wind_e_rate, wind_n_rate)
 
 
 @njit(cache=True, error_model='numpy')
@@ -38,23 +93,8 @@ def air_at(y, p, tables):
     (temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_east_mps,
     wind_north_mps).
     """
-    temperature_k, pressure_pa, density_kgpm3, sound_speed_mps = isa_state(y[L.ALTITUDE])
-    if p[L.P_WEATHER] == 0.0:
-        wind_e, wind_n = p[L.P_WIND_EAST], p[L.P_WIND_NORTH]
-        deviation_k = p[L.P_ISA_DEVIATION]
-        if deviation_k == 0.0:
-            return temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_e, wind_n
-        temperature_k += deviation_k
-    else:
-        wind_e, wind_n, field_temperature_k, _ = weather_at(
-            y[L.LATITUDE], y[L.LONGITUDE], pressure_pa, y[L.TIME] + p[L.P_WEATHER_TIME_SHIFT],
-            p, tables)
-        if p[L.P_WEATHER_VARIABLES] > 2.0:
-            temperature_k = field_temperature_k
-        else:
-            temperature_k += p[L.P_ISA_DEVIATION]
-    density_kgpm3 = pressure_pa / (GAS_CONSTANT_JPKGK * temperature_k)
-    sound_speed_mps = math.sqrt(HEAT_CAPACITY_RATIO * GAS_CONSTANT_JPKGK * temperature_k)
+    temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_e, wind_n, _, _, _ = \
+        air_and_rates_at(y, p, tables)
     return temperature_k, pressure_pa, density_kgpm3, sound_speed_mps, wind_e, wind_n
 
 

@@ -7,8 +7,10 @@ The hold laws are model-based (inverse dynamics): the guidance asks for the acce
 of a first-order approach to the references and removes the model's own gravity, curvature
 and Coriolis terms (``dynamics.model_accelerations``), which gives the specific force the
 wings and engines must produce. That force is split along and across the *air-relative*
-velocity (constant wind) into thrust minus drag, lift and bank; the bank is limited; the
-forces that result are fed to the equations of motion. In steady conditions the references
+velocity into thrust minus drag, lift and bank; the bank is limited; the forces that result
+are fed to the equations of motion. Through a weather field the speed law also feeds forward
+how fast its reference (the ground speed that gives the commanded Mach) changes as the
+aircraft meets other wind and temperature, so the TAS is held rather than lagging. In steady conditions the references
 are held exactly, so what the integration shows is what each Earth model demands of the
 aircraft (for example the left bank of about 2 Omega V sin(phi) / g that holds a great circle
 against Coriolis in the northern hemisphere).
@@ -28,7 +30,7 @@ import math
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
-from cruise_planner.physics.air import air_at
+from cruise_planner.physics.air import air_and_rates_at
 from cruise_planner.physics.dynamics import model_accelerations
 from cruise_planner.physics.dynamics import state_derivative
 from cruise_planner.physics.performance import drag_coefficient_at
@@ -98,7 +100,8 @@ def evaluate(y, p, tables, dydt, aux):
     altitude, mass = y[L.ALTITUDE], y[L.MASS]
     cg, sg = math.cos(gamma), math.sin(gamma)
     cc, sc = math.cos(course), math.sin(course)
-    temperature, _, density, sound_speed, wind_e, wind_n = air_at(y, p, tables)
+    (temperature, _, density, sound_speed, wind_e, wind_n, temperature_rate, wind_e_rate,
+     wind_n_rate) = air_and_rates_at(y, p, tables)
 
     # Ground-velocity frame (east, north, up): along, normal-up, right.
     t_e, t_n, t_u = cg * sc, cg * cc, sg
@@ -125,6 +128,15 @@ def evaluate(y, p, tables, dydt, aux):
         speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
                                                - wind_cross * wind_cross))
         acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]
+        if p[L.P_WEATHER] != 0.0:
+            # Feed-forward of the change of the speed reference as the air changes along
+            # the flight, so that the TAS is held through the field (not lagging by tau).
+            airspeed_ref_rate = 0.5 * airspeed_ref * temperature_rate / temperature
+            root = speed_ref - wind_along
+            acc_t += wind_e_rate * sc + wind_n_rate * cc
+            if root > 0.0:
+                acc_t += (airspeed_ref * airspeed_ref_rate
+                          - wind_cross * (wind_e_rate * cc - wind_n_rate * sc)) / root
         climb = (p[L.P_ALTITUDE] - altitude) / (p[L.P_TAU_ALTITUDE] * speed)
         limit = math.sin(p[L.P_GAMMA_LIMIT])
         gamma_cmd = math.asin(min(limit, max(-limit, climb)))

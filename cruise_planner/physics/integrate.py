@@ -16,6 +16,11 @@ to go along the model's own path crosses zero (an event, not a fixed end time).
   the reference path of the tests and the converged run of the benchmarks.
 
 Each returns (times_s, states) with the arrival state last, and the number of steps taken.
+
+The compiled RK4 inlines ``guidance.evaluate`` and everything it calls. numba's on-disk cache
+checks only the source file of the function it compiled: after a change to a kernel in
+another file (air, weather, guidance, dynamics, ...), clear the cache (``make clean``) or a
+stale ``rk4_advance`` keeps running the old right-hand side.
 """
 
 from cruise_planner.physics import layout as L

@@ -379,57 +379,90 @@ def _time_position(p, tables, field_time_s):
 
 
 @njit(cache=True, error_model='numpy')
-def weather_at(latitude_rad, longitude_rad, pressure_pa, field_time_s, p, tables):
+def weather_and_rates_at(latitude_rad, longitude_rad, pressure_pa, field_time_s,
+                         latitude_rate, longitude_rate, log_pressure_rate, p, tables):
     """
-    Interpolate the field of p/tables at a point: (wind_east_mps, wind_north_mps, t_k, inside).
+    Interpolate the field of p/tables at a point, and how fast it changes along a motion.
 
-    ``field_time_s`` is the time after the field's first time; ``t_k`` is NaN when the field
-    has no temperature. Off the field the values are the nearest edge's and inside is False.
+    Returns (wind_east_mps, wind_north_mps, t_k, wind_east_rate, wind_north_rate, t_rate,
+    inside): the values, and their rates of change (per s) for a point moving at the given
+    rates of latitude and longitude (rad/s) and of ln(pressure) (1/s) as time goes on, that is
+    d/dt + the motion's advection of the interpolated field. ``field_time_s`` is the time
+    after the field's first time; ``t_k`` (and its rate) is NaN when the field has no
+    temperature. Off the field the values are the nearest edge's, constant there (rate 0
+    across that edge), and inside is False.
     """
+    lat_offset = int(p[L.P_WEATHER_LATITUDE_OFFSET])
     lat_count = int(p[L.P_WEATHER_LATITUDE_COUNT])
+    level_offset = int(p[L.P_WEATHER_LEVEL_OFFSET])
     level_count = int(p[L.P_WEATHER_LEVEL_COUNT])
     lon_count = int(p[L.P_WEATHER_LONGITUDE_COUNT])
     variables = int(p[L.P_WEATHER_VARIABLES])
     base = int(p[L.P_WEATHER_DATA_OFFSET])
-    lat_i, lat_f, lat_in = _ascending_position(
-        tables, int(p[L.P_WEATHER_LATITUDE_OFFSET]), lat_count, latitude_rad,
-        _ANGLE_TOLERANCE_RAD)
+    lat_i, lat_f, lat_in = _ascending_position(tables, lat_offset, lat_count, latitude_rad,
+                                               _ANGLE_TOLERANCE_RAD)
     west, east, lon_f, lon_in = _longitude_position(p, longitude_rad)
     level_i, level_f, level_in = _ascending_position(
-        tables, int(p[L.P_WEATHER_LEVEL_OFFSET]), level_count, math.log(pressure_pa),
-        _LOG_PRESSURE_TOLERANCE)
+        tables, level_offset, level_count, math.log(pressure_pa), _LOG_PRESSURE_TOLERANCE)
     time_i, time_f, time_in = _time_position(p, tables, field_time_s)
-    wind_e = 0.0
-    wind_n = 0.0
-    temperature = 0.0
-    for a in range(2):
+    # Rates of the fractions within the cell (zero off the field: constant values there).
+    lat_df = latitude_rate / (tables[lat_offset + lat_i + 1] - tables[lat_offset + lat_i]) \
+        if lat_in else 0.0
+    lon_df = longitude_rate / p[L.P_WEATHER_LONGITUDE_STEP] if lon_in else 0.0
+    level_df = log_pressure_rate / (tables[level_offset + level_i + 1]
+                                    - tables[level_offset + level_i]) if level_in else 0.0
+    times = 2
+    time_df = 0.0
+    if int(p[L.P_WEATHER_TIME_COUNT]) == 1:
+        times = 1
+    elif time_in:
+        time_offset = int(p[L.P_WEATHER_TIME_OFFSET])
+        time_df = 1.0 / (tables[time_offset + time_i + 1] - tables[time_offset + time_i])
+    wind_e = wind_n = temperature = 0.0
+    wind_e_rate = wind_n_rate = temperature_rate = 0.0
+    for a in range(times):
         w_time = 1.0 - time_f if a == 0 else time_f
-        if w_time == 0.0:
-            continue
+        r_time = -time_df if a == 0 else time_df
         for b in range(2):
             w_level = 1.0 - level_f if b == 0 else level_f
-            if w_level == 0.0:
-                continue
+            r_level = -level_df if b == 0 else level_df
             for c in range(2):
                 w_lat = 1.0 - lat_f if c == 0 else lat_f
-                if w_lat == 0.0:
-                    continue
+                r_lat = -lat_df if c == 0 else lat_df
                 row = (((time_i + a) * level_count + level_i + b) * lat_count
                        + lat_i + c) * lon_count
                 w_row = w_time * w_level * w_lat
+                r_row = r_time * w_level * w_lat + w_time * r_level * w_lat \
+                    + w_time * w_level * r_lat
                 for d in range(2):
                     w_lon = 1.0 - lon_f if d == 0 else lon_f
-                    if w_lon == 0.0:
-                        continue
+                    r_lon = -lon_df if d == 0 else lon_df
                     k = base + (row + (west if d == 0 else east)) * variables
                     weight = w_row * w_lon
+                    rate = r_row * w_lon + w_row * r_lon
                     wind_e += weight * tables[k]
                     wind_n += weight * tables[k + 1]
+                    wind_e_rate += rate * tables[k]
+                    wind_n_rate += rate * tables[k + 1]
                     if variables > 2:
                         temperature += weight * tables[k + 2]
+                        temperature_rate += rate * tables[k + 2]
     if variables < 3:
-        temperature = math.nan
-    return wind_e, wind_n, temperature, lat_in and lon_in and level_in and time_in
+        temperature = temperature_rate = math.nan
+    return (wind_e, wind_n, temperature, wind_e_rate, wind_n_rate, temperature_rate,
+            lat_in and lon_in and level_in and time_in)
+
+
+@njit(cache=True, error_model='numpy')
+def weather_at(latitude_rad, longitude_rad, pressure_pa, field_time_s, p, tables):
+    """
+    Interpolate the field of p/tables at a point: (wind_east_mps, wind_north_mps, t_k, inside).
+
+    As :func:`weather_and_rates_at` for a point at rest.
+    """
+    wind_e, wind_n, temperature, _, _, _, inside = weather_and_rates_at(
+        latitude_rad, longitude_rad, pressure_pa, field_time_s, 0.0, 0.0, 0.0, p, tables)
+    return wind_e, wind_n, temperature, inside
 
 
 @njit(cache=True, error_model='numpy')

@@ -16,6 +16,7 @@ read by one of them while the others asking for it wait.
 from dataclasses import dataclass
 import os
 import threading
+import time
 from typing import Callable, List, Optional, Tuple
 
 from cruise_planner.physics.errors import InvalidRequest
@@ -143,17 +144,20 @@ class WeatherCache:
 
     ``max_bytes`` bounds the memory the cached fields take; a field larger than that alone
     is refused (InvalidRequest). ``reader(path, name)`` reads a file (default:
-    ``reader.read_weather``). ``loads`` counts the files read so far.
+    ``reader.read_weather``); ``on_load(weather_id, field, seconds)`` is called after each
+    read. ``loads`` counts the files read so far.
     """
 
     def __init__(self, directory: str, max_bytes: int,
-                 reader: Optional[Callable[[str, str], WeatherField]] = None):
+                 reader: Optional[Callable[[str, str], WeatherField]] = None,
+                 on_load: Optional[Callable[[str, WeatherField, float], None]] = None):
         """Remember the directory and budget; nothing is read until asked for."""
         self.directory = directory
         self.max_bytes = int(max_bytes)
         if reader is None:
             from cruise_planner.weather.reader import read_weather as reader
         self._reader = reader
+        self._on_load = on_load
         self._lock = threading.Lock()
         self._entries = {}        # real path -> (signature, field), least recently used first
         self._loading = {}        # real path -> lock held while one thread reads it
@@ -184,7 +188,9 @@ class WeatherCache:
             found = self._cached(path, signature)
             if found is not None:
                 return found
+            started = time.perf_counter()
             field = self._reader(path, weather_id)
+            seconds = time.perf_counter() - started
             if field.nbytes > self.max_bytes:
                 raise InvalidRequest(FIELD, f'{weather_id}: the field takes '
                                      f'{field.nbytes / 2 ** 20:.0f} MiB, more than the weather '
@@ -196,6 +202,8 @@ class WeatherCache:
                 self._entries[path] = (signature, field)
                 self._infos.pop(path, None)
                 self._evict(keep=path)
+            if self._on_load is not None:
+                self._on_load(weather_id, field, seconds)
             return field
 
     @staticmethod
