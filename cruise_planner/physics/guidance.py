@@ -10,10 +10,10 @@ wings and engines must produce. That force is split along and across the *air-re
 velocity into thrust minus drag, lift and bank; the bank is limited; the forces that result
 are fed to the equations of motion. Through a weather field the speed law also feeds forward
 how fast its reference (the ground speed that gives the commanded Mach) changes as the
-aircraft meets other wind and temperature, so the TAS is held rather than lagging. In steady conditions the references
-are held exactly, so what the integration shows is what each Earth model demands of the
-aircraft (for example the left bank of about 2 Omega V sin(phi) / g that holds a great circle
-against Coriolis in the northern hemisphere).
+aircraft meets other wind and temperature, so the TAS is held rather than lagging. In steady
+conditions the references are held exactly, so what the integration shows is what each Earth
+model demands of the aircraft (for example the left bank of about 2 Omega V sin(phi) / g that
+holds a great circle against Coriolis in the northern hemisphere).
 
 Path geometry, in each model's own geometry:
 - ``flat``: the great circle is projected into the origin's local frame with the azimuthal

@@ -54,7 +54,7 @@ def grid_field(functions, latitude_deg, longitude_deg, levels_hpa, times_s, name
 
 
 def europe_field(functions, times_s=(T0, T0 + 6 * 3600.0), name='europe'):
-    """A field over Europe covering Zagreb-London (and the flat model's rhumb line)."""
+    """Return a field over Europe covering Zagreb-London (and the flat model's rhumb line)."""
     return grid_field(functions, np.arange(38.0, 62.01, 1.0), np.arange(-12.0, 28.01, 1.0),
                       [150, 200, 250, 300, 400], times_s, name)
 
@@ -268,7 +268,7 @@ def global_v(t, p, lat, lon):
 
 
 def global_field(convention, step_deg=2.0):
-    """A global field on a 2-deg grid with the poles, longitudes 0..360 or -180..180."""
+    """Return a global field on a 2-deg grid with the poles, longitudes 0..360 or -180..180."""
     start = 0.0 if convention == '0..360' else -180.0
     longitudes = start + np.arange(0.0, 360.0, step_deg)
     return grid_field([global_u, global_v], np.arange(-90.0, 90.01, step_deg), longitudes,
@@ -328,9 +328,9 @@ def test_a_route_near_the_pole_in_a_global_field(b747, settings):
 
 def _route(origin, destination, **changes):
     from cruise_planner.physics import RouteRequest
-    fields = dict(cruise_altitude_m=ALTITUDE_M, mach=0.9, mass_kg=283175.7, aircraft='b747',
-                  earth_models=('sphere', 'rotating_sphere'), sample_interval_s=30.0,
-                  integrator='rk4', weather_id='field')
+    fields = {'cruise_altitude_m': ALTITUDE_M, 'mach': 0.9, 'mass_kg': 283175.7,
+              'aircraft': 'b747', 'earth_models': ('sphere', 'rotating_sphere'),
+              'sample_interval_s': 30.0, 'integrator': 'rk4', 'weather_id': 'field'}
     fields.update(changes)
     return RouteRequest(origin[0], origin[1], destination[0], destination[1], **fields)
 
@@ -345,15 +345,16 @@ def test_leaving_the_area_is_an_error_naming_the_point_and_the_bounds(b747, sett
     error = caught.value
     assert error.field == 'weather_id'
     message = str(error)
-    assert 'outside its area' in message and 'box.grib2 covers latitudes 40.00 N to 50.00 N'
+    assert 'outside its area' in message
+    assert 'box.grib2 covers latitudes 40.00 N to 50.00 N' in message
     assert 'longitudes 30.00 W to 30.00 E' in message and '200 to 300 hPa' in message
     reported_lat = float(message.split('after departure: ')[1].split(' N,')[0])
     assert 50.0 < reported_lat < 50.2           # where it leaves, not somewhere else
     assert 'at 2017-10-18T1' in message         # the time of the point
 
 
-def test_leaving_the_times_levels_or_area_at_the_start_is_an_error(zagreb_london, b747,
-                                                                  settings):
+def test_leaving_the_times_levels_or_area_at_the_start_is_an_error(
+        zagreb_london, b747, settings):
     short = europe_field([constant(0.0), constant(0.0)], times_s=(T0, T0 + 1800.0),
                          name='short')
     request = dataclasses.replace(zagreb_london, weather_id='short')
@@ -362,11 +363,11 @@ def test_leaving_the_times_levels_or_area_at_the_start_is_an_error(zagreb_london
     assert caught.value.field == 'weather_id'
     assert '2017-10-18T12:00:00Z to 2017-10-18T12:30:00Z' in str(caught.value)
     cases = [
-        (dict(departure_unix_time_s=T0 - 60.0), 'departure_time'),
-        (dict(cruise_altitude_m=5000.0), 'cruise_altitude_m'),
-        (dict(origin_latitude_deg=30.0), 'origin'),
-        (dict(destination_longitude_deg=-40.0), 'destination'),
-        (dict(wind_east_mps=5.0), 'wind_mps'),
+        ({'departure_unix_time_s': T0 - 60.0}, 'departure_time'),
+        ({'cruise_altitude_m': 5000.0}, 'cruise_altitude_m'),
+        ({'origin_latitude_deg': 30.0}, 'origin'),
+        ({'destination_longitude_deg': -40.0}, 'destination'),
+        ({'wind_east_mps': 5.0}, 'wind_mps'),
     ]
     for changes, field_name in cases:
         with pytest.raises(InvalidRequest) as caught:
@@ -389,18 +390,18 @@ def test_a_field_with_one_time_is_steady(zagreb_london, b747, settings):
 
 
 @pytest.mark.parametrize('change, reason', [
-    (dict(longitude_deg=np.array([0.0, 1.0, 2.5, 3.0])), 'evenly spaced'),
-    (dict(latitude_deg=np.array([40.0, 42.0, 41.0])), 'neither increasing nor decreasing'),
-    (dict(pressure_pa=np.array([25000.0])), 'at least 2 pressure levels'),
-    (dict(latitude_deg=np.array([80.0, 95.0, 100.0])), r'within \[-90, 90\]'),
-    (dict(longitude_deg=np.arange(0.0, 400.0, 10.0)), 'more than the globe'),
-    (dict(nan=True), 'missing'),
-    (dict(shape=True), 'shape'),
+    ({'longitude_deg': np.array([0.0, 1.0, 2.5, 3.0])}, 'evenly spaced'),
+    ({'latitude_deg': np.array([40.0, 42.0, 41.0])}, 'neither increasing nor decreasing'),
+    ({'pressure_pa': np.array([25000.0])}, 'at least 2 pressure levels'),
+    ({'latitude_deg': np.array([80.0, 95.0, 100.0])}, r'within \[-90, 90\]'),
+    ({'longitude_deg': np.arange(0.0, 400.0, 10.0)}, 'more than the globe'),
+    ({'nan': True}, 'missing'),
+    ({'shape': True}, 'shape'),
 ])
 def test_malformed_fields_are_refused(change, reason):
-    arrays = dict(latitude_deg=np.array([40.0, 41.0, 42.0]),
-                  longitude_deg=np.array([0.0, 1.0, 2.0, 3.0]),
-                  pressure_pa=np.array([20000.0, 25000.0]), unix_time_s=np.array([T0]))
+    arrays = {'latitude_deg': np.array([40.0, 41.0, 42.0]),
+              'longitude_deg': np.array([0.0, 1.0, 2.0, 3.0]),
+              'pressure_pa': np.array([20000.0, 25000.0]), 'unix_time_s': np.array([T0])}
     nan, bad_shape = change.pop('nan', False), change.pop('shape', False)
     arrays.update(change)
     shape = (1, arrays['pressure_pa'].size, arrays['latitude_deg'].size,
