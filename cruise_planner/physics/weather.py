@@ -140,6 +140,8 @@ class WeatherField:
                     f'{pressure[0] / 100:g} hPa only')
         if pressure[0] <= 0.0:
             _reject(name, f'pressure levels must be positive, got {pressure[0]:g} Pa')
+        self._latitude_deg = latitude
+        self._pressure_pa = pressure
         self._longitude_start_deg = start_deg
         self._longitude_step_deg = step_deg
 
@@ -186,7 +188,7 @@ class WeatherField:
     @property
     def latitude_deg(self) -> np.ndarray:
         """Return the latitudes, deg, ascending."""
-        return np.degrees(self.tables[:self.shape[2]])
+        return self._latitude_deg.copy()
 
     @property
     def longitude_deg(self) -> np.ndarray:
@@ -196,7 +198,7 @@ class WeatherField:
     @property
     def pressure_pa(self) -> np.ndarray:
         """Return the pressure levels, Pa, ascending."""
-        return np.exp(self.tables[self._level_offset:self._time_offset])
+        return self._pressure_pa.copy()
 
     @property
     def unix_time_s(self) -> np.ndarray:

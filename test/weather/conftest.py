@@ -1,0 +1,32 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""Shared fixtures of the weather file tests: the B747, the settings, Zagreb-London."""
+
+from cruise_planner.config import load_aircraft
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.config import load_routes
+from cruise_planner.physics import PlannerSettings
+from cruise_planner.physics import RouteRequest
+import pytest
+
+
+@pytest.fixture(scope='session')
+def b747():
+    """Load the B747 of config/aircraft/b747.yaml."""
+    return load_aircraft('b747')
+
+
+@pytest.fixture(scope='session')
+def settings():
+    """Return the planner settings of config/planner.yaml."""
+    return PlannerSettings.from_parameters(load_planner_defaults())
+
+
+@pytest.fixture(scope='session')
+def zagreb_london(b747):
+    """Return the seed's case: Zagreb-London, 11000 m, Mach 0.9, 283175.7 kg, flat + rotating."""
+    routes, default = load_routes()
+    (lat1, lon1), (lat2, lon2) = (routes[default].origin.position_deg,
+                                  routes[default].destination.position_deg)
+    return RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, b747.reference_mass_kg, 'b747',
+                        ('flat', 'rotating_sphere'), 30.0, 'rk4', route_id='zagreb_london')
