@@ -319,6 +319,8 @@ TARGETS = {
     '5': ('spread of the per-1000-km cost across 500-15 000 km', '<=', 20.0, '%'),
     '6': ('batch throughput, 2 workers, both models', '>=', 500.0, 'plans/s'),
     '7': ('peak RSS of planner_node, 15 000 km at 1 s', '<=', 250.0, 'MB'),
+    '12a': ('plan through a weather field / same plan in a constant wind', '<=', 2.0, 'x'),
+    '12b': ('loads of a 0.25 deg global field in 20 requests', '<=', 1.0, ''),
 }
 
 

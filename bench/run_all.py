@@ -19,7 +19,7 @@ import time
 import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
-           'bench_service', 'bench_memory', 'bench_batch')
+           'bench_service', 'bench_memory', 'bench_batch', 'bench_weather')
 
 
 def machine():
@@ -149,6 +149,18 @@ def table_rows(r):
         single('7', '  import floor (fresh interpreter)', m['import_floor_rss_mb'], 'MB')
         single('7', '  traced Python peak, plan+fill+serialize',
                m['traced_python_peak_mb']['plan_fill_serialize'], 'MB')
+    w = r['bench_weather']
+    j, g = w['jet_stream'], w['global']
+    for case, label in (('constant_wind', 'constant wind'), ('weather_field', 'jet stream')):
+        figure('12', f'plan Zagreb-London, both, {label}', j['plan_ms'][case], 'ms')
+    single('12', '  through the field / constant wind', j['plan_ratio'], 'x')
+    single('12', '  integration alone, field / constant', j['integration_ratio'], 'x')
+    for kind in ('grib2', 'netcdf'):
+        figure('12', f'read 0.25 deg global field, 10 levels, {kind}', g['read_s'][kind], 's')
+    single('12', '  packed field in memory', g['packed_mib'], 'MiB')
+    single('12', f'  loads in {g["requests"]} cached requests', g['loads'], '')
+    single('12', '  first request (reads the file)', g['first_request_s'], 's')
+    figure('12', '  later requests (cached field)', g['cached_request_ms'], 'ms')
     return rows
 
 
@@ -163,6 +175,8 @@ def target_values(r):
         '5': r['bench_scaling']['per_1000_km_spread_pct'],
         '6': r['bench_batch']['parallel_plans_per_s']['median'],
         '7': r['bench_memory']['peak_rss_mb']['median'],
+        '12a': r['bench_weather']['jet_stream']['plan_ratio'],
+        '12b': r['bench_weather']['global']['loads'],
     }
 
 
@@ -188,7 +202,7 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '2': [('bench_service', 'profile_node_work_in_process')],
             '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
-            '6': [('bench_batch', 'profile')]}
+            '6': [('bench_batch', 'profile')], '12a': [('bench_weather', 'profile')]}
 
 
 def main():

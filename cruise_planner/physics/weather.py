@@ -155,18 +155,10 @@ class WeatherField:
             if values.shape != shape:
                 _reject(name, f'{label} has shape {values.shape}; the axes (time, level, '
                         f'latitude, longitude) give {shape}')
-            oriented = values[time_order, level_order, lat_order, lon_order][..., :columns]
-            if not np.all(np.isfinite(oriented)):
-                _reject(name, f'{label} has missing (non-finite) values')
-            arrays.append(oriented)
-        if temperature_k is not None and np.min(arrays[2]) <= 0.0:
-            _reject(name, f'temperature_k must be positive (kelvin), got {np.min(arrays[2]):g}')
+            arrays.append(values[time_order, level_order, lat_order, lon_order][..., :columns])
 
         self.variables = len(arrays)
         self.has_temperature = temperature_k is not None
-        self.max_wind_speed_mps = float(np.sqrt(np.max(arrays[0] * arrays[0]
-                                                       + arrays[1] * arrays[1])))
-        self.min_temperature_k = float(np.min(arrays[2])) if self.has_temperature else None
         self.first_unix_time_s = float(times[0])
         self._lat_offset = 0
         self._level_offset = latitude.size
@@ -180,6 +172,15 @@ class WeatherField:
         data = tables[self._data_offset:].reshape(self.shape + (self.variables,))
         for index, values in enumerate(arrays):
             data[..., index] = values
+        # One pass over the packed data, no temporaries (a global field is ~0.5 GB).
+        max_speed_squared, min_temperature_k, bad = _scan(tables[self._data_offset:],
+                                                          self.variables)
+        if bad >= 0:
+            _reject(name, f'{named[bad][0]} has missing (non-finite) values')
+        if self.has_temperature and min_temperature_k <= 0.0:
+            _reject(name, f'temperature_k must be positive (kelvin), got {min_temperature_k:g}')
+        self.max_wind_speed_mps = math.sqrt(max_speed_squared)
+        self.min_temperature_k = min_temperature_k if self.has_temperature else None
         tables.flags.writeable = False
         self.tables = tables
 
@@ -320,6 +321,24 @@ class WeatherField:
 
 
 # --- kernels ----------------------------------------------------------------------------------
+
+@njit(cache=True, error_model='numpy')
+def _scan(data, variables):
+    """Return (largest u^2 + v^2, lowest t, variable with a non-finite value or -1)."""
+    max_speed_squared = 0.0
+    min_temperature = math.inf
+    for k in range(0, data.size, variables):
+        u, v = data[k], data[k + 1]
+        if not (math.isfinite(u) and math.isfinite(v)):
+            return max_speed_squared, min_temperature, 0 if not math.isfinite(u) else 1
+        max_speed_squared = max(max_speed_squared, u * u + v * v)
+        if variables > 2:
+            t = data[k + 2]
+            if not math.isfinite(t):
+                return max_speed_squared, min_temperature, 2
+            min_temperature = min(min_temperature, t)
+    return max_speed_squared, min_temperature, -1
+
 
 @njit(cache=True, error_model='numpy')
 def _ascending_position(tables, offset, count, x, tolerance):

@@ -232,6 +232,16 @@ def _common(name, found, axis, what):
     return shared, indices
 
 
+def _as_slice(indices):
+    """Return a slice for consecutive ascending indices (no copy), else the indices."""
+    if np.array_equal(indices, np.arange(indices[0], indices[0] + indices.size)):
+        return slice(int(indices[0]), int(indices[0]) + indices.size)
+    if np.array_equal(indices, np.arange(indices[0], indices[0] - indices.size, -1)):
+        stop = int(indices[0]) - indices.size
+        return slice(int(indices[0]), None if stop < 0 else stop, -1)
+    return indices
+
+
 def _grids_agree(name, found):
     reference = found['wind_east_mps'][1]
     for role, (_, axes) in found.items():
@@ -262,8 +272,8 @@ def _read(path, name, load):
         data = {}
         for role, (array, _) in found.items():
             try:
-                values = array.isel({array.dims[0]: time_index[role],
-                                     array.dims[1]: level_index[role]}).values
+                values = array.isel({array.dims[0]: _as_slice(time_index[role]),
+                                     array.dims[1]: _as_slice(level_index[role])}).values
             except Exception as error:  # noqa: B902 - a decoder failing on the data
                 _reject(name, f'cannot decode {array.name!r}: {type(error).__name__}: {error}')
             data[role] = values
