@@ -24,7 +24,7 @@ GLOBAL_LEVELS_HPA = (100, 150, 200, 250, 300, 400, 500, 600, 700, 850)
 
 
 def _global_arrays(resolution_deg=0.25):
-    """A smooth global field (jets, waves, a temperature gradient) in float32, 2 times."""
+    """Return a smooth global field (jets, waves, a temperature gradient), float32, 2 times."""
     import numpy as np
     from cruise_planner.weather.synthetic import isa_temperature_at_pressure_k
     from cruise_planner.weather.synthetic import JET_STREAM_FIRST_TIME_S
