@@ -53,7 +53,7 @@ def _grib_message(handle, eccodes, latitude_deg, longitude_deg):
 
 
 def _write_grib2(path, latitude_deg, longitude_deg, pressure_hpa, unix_time_s, variables,
-                 bits_per_value):
+                 bits_per_value, packing_type):
     import eccodes
     first = datetime.fromtimestamp(float(unix_time_s[0]), tz=timezone.utc)
     steps_min = np.round((np.asarray(unix_time_s) - unix_time_s[0]) / 60.0).astype(int)
@@ -76,6 +76,7 @@ def _write_grib2(path, latitude_deg, longitude_deg, pressure_hpa, unix_time_s, v
                         if bits_per_value is None:
                             eccodes.codes_set(handle, 'packingType', 'grid_ieee')
                         else:
+                            eccodes.codes_set(handle, 'packingType', packing_type)
                             eccodes.codes_set(handle, 'bitsPerValue', int(bits_per_value))
                         eccodes.codes_set_values(handle, np.asarray(
                             values[time_index, level_index], dtype=float).ravel())
@@ -111,14 +112,16 @@ def _write_netcdf(path, latitude_deg, longitude_deg, pressure_hpa, unix_time_s, 
 def write_weather_file(path, latitude_deg, longitude_deg, pressure_pa, unix_time_s,
                        wind_east_mps, wind_north_mps, temperature_k=None,
                        file_format: str = FORMAT_GRIB2,
-                       bits_per_value: Optional[int] = None) -> str:
+                       bits_per_value: Optional[int] = None,
+                       packing_type: str = 'grid_simple') -> str:
     """
     Write a field to ``path`` as GRIB2 or NetCDF; return the path.
 
     Axes in the order to be written (levels in Pa, whole hPa for GRIB2; times in seconds since
     the Unix epoch, steps of whole minutes for GRIB2); arrays indexed [time, level, latitude,
-    longitude]. ``bits_per_value`` (GRIB2): None writes IEEE float32, a number simple packing
-    with that many bits.
+    longitude]. ``bits_per_value`` (GRIB2): None writes IEEE float32; a number packs with that
+    many bits by ``packing_type`` (eccodes' name: ``grid_simple``, ``grid_ccsds`` as ECMWF
+    open data, ``grid_complex_spatial_differencing`` as GFS).
     """
     latitude_deg = np.asarray(latitude_deg, dtype=float)
     longitude_deg = np.asarray(longitude_deg, dtype=float)
@@ -130,7 +133,7 @@ def write_weather_file(path, latitude_deg, longitude_deg, pressure_pa, unix_time
     path = os.fspath(path)
     if file_format == FORMAT_GRIB2:
         _write_grib2(path, latitude_deg, longitude_deg, pressure_hpa, unix_time_s, variables,
-                     bits_per_value)
+                     bits_per_value, packing_type)
     elif file_format == FORMAT_NETCDF:
         _write_netcdf(path, latitude_deg, longitude_deg, pressure_hpa, unix_time_s, variables)
     else:

@@ -164,6 +164,30 @@ def test_variables_on_different_levels_share_their_common_levels(tmp_path):
     np.testing.assert_array_equal(field.temperature_k, few['temperature_k'])
 
 
+@pytest.mark.parametrize('packing_type', ['grid_simple', 'grid_ccsds',
+                                          'grid_complex_spatial_differencing'])
+def test_packed_grib2_as_ecmwf_and_gfs_write_it(tmp_path, packing_type):
+    # ECMWF open data packs with CCSDS, GFS with complex packing and spatial differencing;
+    # 16 bits over a variable's range r round each value by at most r / 2^17. A surface
+    # wind in the same file (10u, not on pressure levels) is left out.
+    path = tmp_path / f'{packing_type}.grib2'
+    write_weather_file(path, **EUROPE, bits_per_value=16, packing_type=packing_type)
+    import eccodes
+    with open(path, 'ab') as stream:
+        handle = eccodes.codes_grib_new_from_samples('regular_ll_sfc_grib2')
+        eccodes.codes_set(handle, 'shortName', '10u')
+        eccodes.codes_set_values(handle, np.full(eccodes.codes_get(handle, 'numberOfValues'),
+                                                 3.0))
+        eccodes.codes_write(handle, stream)
+        eccodes.codes_release(handle)
+    field = read_weather(path)
+    for name in ('wind_east_mps', 'wind_north_mps', 'temperature_k'):
+        expected = EUROPE[name][:, :, ::-1, :].astype(float)
+        got = getattr(field, name)
+        ranges = (expected.max(axis=(2, 3)) - expected.min(axis=(2, 3)))[..., None, None]
+        assert np.all(np.abs(got - expected) <= ranges / 2 ** 16), name
+
+
 def test_cf_standard_names_and_other_level_units(tmp_path, files):
     with xr.open_dataset(files['netcdf']) as source:
         dataset = source.load()
