@@ -4,7 +4,8 @@
 Physics core of cruise_planner: point-mass cruise over flat, spherical and rotating Earths.
 
 Plain functions and dataclasses on floats and numpy arrays in SI units; no ROS, no files.
-The public entry point is :func:`plan`.
+The public entry point is :func:`plan`; a weather field to plan through is a
+:class:`WeatherField` (read from files by ``cruise_planner.weather``).
 """
 
 from cruise_planner.physics.aircraft import Aircraft
@@ -24,9 +25,10 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.weather import WeatherField
 
 __all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',
            'ModelResult', 'PlannerSettings', 'PlanningError', 'RoutePlan', 'RouteRequest',
            'Summary',
-           'TRAJECTORY_FIELDS', 'Trajectory', 'aircraft_from_mapping', 'plan',
+           'TRAJECTORY_FIELDS', 'Trajectory', 'WeatherField', 'aircraft_from_mapping', 'plan',
            'validate_request']
