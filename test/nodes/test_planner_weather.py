@@ -13,6 +13,7 @@ import os
 import re
 import time
 
+from cruise_planner import interface
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
 from cruise_planner.interface import service_qos
 from cruise_planner.physics import plan, PlannerSettings, TRAJECTORY_FIELDS
@@ -59,7 +60,7 @@ def client(planner, make_client):
     client = make_client('weather_client')
     client.wait_ready(60.0, planner)
     client.list_weather = client.node.create_client(
-        ListWeather, '/cruise_planner/list_weather', qos_profile=service_qos())
+        ListWeather, interface.LIST_WEATHER_SERVICE_NAME, qos_profile=service_qos())
     return client
 
 
@@ -180,10 +181,12 @@ def test_list_weather_says_what_each_file_covers(client):
 def test_a_planner_without_weather_dir_refuses_weather_ids(start_planner, make_client, client):
     other = start_planner('-r', f'__node:={OTHER_NODE}')
     node = make_client('no_weather_client').node
-    plan_client = node.create_client(PlanRoute, f'/{OTHER_NODE}/plan_route',
-                                     qos_profile=service_qos())
-    list_client = node.create_client(ListWeather, f'/{OTHER_NODE}/list_weather',
-                                     qos_profile=service_qos())
+    plan_client = node.create_client(
+        PlanRoute, interface.planner_endpoint(interface.PLAN_ROUTE_SERVICE, OTHER_NODE),
+        qos_profile=service_qos())
+    list_client = node.create_client(
+        ListWeather, interface.planner_endpoint(interface.LIST_WEATHER_SERVICE, OTHER_NODE),
+        qos_profile=service_qos())
     deadline = time.monotonic() + 60.0
     while not (plan_client.service_is_ready() and list_client.service_is_ready()):
         assert other.poll() is None, other.output()
