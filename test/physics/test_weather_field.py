@@ -315,6 +315,24 @@ def test_an_antimeridian_route_in_a_global_field(b747, settings):
         assert lon.max() > 179.0 and lon.min() < -179.0      # it crossed
 
 
+def test_regional_fields_across_the_antimeridian_and_repeated_columns(b747, settings):
+    # The same 2-deg grid as global_field, cut to 150..210 E (written past 180) or given
+    # with a last column repeating the first (-180..180 inclusive): the same air.
+    request = _route(NADI, APIA)
+    reference = plan(request, b747, settings, weather=global_field('0..360'))
+    regional = grid_field([global_u, global_v], np.arange(-40.0, 10.01, 2.0),
+                          np.arange(150.0, 210.01, 2.0), [150, 200, 250, 300],
+                          [T0, T0 + 12 * 3600.0], name='pacific')
+    assert not regional.periodic
+    assert regional.longitude_bounds_deg() == pytest.approx((150.0, -150.0))
+    repeated = grid_field([global_u, global_v], np.arange(-90.0, 90.01, 2.0),
+                          np.arange(-180.0, 180.01, 2.0), [150, 200, 250, 300],
+                          [T0, T0 + 12 * 3600.0], name='repeated')
+    assert repeated.periodic and repeated.shape[3] == 180
+    for field in (regional, repeated):
+        assert_same_plan(plan(request, b747, settings, weather=field), reference, rel=1e-9)
+
+
 def test_a_route_near_the_pole_in_a_global_field(b747, settings):
     origin, destination = (80.0, -100.0), (80.0, 60.0)
     request = _route(origin, destination)
