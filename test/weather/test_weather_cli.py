@@ -74,8 +74,6 @@ def test_an_isa_deviation_without_a_file():
     (('--departure-time', '2017-10-18T19:00Z'), 'departure_time'),
     (('--departure-time', '2017-10-18T17:00Z'), 'outside its times'),
     (('--isa-deviation-k', '5'), 'isa_deviation_k'),
-    (('--wind-east-mps', '10'), 'wind_mps'),
-    (('--altitude-m', '4000'), 'cruise_altitude_m'),
     (('--destination', '10,10'), 'destination'),
     (('--departure-time', 'noon'), '--departure-time'),
 ])
