@@ -216,6 +216,8 @@ TARGETS = {
     '7': ('peak RSS of planner_node, 15 000 km at 1 s', '<=', 250.0, 'MB'),
     '8': ('plan time rotating_ellipsoid / rotating_sphere (worst route)', '<=', 1.5, 'x'),
     '9': ('plan with an OpenAP type / the B747, same run (worst type)', '<=', 1.3, 'x'),
+    '10a': ('plan through a weather field / same plan in a constant wind', '<=', 2.0, 'x'),
+    '10b': ('loads of a 0.25 deg global field in 20 requests', '<=', 1.0, ''),
 }
 
 

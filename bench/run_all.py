@@ -20,7 +20,7 @@ import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
-           'bench_earth_models', 'bench_aircraft')
+           'bench_earth_models', 'bench_aircraft', 'bench_weather')
 
 
 def machine():
@@ -172,6 +172,18 @@ def table_rows(r):
         for name, ratio in f['ratio_to_b747'].items():
             figure('9', f'  {name}, {label}', f['plan_ms'][name], 'ms')
             single('9', f'    {name} / b747, same run', ratio, 'x')
+    w = r['bench_weather']
+    j, g = w['jet_stream'], w['global']
+    for case, label in (('constant_wind', 'constant wind'), ('weather_field', 'jet stream')):
+        figure('10', f'plan Zagreb-London, both, {label}', j['plan_ms'][case], 'ms')
+    single('10', '  through the field / constant wind', j['plan_ratio'], 'x')
+    single('10', '  integration alone, field / constant', j['integration_ratio'], 'x')
+    for kind in ('grib2', 'netcdf'):
+        figure('10', f'read 0.25 deg global field, 10 levels, {kind}', g['read_s'][kind], 's')
+    single('10', '  packed field in memory', g['packed_mib'], 'MiB')
+    single('10', f'  loads in {g["requests"]} cached requests', g['loads'], '')
+    single('10', '  first request (reads the file)', g['first_request_s'], 's')
+    figure('10', '  later requests (cached field)', g['cached_request_ms'], 'ms')
     return rows
 
 
@@ -188,6 +200,8 @@ def target_values(r):
         '7': r['bench_memory']['peak_rss_mb']['median'],
         '8': r['bench_earth_models']['worst_ratio'],
         '9': r['bench_aircraft']['worst_ratio'],
+        '10a': r['bench_weather']['jet_stream']['plan_ratio'],
+        '10b': r['bench_weather']['global']['loads'],
     }
 
 
@@ -214,7 +228,8 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
             '6': [('bench_batch', 'profile')],
-            '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')]}
+            '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
+            '10a': [('bench_weather', 'profile')]}
 
 
 def main():

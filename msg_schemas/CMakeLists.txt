@@ -15,8 +15,10 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/RouteSummary.msg"
   "msg/ModelComparison.msg"
   "msg/AircraftType.msg"
+  "msg/WeatherInfo.msg"
   "srv/PlanRoute.srv"
   "srv/ListAircraft.srv"
+  "srv/ListWeather.srv"
   "action/PlanRoute.action"
   DEPENDENCIES action_msgs builtin_interfaces geometry_msgs std_msgs
 )

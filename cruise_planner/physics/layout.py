@@ -10,9 +10,11 @@ names are the only place where a position in an array gets its meaning. Four arr
 - the parameter vector ``p`` (``PARAMETER_SIZE``), in blocks: Earth model, aircraft, the
   commanded cruise and the air, the active leg's geometry, guidance constants, open-loop
   controls, and the offsets of the tables;
-- ``tables``: one float64 array holding every variable-length table a plan needs (route legs,
-  a weather field, control histories, ...), each found through an offset and sizes in ``p``;
-  a plan without tables passes ``NO_TABLES``;
+- ``tables``: a pair of float64 arrays, ``tables[PLAN]`` holding every variable-length table
+  of this plan (a geodesic, route legs, control histories, ...) and ``tables[FIELD]`` a large
+  table shared read-only by many plans (a weather field, packed once when it is read); each
+  table is found through an offset and sizes in ``p``. A plan without tables passes
+  ``NO_TABLES``;
 - the auxiliary outputs ``aux`` (``AUX_SIZE``): what the guidance chose and the aircraft gave.
 
 Build ``p`` and ``tables`` with :func:`cruise_planner.physics.planner.kernel_parameters`, never
@@ -105,6 +107,7 @@ P_MACH = 60               # commanded Mach
 P_ALTITUDE = 61           # commanded altitude, m
 P_WIND_EAST = 62          # m/s, constant wind toward east
 P_WIND_NORTH = 63         # m/s, constant wind toward north
+P_ISA_DEVIATION = 64      # K, added to the ISA temperature (where no field gives it)
 # Geometry of the active leg (the whole route for a one-leg plan), 80-109.
 # Sphere models (great circle); the ellipsoid's geodesic is a table (P_GEODESIC_*).
 P_ORIGIN = 80             # 3 components: unit vector of the leg's start, Earth-fixed
@@ -127,13 +130,31 @@ P_FIXED_TANGENTIAL = 131  # m/s^2, (T - D)/m when CONTROLS_FIXED
 P_FIXED_LIFT = 132        # m/s^2, L/m when CONTROLS_FIXED
 P_FIXED_BANK = 133        # rad, bank when CONTROLS_FIXED
 P_HISTORY_END_TIME = 134  # s, CONTROLS_HISTORY: the flight ends here (not at the destination)
-# Offsets (into ``tables``) and sizes of the tables, 140-169.
+# Offsets (into ``tables[PLAN]``, or ``tables[FIELD]`` for the weather) and sizes, 140-169.
 P_GEODESIC_OFFSET = 140   # start of the geodesic table (rotating_ellipsoid): GEODESIC_* rows
 P_GEODESIC_SEGMENTS = 141  # number of segments (rows) of the geodesic table
 P_GEODESIC_SPACING = 142  # m, length of each segment (all equal)
 P_HISTORY_OFFSET = 143    # start of the control history: HISTORY_* columns of P_HISTORY_COUNT
 P_HISTORY_COUNT = 144     # number of samples of the control history
 P_HISTORY_INTERVAL = 145  # s, interval of its samples (the last one may be closer)
+# The weather field (physics/weather.py packs it) is the shared table (``tables[FIELD]``):
+# axes and data, latitude, log-pressure and time as ascending axes, longitude as a regular
+# axis given by its start and step; data indexed [time, level, latitude, longitude, variable]
+# with the variables u, v (and t when the field has it).
+P_WEATHER = 146                   # 1.0: the air comes from the field; 0.0: ISA + constant wind
+P_WEATHER_LATITUDE_OFFSET = 147   # latitudes, rad, ascending
+P_WEATHER_LATITUDE_COUNT = 148
+P_WEATHER_LONGITUDE_START = 149   # rad, the first column's longitude
+P_WEATHER_LONGITUDE_STEP = 150    # rad, > 0
+P_WEATHER_LONGITUDE_COUNT = 151
+P_WEATHER_LONGITUDE_PERIODIC = 152  # 1.0: the columns go round the globe (last -> first)
+P_WEATHER_LEVEL_OFFSET = 153      # ln(pressure / Pa), ascending
+P_WEATHER_LEVEL_COUNT = 154
+P_WEATHER_TIME_OFFSET = 155       # s after the field's first time, ascending
+P_WEATHER_TIME_COUNT = 156        # 1: a steady field (valid at any time)
+P_WEATHER_DATA_OFFSET = 157
+P_WEATHER_VARIABLES = 158         # 2 (u, v: temperature from the ISA) or 3 (u, v, t)
+P_WEATHER_TIME_SHIFT = 159        # s, departure time minus the field's first time
 PARAMETER_SIZE = 170
 
 # --- rows of the geodesic table (one per segment between two nodes of the geodesic) -------
@@ -156,8 +177,23 @@ HISTORY_LIFT_COEFFICIENT = 2
 HISTORY_BANK = 3          # rad
 HISTORY_COLUMNS = 4
 
-#: The ``tables`` argument of a plan that needs none (kernels never read it then).
-NO_TABLES = np.zeros(1)
+#: Positions in the ``tables`` pair: this plan's own tables, the shared field.
+PLAN = 0
+FIELD = 1
+#: No table of either kind (the kernels never read them then). A plan's own tables are
+#: writeable arrays, a field is read-only (shared): keeping each position's kind fixed keeps
+#: the compiled kernels to one specialisation.
+EMPTY_PLAN_TABLE = np.zeros(1)
+EMPTY_FIELD_TABLE = np.zeros(1)
+EMPTY_FIELD_TABLE.flags.writeable = False
+NO_TABLES = (EMPTY_PLAN_TABLE, EMPTY_FIELD_TABLE)
+
+
+def kernel_tables(plan_table=None, field_table=None):
+    """Return the ``tables`` pair of a plan: its own table and the shared field (or none)."""
+    return (EMPTY_PLAN_TABLE if plan_table is None else plan_table,
+            EMPTY_FIELD_TABLE if field_table is None else field_table)
+
 
 # --- auxiliary outputs (what the guidance chose and the aircraft gave) ---------------------
 AUX_AIRSPEED = 0          # m/s

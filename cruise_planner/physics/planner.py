@@ -8,7 +8,9 @@ the arrival event, turns the state history into the published time series and su
 compares the models. When ``rotating_ellipsoid`` is among them, each other model's plan is
 also replayed in the rotating-ellipsoid world (:func:`replay_in_ellipsoid`): its time
 histories of thrust, lift coefficient and bank flown open loop from its own start, which
-says where that plan really ends. Nothing here reads files or knows about ROS.
+says where that plan really ends. A weather field (physics.weather.WeatherField) is an
+argument beside the aircraft: packed once when it is made, its table is shared by every plan
+through it (``tables[FIELD]``). Nothing here reads files or knows about ROS.
 """
 
 from dataclasses import dataclass
@@ -18,6 +20,11 @@ from typing import Callable, Mapping, Optional
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
+from cruise_planner.physics.air import air_at
+from cruise_planner.physics.air import air_at_start
+from cruise_planner.physics.air import air_parameters
+from cruise_planner.physics.air import departure_time_s
+from cruise_planner.physics.air import first_uncovered_sample
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
@@ -26,6 +33,7 @@ from cruise_planner.physics.earth import WGS84_EARTH_RATE_RADPS
 from cruise_planner.physics.earth import WGS84_FLATTENING
 from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.geodesic_path import course_at_height_rad
 from cruise_planner.physics.geodesic_path import geodesic_table
 from cruise_planner.physics.gravity import normal_gravity_mps2
@@ -42,6 +50,7 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 
@@ -79,16 +88,17 @@ class PlannerSettings:
 
 def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
                       gravity_model=None, centripetal=False, radius_m=None,
-                      flattening=WGS84_FLATTENING, j2=0.0):
+                      flattening=WGS84_FLATTENING, j2=0.0, weather=None):
     """
     Pack a request, an aircraft and an Earth model into the kernel's arrays: (params, tables).
 
-    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table (the ellipsoid's is its
-    geodesic). The keywords change the model's constants (tests): ``earth_rate_radps``
-    (default IERS for the rotating sphere, WGS-84 for the ellipsoid), ``gravity_model``
-    (``layout.GRAVITY_*``; default the model's normal gravity), ``centripetal``, ``radius_m``
-    (the sphere's radius, the ellipsoid's semi-major axis), ``flattening`` and ``j2``
-    (ellipsoid only).
+    ``tables`` is the pair (this plan's table, the shared field): the ellipsoid's plan table is
+    its geodesic, and the field a weather field's own read-only table for a plan through
+    ``weather``; ``layout.NO_TABLES`` when neither. The keywords change the model's constants
+    (tests): ``earth_rate_radps`` (default IERS for the rotating sphere, WGS-84 for the
+    ellipsoid), ``gravity_model`` (``layout.GRAVITY_*``; default the model's normal gravity),
+    ``centripetal``, ``radius_m`` (the sphere's radius, the ellipsoid's semi-major axis),
+    ``flattening`` and ``j2`` (ellipsoid only).
     """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
@@ -118,8 +128,7 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
     pack_aircraft(p, aircraft)
     p[L.P_MACH] = request.mach
     p[L.P_ALTITUDE] = request.cruise_altitude_m
-    p[L.P_WIND_EAST] = request.wind_east_mps
-    p[L.P_WIND_NORTH] = request.wind_north_mps
+    field_table = air_parameters(p, request, weather)
     origin = geodesy.unit_vector(lat1, lon1)
     destination = geodesy.unit_vector(lat2, lon2)
     normal = geodesy.cross3(origin, destination)
@@ -139,7 +148,7 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
     if not ellipsoid:
-        return p, L.NO_TABLES
+        return p, L.kernel_tables(field_table=field_table)
     table, spacing_m, length_m, azimuth_rad = geodesic_table(
         request.origin_latitude_deg, request.origin_longitude_deg,
         request.destination_latitude_deg, request.destination_longitude_deg, radius_m,
@@ -150,33 +159,52 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
     p[L.P_GEODESIC_OFFSET] = 0.0
     p[L.P_GEODESIC_SEGMENTS] = table.size // L.GEODESIC_ROW
     p[L.P_GEODESIC_SPACING] = spacing_m
-    return p, table
+    return p, L.kernel_tables(table, field_table)
 
 
-def initial_state(request, params):
-    """Level flight at the origin on the great-circle course, airspeed at the commanded Mach."""
+def initial_state(request, params, tables=L.NO_TABLES):
+    """
+    Level flight at the origin on the great-circle course, airspeed at the commanded Mach.
+
+    The airspeed and the wind are those of the air the kernel sees there at departure
+    (``air.air_at``): the field's temperature and wind when params/tables carry one.
+    """
     course = params[L.P_INITIAL_COURSE]
-    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
-    airspeed = request.mach * sound_speed
-    wind_along = request.wind_east_mps * math.sin(course) + request.wind_north_mps * math.cos(
-        course)
-    wind_cross = request.wind_east_mps * math.cos(course) - request.wind_north_mps * math.sin(
-        course)
     y = np.zeros(L.STATE_SIZE)
-    y[L.SPEED] = wind_along + math.sqrt(airspeed ** 2 - wind_cross ** 2)
     y[L.COURSE] = course
     y[L.LONGITUDE] = math.radians(request.origin_longitude_deg)
     y[L.LATITUDE] = math.radians(request.origin_latitude_deg)
     y[L.ALTITUDE] = request.cruise_altitude_m
     y[L.MASS] = request.mass_kg
+    _, _, _, sound_speed, wind_e, wind_n = air_at(y, params, tables)
+    airspeed = request.mach * sound_speed
+    wind_along = wind_e * math.sin(course) + wind_n * math.cos(course)
+    wind_cross = wind_e * math.cos(course) - wind_n * math.sin(course)
+    y[L.SPEED] = wind_along + math.sqrt(airspeed ** 2 - wind_cross ** 2)
     return y
 
 
-def time_limit_s(request, params):
-    """Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min."""
-    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
-    wind = math.hypot(request.wind_east_mps, request.wind_north_mps)
-    slowest = request.mach * sound_speed - wind
+#: Lower bound of the slowest ground speed the time limit assumes, as a fraction of the TAS.
+_SLOWEST_FRACTION_OF_AIRSPEED = 0.25
+
+
+def time_limit_s(request, params, weather=None):
+    """
+    Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min.
+
+    Through a weather field the slowest ground speed is the TAS at the field's coldest
+    temperature less its strongest wind (at least a quarter of that TAS).
+    """
+    if weather is None:
+        airspeed = request.mach * air_at_start(request)[3]
+        slowest = airspeed - math.hypot(request.wind_east_mps, request.wind_north_mps)
+    else:
+        temperature_k, _, _, sound_speed = isa_state(request.cruise_altitude_m)
+        coldest_k = (weather.min_temperature_k if weather.has_temperature
+                     else temperature_k + request.isa_deviation_k)
+        airspeed = request.mach * sound_speed * math.sqrt(coldest_k / temperature_k)
+        slowest = max(airspeed - weather.max_wind_speed_mps,
+                      _SLOWEST_FRACTION_OF_AIRSPEED * airspeed)
     return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
 
 
@@ -190,7 +218,8 @@ def evaluate_states(states, params, tables):
     return aux
 
 
-def integrate_model(request, aircraft, model, settings, progress=None, arrays=None):
+def integrate_model(request, aircraft, model, settings, progress=None, arrays=None,
+                    weather=None):
     """
     Integrate one Earth model: returns (times_s, states, arrays, step_count).
 
@@ -198,13 +227,28 @@ def integrate_model(request, aircraft, model, settings, progress=None, arrays=No
     given.
     """
     if arrays is None:
-        arrays = kernel_parameters(request, aircraft, model, settings)
+        arrays = kernel_parameters(request, aircraft, model, settings, weather=weather)
     params, tables = arrays
-    y0 = initial_state(request, params)
+    y0 = initial_state(request, params, tables)
     method = INTEGRATORS[request.integrator]
     times, states, steps = method(y0, params, tables, request.sample_interval_s,
-                                  time_limit_s(request, params), settings, progress)
+                                  time_limit_s(request, params, weather), settings, progress)
     return times, states, arrays, steps
+
+
+def check_coverage(request, model, times, states, arrays, weather):
+    """Raise InvalidRequest (weather_id) at the first sample the weather field does not cover."""
+    if weather is None:
+        return
+    row = first_uncovered_sample(states, *arrays)
+    if row < 0:
+        return
+    y = states[row]
+    reason = weather.uncovered_reason(
+        math.degrees(y[L.LATITUDE]), math.degrees(y[L.LONGITUDE]),
+        isa_state(y[L.ALTITUDE])[1], departure_time_s(request, weather) + times[row])
+    raise InvalidRequest('weather_id', f'{model}: the flight leaves the weather field '
+                         f'{times[row]:.0f} s after departure: {reason}')
 
 
 def build_trajectory(request, times, states, arrays):
@@ -243,7 +287,10 @@ def build_trajectory(request, times, states, arrays):
         drag_coefficient=aux[:, L.AUX_CD], thrust_n=aux[:, L.AUX_THRUST],
         thrust_available_n=aux[:, L.AUX_THRUST_AVAILABLE], fuel_flow_kgps=aux[:, L.AUX_FUEL_FLOW],
         mass_kg=states[:, L.MASS].copy(), distance_m=states[:, L.DISTANCE].copy(),
-        cross_track_m=cross, distance_to_go_m=to_go)
+        cross_track_m=cross, distance_to_go_m=to_go,
+        wind_east_mps=aux[:, L.AUX_WIND_EAST], wind_north_mps=aux[:, L.AUX_WIND_NORTH],
+        temperature_k=aux[:, L.AUX_TEMPERATURE],
+        true_airspeed_mps=aux[:, L.AUX_AIRSPEED].copy())
 
 
 def _time_mean_weights(times):
@@ -269,9 +316,13 @@ def summarize(request, model, trajectory, steps, compute_time_s, distances_m=Non
     """Summary figures of one model's trajectory."""
     great_circle_m, geodesic_m = distances_m or route_distances_m(request)
     t = trajectory.time_s
+    weights = _time_mean_weights(t)
     mean_bank, mean_cl, mean_cd, mean_airspeed, mean_ground_speed = (np.stack([
         trajectory.bank_angle_rad, trajectory.lift_coefficient, trajectory.drag_coefficient,
-        trajectory.airspeed_mps, trajectory.ground_speed_mps]) @ _time_mean_weights(t)).tolist()
+        trajectory.airspeed_mps, trajectory.ground_speed_mps]) @ weights).tolist()
+    course = trajectory.course_rad
+    mean_wind = float((trajectory.wind_east_mps * np.sin(course)
+                       + trajectory.wind_north_mps * np.cos(course)) @ weights)
     return Summary(
         earth_model=model, aircraft=request.aircraft,
         cruise_altitude_m=request.cruise_altitude_m, mach=request.mach,
@@ -290,6 +341,8 @@ def summarize(request, model, trajectory, steps, compute_time_s, distances_m=Non
         mean_drag_coefficient=mean_cd,
         mean_airspeed_mps=mean_airspeed,
         mean_ground_speed_mps=mean_ground_speed,
+        mean_true_airspeed_mps=mean_airspeed,
+        mean_wind_component_mps=mean_wind,
         max_thrust_fraction=float(np.max(trajectory.thrust_n / trajectory.thrust_available_n)),
         integrator=request.integrator, step_count=int(steps), compute_time_s=compute_time_s)
 
@@ -321,7 +374,7 @@ def compare(reference, other):
         max_bank_difference_rad=float(np.max(np.abs(bank_o - bank_r))))
 
 
-def replay_in_ellipsoid(request, aircraft, settings, result, **world):
+def replay_in_ellipsoid(request, aircraft, settings, result, weather=None, **world):
     """
     Fly a model's plan open loop in the rotating-ellipsoid (WGS-84) world: a Replay.
 
@@ -331,10 +384,12 @@ def replay_in_ellipsoid(request, aircraft, settings, result, **world):
     history's own resolution bounds the accuracy); the Replay says how far from the
     destination that ends (geodesic distance) and how far from the geodesic it strays. A
     replay whose state leaves the valid state space (beyond the latitudes routes may reach,
-    after hours of drift) ends at its last valid sample. ``world`` changes the world's constants
-    (:func:`kernel_parameters` keywords, e.g. ``earth_rate_radps=0``).
+    after hours of drift) ends at its last valid sample. The replayed world has the plan's
+    weather field, if any; ``world`` changes its constants (:func:`kernel_parameters` keywords,
+    e.g. ``earth_rate_radps=0``).
     """
-    params, table = kernel_parameters(request, aircraft, 'rotating_ellipsoid', settings, **world)
+    params, (table, field_table) = kernel_parameters(
+        request, aircraft, 'rotating_ellipsoid', settings, weather=weather, **world)
     trajectory = result.trajectory
     history = np.concatenate([trajectory.time_s, trajectory.thrust_n,
                               trajectory.lift_coefficient, trajectory.bank_angle_rad])
@@ -343,7 +398,7 @@ def replay_in_ellipsoid(request, aircraft, settings, result, **world):
     params[L.P_HISTORY_OFFSET] = table.size
     params[L.P_HISTORY_COUNT] = len(trajectory)
     params[L.P_HISTORY_INTERVAL] = request.sample_interval_s
-    arrays = (params, np.concatenate([table, history]))
+    arrays = (params, L.kernel_tables(np.concatenate([table, history]), field_table))
     y0 = np.zeros(L.STATE_SIZE)
     y0[L.SPEED] = trajectory.ground_speed_mps[0] / math.cos(trajectory.flight_path_angle_rad[0])
     y0[L.GAMMA] = trajectory.flight_path_angle_rad[0]
@@ -374,18 +429,22 @@ def replay_in_ellipsoid(request, aircraft, settings, result, **world):
 
 
 def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
+         weather: Optional[WeatherField] = None,
          progress: Optional[Callable[[str, float, float, float], bool]] = None,
          replays: bool = True) -> RoutePlan:
     """
     Plan a route for every requested Earth model.
 
+    ``weather`` is the field to fly through (None: the ISA, its deviation and the constant
+    wind of the request); it must cover the whole flight (InvalidRequest naming
+    ``weather_id`` and the point where the flight leaves it otherwise).
     ``progress(model, fraction_of_model, sim_time_s, distance_to_go_m)`` is called during
     the integration when given; returning False cancels (Canceled). With ``replays`` and
     ``rotating_ellipsoid`` among the models, every other model's plan is replayed in the
     rotating-ellipsoid world (RoutePlan.replays, in request order).
     Raises InvalidRequest or Infeasible naming the field at fault.
     """
-    validate_request(request, aircraft, settings.max_samples)
+    validate_request(request, aircraft, settings.max_samples, weather)
     distances_m = route_distances_m(request)
     checked = [name for name in TRAJECTORY_FIELDS if name not in aircraft.unavailable_series]
     results = []
@@ -395,7 +454,8 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         if progress is not None:
             callback = _model_progress(progress, model, request, aircraft, settings)
         times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
-                                                       progress=callback)
+                                                       progress=callback, weather=weather)
+        check_coverage(request, model, times, states, arrays, weather)
         trajectory = build_trajectory(request, times, states, arrays)
         if not np.isfinite(np.concatenate([getattr(trajectory, name) for name in checked])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '
@@ -418,7 +478,8 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
                    for other in results[index + 1:]]
     flown = []
     if replays and 'rotating_ellipsoid' in request.earth_models:
-        flown = [replay_in_ellipsoid(request, aircraft, settings, result) for result in results
+        flown = [replay_in_ellipsoid(request, aircraft, settings, result, weather)
+                 for result in results
                  if result.earth_model != 'rotating_ellipsoid']
     return RoutePlan(request=request, models=results, comparisons=comparisons, replays=flown,
                      notes=tuple(aircraft.notes),

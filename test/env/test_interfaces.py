@@ -11,7 +11,9 @@ from cruise_planner_msgs.msg import HeadingProfile
 from cruise_planner_msgs.msg import ModelComparison
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.msg import Trajectory
+from cruise_planner_msgs.msg import WeatherInfo
 from cruise_planner_msgs.srv import ListAircraft
+from cruise_planner_msgs.srv import ListWeather
 from cruise_planner_msgs.srv import PlanRoute
 import numpy as np
 import pytest
@@ -25,7 +27,8 @@ TRAJECTORY_ARRAYS = [
     'airspeed_mps', 'ground_speed_mps', 'mach', 'flight_path_angle_rad', 'course_rad',
     'heading_rad', 'bank_angle_rad', 'angle_of_attack_rad', 'elevator_rad', 'lift_coefficient',
     'drag_coefficient', 'thrust_n', 'thrust_available_n', 'fuel_flow_kgps', 'mass_kg',
-    'distance_m', 'cross_track_m', 'distance_to_go_m',
+    'distance_m', 'cross_track_m', 'distance_to_go_m', 'wind_east_mps', 'wind_north_mps',
+    'temperature_k', 'true_airspeed_mps',
 ]
 HEADING_ARRAYS = [
     'time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
@@ -41,7 +44,8 @@ ROUTE_SUMMARY = {
     'max_abs_cross_track_m': 'double', 'mean_bank_angle_rad': 'double',
     'max_abs_bank_angle_rad': 'double', 'mean_lift_coefficient': 'double',
     'mean_drag_coefficient': 'double', 'mean_airspeed_mps': 'double',
-    'mean_ground_speed_mps': 'double', 'max_thrust_fraction': 'double',
+    'mean_ground_speed_mps': 'double', 'mean_true_airspeed_mps': 'double',
+    'mean_wind_component_mps': 'double', 'max_thrust_fraction': 'double',
     'integrator': 'string', 'step_count': 'uint32', 'compute_time_s': 'double',
 }
 MODEL_COMPARISON = {
@@ -56,6 +60,8 @@ PLAN_REQUEST = {
     'cruise_altitude_m': 'double', 'mach': 'double', 'mass_kg': 'double',
     'aircraft': 'string', 'earth_models': 'sequence<string>',
     'wind_mps': 'geometry_msgs/Vector3', 'sample_interval_s': 'double', 'integrator': 'string',
+    'weather_id': 'string', 'departure_time': 'builtin_interfaces/Time',
+    'isa_deviation_k': 'double',
 }
 PLAN_RESPONSE = {
     'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
@@ -79,6 +85,18 @@ AIRCRAFT_TYPE = {
 LIST_AIRCRAFT_RESPONSE = {
     'aircraft': 'sequence<cruise_planner_msgs/AircraftType>', 'default_aircraft': 'string',
 }
+WEATHER_INFO = {
+    'weather_id': 'string', 'file_format': 'string', 'size_bytes': 'uint64',
+    'readable': 'boolean', 'problem': 'string', 'south_latitude_deg': 'double',
+    'north_latitude_deg': 'double', 'west_longitude_deg': 'double',
+    'east_longitude_deg': 'double', 'global_longitude': 'boolean',
+    'pressure_levels_pa': 'sequence<double>', 'times': 'sequence<builtin_interfaces/Time>',
+    'has_temperature': 'boolean',
+}
+LIST_WEATHER_RESPONSE = {
+    'success': 'boolean', 'message': 'string',
+    'fields': 'sequence<cruise_planner_msgs/WeatherInfo>',
+}
 ERROR_CODES = {'NONE': 0, 'INVALID_REQUEST': 1, 'INFEASIBLE': 2, 'BUSY': 3, 'CANCELED': 4,
                'INTERNAL': 5}
 
@@ -100,6 +118,9 @@ def fields(msg_type):
     (AircraftType, AIRCRAFT_TYPE),
     (ListAircraft.Request, {}),
     (ListAircraft.Response, LIST_AIRCRAFT_RESPONSE),
+    (WeatherInfo, WEATHER_INFO),
+    (ListWeather.Request, {}),
+    (ListWeather.Response, LIST_WEATHER_RESPONSE),
 ], ids=lambda v: getattr(v, '__qualname__', None))
 def test_fields_are_the_contract(msg_type, expected):
     assert fields(msg_type) == list(expected.items())
@@ -125,6 +146,8 @@ def test_defaults_are_zero_and_empty():
     assert (request.origin.latitude, request.origin.longitude) == (0.0, 0.0)
     assert request.mach == 0.0 and request.mass_kg == 0.0 and request.sample_interval_s == 0.0
     assert list(request.earth_models) == [] and request.aircraft == '' and request.integrator == ''
+    assert request.weather_id == '' and request.isa_deviation_k == 0.0
+    assert (request.departure_time.sec, request.departure_time.nanosec) == (0, 0)
 
 
 def test_trajectory_with_10000_samples_round_trips_through_cdr():

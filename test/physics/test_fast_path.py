@@ -80,10 +80,11 @@ for model in request.earth_models:
         history = np.array([0.0, 30.0, 45.0, 2.1e5, 2.2e5, 2.3e5, 0.45, 0.44, 0.43,
                             -0.003, -0.002, -0.001])
         p[L.P_CONTROLS] = L.CONTROLS_HISTORY
-        p[L.P_HISTORY_OFFSET], p[L.P_HISTORY_COUNT] = tables.size, 3
+        p[L.P_HISTORY_OFFSET], p[L.P_HISTORY_COUNT] = tables[L.PLAN].size, 3
         p[L.P_HISTORY_INTERVAL], p[L.P_HISTORY_END_TIME] = 30.0, 45.0
         y[L.TIME] = 37.5
-        evaluate(y, p, np.concatenate([tables, history]), dydt, aux)
+        evaluate(y, p, L.kernel_tables(np.concatenate([tables[L.PLAN], history]),
+                                       tables[L.FIELD]), dydt, aux)
         out.append(np.concatenate([dydt, aux]).tolist())
 print(json.dumps(out))
 """
