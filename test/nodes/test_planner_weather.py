@@ -15,7 +15,6 @@ import time
 
 from cruise_planner import interface
 from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
-from cruise_planner.interface import service_qos
 from cruise_planner.physics import plan, PlannerSettings, TRAJECTORY_FIELDS
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_inputs
 from cruise_planner.weather.reader import read_weather
@@ -58,9 +57,7 @@ def planner(start_planner, weather_dir):
 @pytest.fixture(scope='module')
 def client(planner, make_client):
     client = make_client('weather_client')
-    client.wait_ready(60.0, planner)
-    client.list_weather = client.node.create_client(
-        ListWeather, interface.LIST_WEATHER_SERVICE_NAME, qos_profile=service_qos())
+    client.wait_ready(60.0, [planner])
     return client
 
 
@@ -140,7 +137,7 @@ def test_weather_ids_leading_out_are_rejected_and_logged(client, planner, weathe
     while planner.output().count('weather_id rejected') == before:
         assert time.monotonic() < deadline, 'the rejection was not logged'
         time.sleep(0.05)
-    assert planner.poll() is None
+    assert planner.alive(), planner.output()
     assert client.call(weather_request('jet.grib2')).success     # still serving
 
 
@@ -158,8 +155,8 @@ def test_bad_weather_requests_name_the_field(client, weather_id, departure_s, fi
 
 
 def test_list_weather_says_what_each_file_covers(client):
-    assert client.list_weather.wait_for_service(timeout_sec=10.0)
-    response = client.result(client.list_weather.call_async(ListWeather.Request()))
+    response = client.call_service(ListWeather, interface.LIST_WEATHER_SERVICE,
+                                   ListWeather.Request())
     assert response.success, response.message
     entries = {entry.weather_id: entry for entry in response.fields}
     assert set(entries) == {'cut.grib2', 'jet.grib2', 'jet.nc'}
@@ -180,20 +177,11 @@ def test_list_weather_says_what_each_file_covers(client):
 
 def test_a_planner_without_weather_dir_refuses_weather_ids(start_planner, make_client, client):
     other = start_planner('-r', f'__node:={OTHER_NODE}')
-    node = make_client('no_weather_client').node
-    plan_client = node.create_client(
-        PlanRoute, interface.planner_endpoint(interface.PLAN_ROUTE_SERVICE, OTHER_NODE),
-        qos_profile=service_qos())
-    list_client = node.create_client(
-        ListWeather, interface.planner_endpoint(interface.LIST_WEATHER_SERVICE, OTHER_NODE),
-        qos_profile=service_qos())
-    deadline = time.monotonic() + 60.0
-    while not (plan_client.service_is_ready() and list_client.service_is_ready()):
-        assert other.poll() is None, other.output()
-        assert time.monotonic() < deadline
-        time.sleep(0.1)
-    answer = client.result(plan_client.call_async(weather_request('jet.grib2')))
+    other_client = make_client('no_weather_client', planner_node=OTHER_NODE)
+    other_client.wait_ready(60.0, [other])
+    answer = other_client.call(weather_request('jet.grib2'))
     assert not answer.success and answer.error_code == CODES.INVALID_REQUEST
     assert 'no weather directory' in answer.message
-    listing = client.result(list_client.call_async(ListWeather.Request()))
+    listing = other_client.call_service(ListWeather, interface.LIST_WEATHER_SERVICE,
+                                        ListWeather.Request())
     assert not listing.success and 'weather_dir' in listing.message
