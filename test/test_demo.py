@@ -14,13 +14,17 @@ from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner.recording.bag_reader import read_plan_messages
 from cruise_planner.testing.environment import console_script
+from cruise_planner.weather.reader import read_weather
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SAMPLE_INTERVAL_S = 120.0
 #: The Earth-model cases: route_id -> (figure prefix, wind toward east [m/s]).
-EARTH_MODEL_CASES = {'zagreb_london': ('', 0.0), 'zagreb_london_wind': ('wind_', 40.0)}
+EARTH_MODEL_CASES = {'zagreb_london': ('', 0.0), 'zagreb_london_wind': ('wind_', 40.0),
+                     'zagreb_london_jet_stream': ('jet_', 0.0)}
+#: The case through the forecast field the demo writes into OUT/weather/.
+WEATHER_CASE, WEATHER_FILE = 'zagreb_london_jet_stream', 'jet_stream.grib2'
 #: The demo requests every Earth model, in this order, for those cases.
 MODELS = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
 #: Every pair the planner compares, (reference, other) in request order.
@@ -64,7 +68,7 @@ def test_demo_runs_and_prints_the_summary(demo_run):
     for text in ('flight time [s]', 'fuel [kg]', 'ground distance [km]', 'great circle [km]',
                  'arrival miss [m]', 'max cross-track [m]', 'mean bank [deg]',
                  'Differences between the models', 'rotating_sphere - flat',
-                 'rotating_sphere - sphere', 'Effect of the wind',
+                 'rotating_sphere - sphere', 'Effect of the air', 'mean wind [m/s]',
                  'planner_node exit 0, logger_node exit 0'):
         assert text in out, text
     stage_lines = [line for line in out.splitlines() if line.startswith('[')]
@@ -113,14 +117,20 @@ def test_summary_equals_the_service_response(demo_run):
             assert trajectory['time_s'][1] - trajectory['time_s'][0] == SAMPLE_INTERVAL_S
     for model in MODELS:
         calm = summary['cases']['zagreb_london']['models'][model]
-        windy = summary['cases']['zagreb_london_wind']['models'][model]
-        assert summary['wind_effect'][model]['flight_time_difference_s'] == (
-            windy['flight_time_s'] - calm['flight_time_s'])
-        assert windy['flight_time_s'] > calm['flight_time_s']  # mostly a headwind
+        for case in ('zagreb_london_wind', WEATHER_CASE):
+            other = summary['cases'][case]['models'][model]
+            assert summary['air_effect'][case][model]['flight_time_difference_s'] == (
+                other['flight_time_s'] - calm['flight_time_s'])
+            assert other['flight_time_s'] > calm['flight_time_s']  # mostly a headwind
+            assert other['mean_wind_component_mps'] < -20.0, (case, model)
 
 
-def _independent_plan(route_id, replays=False):
-    """physics.plan of a demo case's request, resolved from config/ in this process."""
+def _independent_plan(route_id, replays=False, out_dir=None):
+    """
+    physics.plan of a demo case's request, resolved from config/ in this process.
+
+    The weather case reads the field the demo wrote into ``out_dir``/weather.
+    """
     defaults = load_planner_defaults()
     routes, _ = load_routes()
     default_route = routes[defaults['default_route']]
@@ -136,13 +146,19 @@ def _independent_plan(route_id, replays=False):
     aircraft = fleet.aircraft_named(aircraft_name)
     # The seed's B747 flies the configured cruise; another type its own typical cruise.
     own = aircraft.name != defaults['default_aircraft']
+    weather = None
+    if route_id == WEATHER_CASE:
+        weather = read_weather(str(out_dir / 'weather' / WEATHER_FILE), name=WEATHER_FILE)
     request = RouteRequest(
         *ends[0], *ends[1],
         aircraft.typical_cruise_altitude_m if own else defaults['default_cruise_altitude_m'],
         aircraft.typical_cruise_mach if own else defaults['default_mach'],
         aircraft.reference_mass_kg, aircraft.name, models, SAMPLE_INTERVAL_S,
-        defaults['default_integrator'], wind_east_mps=wind, route_id=route_id)
-    return plan(request, aircraft, PlannerSettings.from_parameters(defaults), replays=replays)
+        defaults['default_integrator'], wind_east_mps=wind, route_id=route_id,
+        weather_id=WEATHER_FILE if weather else '',
+        departure_unix_time_s=weather.first_unix_time_s if weather else None)
+    return plan(request, aircraft, PlannerSettings.from_parameters(defaults), weather=weather,
+                replays=replays)
 
 
 @pytest.mark.timeout(120)
@@ -150,7 +166,7 @@ def test_summary_equals_an_independent_physics_plan(demo_run):
     out_dir, _, _ = demo_run
     summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
     for route_id, models in ALL_CASES.items():
-        expected = _independent_plan(route_id)
+        expected = _independent_plan(route_id, out_dir=out_dir)
         case = summary['cases'][route_id]
         for result in expected.models:
             entry = case['models'][result.earth_model]
@@ -189,13 +205,13 @@ def _printed_rows(text, first_cell):
 @pytest.mark.timeout(120)
 def test_printed_pairs_equal_an_independent_physics_plan(demo_run):
     """Both pairs against rotating_sphere are printed per case, with the physics' numbers."""
-    _, completed, _ = demo_run
+    out_dir, completed, _ = demo_run
     for reference, other in SHOWN_PAIRS:
         rows = _printed_rows(completed.stdout, f'{other} - {reference}')
         assert len(rows) == len(EARTH_MODEL_CASES), (reference, other, rows)
         for row, route_id in zip(rows, EARTH_MODEL_CASES):
             expected = {(c.reference_model, c.other_model): c
-                        for c in _independent_plan(route_id).comparisons}
+                        for c in _independent_plan(route_id, out_dir=out_dir).comparisons}
             c = expected[(reference, other)]
             assert row == [f'{c.flight_time_difference_s:+.2f}', f'{c.fuel_difference_kg:+.2f}',
                            f'{c.arrival_separation_m:.1f}', f'{c.max_track_separation_m:.1f}',
@@ -205,7 +221,7 @@ def test_printed_pairs_equal_an_independent_physics_plan(demo_run):
         assert float(row[2]) < 1.0 and float(row[4]) > 0.1 and float(row[1]) > 0.0, row
     assert _printed_rows(completed.stdout, 'sphere - flat') == []
     for model in MODELS:
-        assert len(_printed_rows(completed.stdout, model)) == 3  # two cases and the wind table
+        assert len(_printed_rows(completed.stdout, model)) == len(EARTH_MODEL_CASES) + 1  # + air
 
 
 @pytest.mark.timeout(120)

@@ -6,12 +6,15 @@ What the demo plans: its cases, the Earth models, the pairs it compares and the 
 Every case is one PlanRoute request through the service; the fields a case does not name are
 the node's defaults (Zagreb-London, B747, 11000 m, Mach 0.9). Three groups:
 
-- ``earth models``: the seed's question. Zagreb-London calm and in a constant westerly of
+- ``earth models``: the seed's question. Zagreb-London calm, in a constant westerly of
   40 m/s (air moving toward the east, wind_mps.x = +40), a typical jet-stream wind at 11 km
   over Europe in winter: on this west-north-west route mostly a headwind (about 33 m/s) with
   a crosswind from the south-west (about 22 m/s), so a longer flight, more fuel, and a heading
-  that differs from the course. Every Earth model, in request order; the planner compares
-  every pair (the earlier one is the reference) and the tables show ``SHOWN_PAIRS``.
+  that differs from the course; and through a forecast field (GRIB2) that the demo writes: a
+  synthetic 75 m/s polar-front jet at 250 hPa meandering over the North Atlantic and Europe,
+  six levels, two times (``weather.synthetic``). Every Earth model, in request order; the
+  planner compares every pair (the earlier one is the reference) and the tables show
+  ``SHOWN_PAIRS``.
 - ``aircraft``: the seed's B747 beside two OpenAP types on Zagreb-London and across the
   Atlantic, on the most complete model (rotating WGS-84 ellipsoid), each at its own typical
   cruise.
@@ -29,6 +32,8 @@ FLEET_MODEL = 'rotating_ellipsoid'
 #: The wind case's constant wind (see the module docstring), m/s toward east and north.
 WIND_EAST_MPS = 40.0
 WIND_NORTH_MPS = 0.0
+#: The forecast field the demo writes into its weather directory, and its id in requests.
+WEATHER_ID = 'jet_stream.grib2'
 #: London Heathrow and New York JFK, aerodrome reference points (deg).
 HEATHROW_DEG = (51.4700, -0.4543)
 KENNEDY_DEG = (40.6413, -73.7781)
@@ -77,10 +82,14 @@ EARTH_MODEL_GROUP = 'earth models'
 AIRCRAFT_GROUP = 'aircraft'
 CALM_CASE = 'zagreb_london'
 WIND_CASE = 'zagreb_london_wind'
+WEATHER_CASE = 'zagreb_london_jet_stream'
+#: The cases whose air differs from the calm ISA, each compared with the calm case.
+AIR_CASES = (WIND_CASE, WEATHER_CASE)
 CASES = (
     Case(CALM_CASE, EARTH_MODEL_GROUP, figure_prefix=''),
     Case(WIND_CASE, EARTH_MODEL_GROUP,
          {'wind_mps.x': WIND_EAST_MPS, 'wind_mps.y': WIND_NORTH_MPS}, figure_prefix='wind_'),
+    Case(WEATHER_CASE, EARTH_MODEL_GROUP, {'weather_id': WEATHER_ID}, figure_prefix='jet_'),
 ) + tuple(
     Case(f'{aircraft}_{route}', AIRCRAFT_GROUP, {'aircraft': aircraft, **fields},
          (FLEET_MODEL,))

@@ -45,6 +45,8 @@ def figure_title(response, case):
     east, north = case.wind_mps()
     wind = 'no wind' if not east and not north else (
         f'wind {east:g} m/s from the west' if not north else f'wind ({east:+g}, {north:+g}) m/s')
+    if 'weather_id' in case.fields:
+        wind = f'through {case.fields["weather_id"]}'
     return (f'{case.route_id}, {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
             f'Mach {summary.mach:g}, {wind}')
 

@@ -19,7 +19,7 @@ import traceback
 
 from cruise_planner import interface
 from cruise_planner.demo import DemoError
-from cruise_planner.demo.cases import CASES
+from cruise_planner.demo.cases import CASES, WEATHER_ID
 from cruise_planner.demo.progress import Progress, say
 from cruise_planner.testing.processes import ProcessExited, wait_until
 
@@ -74,14 +74,21 @@ def _shown(path):
 def prepare_out(out_dir):
     """Create out_dir; remove what an earlier demo left in it (bag/, figures/, logs/...)."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    for name in ('bag', 'figures', 'logs'):
+    for name in ('bag', 'figures', 'logs', 'weather'):
         shutil.rmtree(out_dir / name, ignore_errors=True)
     for name in ('summary.md', 'summary.json', 'responses.json'):
         (out_dir / name).unlink(missing_ok=True)
     (out_dir / 'logs').mkdir()
 
 
-def start_nodes(processes, domain_id, params_file, bag_dir, log_dir):
+def write_weather(weather_dir):
+    """Write the demo's forecast field (the synthetic jet stream, GRIB2) into weather_dir."""
+    from cruise_planner.weather.synthetic import write_jet_stream_file
+    weather_dir.mkdir(parents=True, exist_ok=True)
+    return Path(write_jet_stream_file(str(weather_dir / WEATHER_ID)))
+
+
+def start_nodes(processes, domain_id, params_file, bag_dir, log_dir, weather_dir):
     """Start planner_node and logger_node, appending each to processes as it starts."""
     from cruise_planner.testing.environment import ros_environment
     from cruise_planner.testing.processes import start_logger, start_planner
@@ -91,7 +98,8 @@ def start_nodes(processes, domain_id, params_file, bag_dir, log_dir):
     # it the plans published in between.
     depth = sum(len(case.models) for case in CASES)
     processes.append(start_planner(env, log_dir / 'planner_node.log',
-                                   '-p', f'history_depth:={depth}', params_file=params_file))
+                                   '-p', f'history_depth:={depth}',
+                                   '-p', f'weather_dir:={weather_dir}', params_file=params_file))
     processes.append(start_logger(env, log_dir / 'logger_node.log', bag_dir,
                                   params_file=params_file))
 
@@ -142,6 +150,8 @@ def describe(case):
                      f'{case.fields["destination.longitude"]:g})')
     if east or north:
         parts.append(f'wind x={east:+g} y={north:+g} m/s')
+    if 'weather_id' in case.fields:
+        parts.append(f'through {case.fields["weather_id"]}')
     return ', '.join(parts + [', '.join(case.models)])
 
 
@@ -166,16 +176,20 @@ def run(arguments, domain_id):
     progress = Progress()
     out_dir = Path(arguments.out).resolve()
     bag_dir, figure_dir, log_dir = out_dir / 'bag', out_dir / 'figures', out_dir / 'logs'
+    weather_dir = out_dir / 'weather'
     params_file = Path(arguments.params_file or planner_params_file()).resolve()
     if not params_file.is_file():
         raise DemoError(f'parameters file {params_file} not found')
     prepare_out(out_dir)
     timings = {}
     processes, client, responses, ready, bad = [], None, {}, False, []
+    with progress.stage('writing the forecast field (synthetic jet stream, GRIB2)') as stage:
+        weather_file = write_weather(weather_dir)
+        stage.note = f': {_shown(weather_file)}'
     try:
         with progress.stage(f'starting planner_node and logger_node (ROS_DOMAIN_ID='
                             f'{domain_id}, localhost discovery)') as stage:
-            start_nodes(processes, domain_id, params_file, bag_dir, log_dir)
+            start_nodes(processes, domain_id, params_file, bag_dir, log_dir, weather_dir)
             from cruise_planner.demo import figures  # matplotlib loads while the nodes start
             client = PlanRouteClient(domain_id, 'cruise_demo', action=False)
             wait_ready(client, processes, stage.tick)

@@ -14,8 +14,17 @@ import math
 import os
 
 from cruise_planner.demo.cases import (
-    AIRCRAFT_GROUP, CALM_CASE, CASES, cases_of, EARTH_MODEL_GROUP, FLEET_MODEL, MODELS,
-    SHOWN_PAIRS, WIND_CASE)
+    AIR_CASES, AIRCRAFT_GROUP, CALM_CASE, CASES, cases_of, EARTH_MODEL_GROUP, FLEET_MODEL,
+    MODELS, SHOWN_PAIRS, WEATHER_CASE, WEATHER_ID, WIND_CASE)
+
+#: What each case's air is, for the tables.
+AIR_TEXT = {
+    WIND_CASE: 'constant westerly jet-stream wind: 40 m/s toward the east (wind_mps.x = +40), '
+               'mostly a headwind on Zagreb-London',
+    WEATHER_CASE: f'through the forecast field {WEATHER_ID}: a synthetic 75 m/s jet at '
+                  '250 hPa meandering over the North Atlantic and Europe, 150-500 hPa, '
+                  '2017-10-18 12Z and 18Z (GRIB2), departing at its first time',
+}
 
 #: Summary fields shown in the table: (key, header, unit conversion, format).
 TABLE_COLUMNS = (
@@ -26,6 +35,7 @@ TABLE_COLUMNS = (
     ('arrival_miss_m', 'arrival miss [m]', 1.0, '{:.3f}'),
     ('max_abs_cross_track_m', 'max cross-track [m]', 1.0, '{:.3f}'),
     ('mean_bank_angle_rad', 'mean bank [deg]', 180.0 / math.pi, '{:+.4f}'),
+    ('mean_wind_component_mps', 'mean wind [m/s]', 1.0, '{:+.1f}'),
 )
 COMPARISON_COLUMNS = (
     ('flight_time_difference_s', 'flight time [s]', 1.0, '{:+.2f}'),
@@ -96,14 +106,13 @@ def summary_data(responses, replays, figures, out_dir, bag_dir, csvs, timings):
     ``replays`` is {route: RoutePlan} of the in-process replays (demo.replays.fly).
     """
     cases = {case.route_id: _case_data(case, responses[case.route_id]) for case in CASES}
-    calm, windy = cases[CALM_CASE]['models'], cases[WIND_CASE]['models']
-    wind_effect = {name: {
-        'flight_time_difference_s': windy[name]['flight_time_s'] - calm[name]['flight_time_s'],
-        'fuel_difference_kg': windy[name]['fuel_burned_kg'] - calm[name]['fuel_burned_kg']}
-        for name in calm if name in windy}
-    return {'cases': cases, 'wind_effect': wind_effect,
-            'wind_case': 'constant westerly jet-stream wind: 40 m/s toward the east '
-                         '(wind_mps.x = +40), mostly a headwind on Zagreb-London',
+    calm = cases[CALM_CASE]['models']
+    air_effect = {case: {name: {
+        'flight_time_difference_s': other[name]['flight_time_s'] - calm[name]['flight_time_s'],
+        'fuel_difference_kg': other[name]['fuel_burned_kg'] - calm[name]['fuel_burned_kg']}
+        for name in calm if name in other}
+        for case, other in ((case, cases[case]['models']) for case in AIR_CASES)}
+    return {'cases': cases, 'air_effect': air_effect, 'air_cases': dict(AIR_TEXT),
             'shown_pairs': {pair_name({'reference_model': reference, 'other_model': other}):
                             meaning for (reference, other), meaning in SHOWN_PAIRS.items()},
             'replays': {route: {replay.model: {key: getattr(replay, key) for key, *_ in
@@ -141,6 +150,8 @@ def _earth_model_sections(data):
         wind_text = ('no wind' if not wind['x_east'] and not wind['y_north'] else
                      f"constant wind x = {wind['x_east']:+g} m/s (east), "
                      f"y = {wind['y_north']:+g} m/s (north)")
+        if 'weather_id' in entry['fields']:
+            wind_text = f"through the forecast field {entry['fields']['weather_id']}"
         lines += [f'## {case.route_id}: {first["aircraft"].upper()}, '
                   f'{first["cruise_altitude_m"]:g} m, Mach {first["mach"]:g}, '
                   f'{first["initial_mass_kg"]:g} kg, {wind_text}', '',
@@ -150,12 +161,17 @@ def _earth_model_sections(data):
         if rows:
             lines += ['Differences between the models (other minus reference):', '',
                       _table(rows, COMPARISON_COLUMNS, 'models'), '']
-    lines += ['## Effect of the wind (wind case minus no wind)', '',
-              '| model | flight time [s] | fuel [kg] |', '|---|---:|---:|']
-    for name, effect in data['wind_effect'].items():
-        lines.append(f"| {name} | {effect['flight_time_difference_s']:+.1f} | "
-                     f"{effect['fuel_difference_kg']:+.1f} |")
-    return lines + ['', f"Wind case: {data['wind_case']}.", '']
+    effects = data['air_effect']
+    header = ' | '.join(f'{case} time [s] | {case} fuel [kg]' for case in effects)
+    lines += ['## Effect of the air (each case minus the calm one)', '',
+              f'| model | {header} |', '|---|' + '---:|---:|' * len(effects)]
+    for name in data['cases'][CALM_CASE]['models']:
+        cells = [f"{effect[name]['flight_time_difference_s']:+.1f} | "
+                 f"{effect[name]['fuel_difference_kg']:+.1f}" for effect in effects.values()]
+        lines.append(f"| {name} | {' | '.join(cells)} |")
+    lines.append('')
+    lines += [f'- {case}: {text}.' for case, text in data['air_cases'].items()]
+    return lines + ['']
 
 
 def _aircraft_section(data):
