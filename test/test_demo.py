@@ -26,7 +26,7 @@ ALL_PAIRS = (('flat', 'sphere'), ('flat', 'rotating_sphere'), ('sphere', 'rotati
 #: The pairs the printed tables show: both against rotating_sphere (the seed's question).
 SHOWN_PAIRS = (('flat', 'rotating_sphere'), ('sphere', 'rotating_sphere'))
 #: Summary fields that depend on the run, not on the request.
-RUN_DEPENDENT = ('compute_time_s', 'header')
+RUN_DEPENDENT = ('compute_time_s', 'planning_time', 'header')
 
 
 def _run_demo(out_dir, *extra, timeout_s=90):

@@ -17,7 +17,7 @@ and what they save is in docs/design-notes.md.
 import array
 import struct
 
-from builtin_interfaces.msg import Time
+from builtin_interfaces.msg import Duration, Time
 from cruise_planner.interface import ErrorCode
 from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.resolver import RequestInputs
@@ -33,7 +33,7 @@ HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad',
                   'bank_angle_rad')
 
 #: RouteSummary.msg fields not copied one-to-one from physics.Summary.
-_SUMMARY_SPECIAL = ('header', 'route_id', 'arrival')
+_SUMMARY_SPECIAL = ('header', 'route_id', 'arrival', 'planning_time')
 
 
 def float_array(values):
@@ -71,6 +71,17 @@ def to_inputs(request) -> RequestInputs:
         integrator=given(request.integrator))
 
 
+def duration_msg(seconds):
+    """Return a builtin_interfaces/Duration of a non-negative time in seconds (to the ns)."""
+    sec, nanosec = divmod(max(0, round(float(seconds) * 1e9)), 1_000_000_000)
+    return Duration(sec=int(sec), nanosec=int(nanosec))
+
+
+def duration_ns(duration):
+    """Return a builtin_interfaces/Duration in nanoseconds (an int)."""
+    return int(duration.sec) * 1_000_000_000 + int(duration.nanosec)
+
+
 def make_header(stamp=None, frame_id=''):
     """Return a std_msgs/Header with the given builtin_interfaces/Time stamp and frame."""
     return Header(stamp=stamp if stamp is not None else Time(), frame_id=frame_id)
@@ -98,6 +109,7 @@ def summary_msg(summary, route_id, header):
     msg.arrival = GeoPoint(latitude=float(summary.arrival_latitude_deg),
                            longitude=float(summary.arrival_longitude_deg),
                            altitude=float(summary.arrival_altitude_m))
+    msg.planning_time = duration_msg(summary.compute_time_s)
     for name, kind in RouteSummary.get_fields_and_field_types().items():
         if name in _SUMMARY_SPECIAL:
             continue

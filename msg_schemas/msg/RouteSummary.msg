@@ -54,3 +54,5 @@ string integrator
 uint32 step_count
 # Wall-clock time spent planning this flight [s].
 float64 compute_time_s
+# The same time as a builtin_interfaces/Duration.
+builtin_interfaces/Duration planning_time

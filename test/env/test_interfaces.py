@@ -41,6 +41,7 @@ ROUTE_SUMMARY = {
     'mean_drag_coefficient': 'double', 'mean_airspeed_mps': 'double',
     'mean_ground_speed_mps': 'double', 'max_thrust_fraction': 'double',
     'integrator': 'string', 'step_count': 'uint32', 'compute_time_s': 'double',
+    'planning_time': 'builtin_interfaces/Duration',
 }
 MODEL_COMPARISON = {
     'reference_model': 'string', 'other_model': 'string',
@@ -60,13 +61,14 @@ PLAN_RESPONSE = {
     'trajectories': 'sequence<cruise_planner_msgs/Trajectory>',
     'summaries': 'sequence<cruise_planner_msgs/RouteSummary>',
     'comparisons': 'sequence<cruise_planner_msgs/ModelComparison>',
+    'planning_time': 'builtin_interfaces/Duration',
 }
 PLAN_FEEDBACK = {
     'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
     'distance_to_go_m': 'double',
 }
 ERROR_CODES = {'NONE': 0, 'INVALID_REQUEST': 1, 'INFEASIBLE': 2, 'BUSY': 3, 'CANCELED': 4,
-               'INTERNAL': 5}
+               'INTERNAL': 5, 'INACTIVE': 6}
 
 
 def fields(msg_type):

@@ -142,8 +142,21 @@ def test_summary_message_has_every_summary_figure(zagreb_london_plan):
     assert (msg.arrival.latitude, msg.arrival.longitude, msg.arrival.altitude) == (
         summary.arrival_latitude_deg, summary.arrival_longitude_deg, summary.arrival_altitude_m)
     for name in RouteSummary.get_fields_and_field_types():
-        if name not in ('header', 'route_id', 'arrival'):
+        if name not in ('header', 'route_id', 'arrival', 'planning_time'):
             assert getattr(msg, name) == getattr(summary, name), name
+    # planning_time is compute_time_s to the nanosecond.
+    nanoseconds = msg.planning_time.sec * 10**9 + msg.planning_time.nanosec
+    assert msg.planning_time.nanosec < 10**9
+    assert abs(nanoseconds - summary.compute_time_s * 1e9) <= 0.5 + 1e-6 * summary.compute_time_s
+
+
+@pytest.mark.parametrize('seconds, sec, nanosec', [
+    (0.0, 0, 0), (1.5, 1, 500_000_000), (2.000000001, 2, 1), (0.9999999996, 1, 0),
+    (12345.678901234, 12345, 678_901_234), (-0.25, 0, 0)])
+def test_duration_message_of_seconds(seconds, sec, nanosec):
+    duration = convert.duration_msg(seconds)
+    assert (duration.sec, duration.nanosec) == (sec, nanosec)
+    assert convert.duration_ns(duration) == sec * 10**9 + nanosec
 
 
 def test_result_holds_models_in_request_order(zagreb_london_plan):

@@ -69,7 +69,7 @@ def reference():
 def assert_summary_equal(msg, summary):
     """All figures equal (compute time aside); arrival from the summary's arrival fields."""
     for name in RouteSummary.get_fields_and_field_types():
-        if name in ('header', 'route_id', 'arrival', 'compute_time_s'):
+        if name in ('header', 'route_id', 'arrival', 'compute_time_s', 'planning_time'):
             continue
         assert getattr(msg, name) == getattr(summary, name), name
     assert (msg.arrival.latitude, msg.arrival.longitude, msg.arrival.altitude) == (

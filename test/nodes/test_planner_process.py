@@ -181,7 +181,7 @@ def test_mach_zero_means_the_default_mach(client):
 
 def comparable_summary(msg):
     return {name: getattr(msg, name) for name in RouteSummary.get_fields_and_field_types()
-            if name not in ('header', 'compute_time_s')}
+            if name not in ('header', 'compute_time_s', 'planning_time')}
 
 
 def test_action_feedback_grows_and_result_equals_service(client):
