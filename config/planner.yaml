@@ -15,3 +15,6 @@ cruise_planner:
     history_depth: 10
     path_frame_id: route_enu
     path_max_poses: 2000              # nav_msgs/Path per model thinned to this many poses; 0 = all
+    managed: false                    # true: a lifecycle node, started unconfigured
+    deactivate_timeout_s: 30.0        # deactivate waits this long for running plans, then cancels
+    diagnostics_window: 100           # /diagnostics: last N requests (share rejected) and plans (latency)

@@ -1,12 +1,13 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The ROS interface of cruise_planner in one place: names, QoS profiles and error codes.
+The ROS interface of cruise_planner in one place: names, QoS profiles, codes, diagnostics keys.
 
-Every node, topic, service and action name, every QoS profile and every error code a client
-sees is written here and nowhere else; nodes, the recorder, the harness, the demo and the
-benchmarks import them. Importing this module loads no ROS library: the QoS functions import
-rclpy when called, so recording and plotting code can use the names without rclpy.
+Every node, topic, service, action and parameter name a client relies on, every QoS profile,
+every error code and every diagnostics key is written here and nowhere else; nodes, the
+recorder, the harness, the demo and the benchmarks import them. Importing this module loads no
+ROS library: the QoS functions import rclpy when called, so recording and plotting code can use
+the names without rclpy.
 
 The planner creates its endpoints with private names (``~/plan_route``): they live under the
 planner node's name, and :func:`planner_endpoint` gives their full names for a planner node of
@@ -59,6 +60,11 @@ def path_topic(earth_model):
     return f'{PATH_TOPIC_PREFIX}/{earth_model}'
 
 
+#: Parameter of planner_node: true makes it a managed (lifecycle) node, started unconfigured
+#: and driven through ``~/change_state`` (lifecycle_msgs); false (config/planner.yaml) serves
+#: at once.
+MANAGED_PARAMETER = 'managed'
+
 #: Full names for the planner under its default node name.
 PLAN_ROUTE_SERVICE_NAME = planner_endpoint(PLAN_ROUTE_SERVICE)
 PLAN_ROUTE_ACTION_NAME = planner_endpoint(PLAN_ROUTE_ACTION)
@@ -82,12 +88,80 @@ class ErrorCode(enum.IntEnum):
     BUSY = 3
     CANCELED = 4
     INTERNAL = 5
+    INACTIVE = 6
 
 
 def error_code_of(error):
     """Return the ErrorCode for an exception: its outcome's code, INTERNAL for anything else."""
     name = getattr(type(error), 'code', None)
     return ErrorCode[name] if name in ErrorCode.__members__ else ErrorCode.INTERNAL
+
+
+# --- diagnostics ---------------------------------------------------------------------------
+# Both nodes publish one diagnostic_msgs/DiagnosticStatus each on the standard topic, named
+# ``<node name>: <task>`` as diagnostic_updater does, with these keys (diagnostic_msgs/KeyValue;
+# values are text: integers, seconds with 9 decimals, paths).
+
+#: The standard topic of diagnostic_msgs/DiagnosticArray, and how often the nodes publish.
+DIAGNOSTICS_TOPIC = '/diagnostics'
+DIAGNOSTICS_PERIOD_S = 1.0
+PLANNER_DIAGNOSTIC_TASK = 'planning'
+LOGGER_DIAGNOSTIC_TASK = 'recording'
+
+
+class PlannerDiagnosticKey:
+    """Keys of the planner's diagnostic values."""
+
+    #: Lifecycle state label (unconfigured, inactive, active, ...); 'active' when unmanaged.
+    STATE = 'state'
+    MANAGED = 'managed'
+    #: Requests answered (service requests and action goals, refusals included).
+    REQUESTS = 'requests'
+    #: Requests answered with a plan (success).
+    PLANS_SERVED = 'plans_served'
+    #: Prefix of the failure counts by code: ``failures_invalid_request``, ... (one per
+    #: ErrorCode other than NONE, BUSY and INACTIVE).
+    FAILURES_PREFIX = 'failures_'
+    #: Requests refused because max_concurrent_requests plans were running (BUSY answers and
+    #: rejected goals), and because the node was not active (INACTIVE answers, rejected goals).
+    BUSY_REJECTIONS = 'busy_rejections'
+    INACTIVE_REJECTIONS = 'inactive_rejections'
+    #: Plans running now (including accepted goals about to start).
+    ACTIVE_PLANS = 'active_plans'
+    #: The window: the last N requests (for the rejected share) and the last N plans served
+    #: (for the latency percentiles: their planning_time).
+    WINDOW = 'window'
+    REJECTED_IN_WINDOW = 'rejected_in_window'
+    LATENCY_SAMPLES = 'latency_samples'
+    LATENCY_P50_S = 'latency_p50_s'
+    LATENCY_P95_S = 'latency_p95_s'
+
+
+class LoggerDiagnosticKey:
+    """Keys of the logger's diagnostic values."""
+
+    MESSAGES_RECORDED = 'messages_recorded'
+    #: Serialized (CDR) bytes of the recorded messages.
+    BYTES_RECORDED = 'bytes_recorded'
+    #: Received messages not yet written (queued, or kept for retrying after an error).
+    MESSAGES_PENDING = 'messages_pending'
+    MESSAGES_DROPPED = 'messages_dropped'
+    #: The recording directory (the rosbag2 bag) written to now.
+    BAG = 'bag'
+    FREE_DISK_BYTES = 'free_disk_bytes'
+    #: The last bag or CSV write error (path and errno), empty if there was none.
+    LAST_WRITE_ERROR = 'last_write_error'
+
+
+def failure_key(code):
+    """Return the diagnostic key of the failure count of an ErrorCode."""
+    return f'{PlannerDiagnosticKey.FAILURES_PREFIX}{ErrorCode(code).name.lower()}'
+
+
+#: Error codes counted as failures (the others: NONE is a plan served, BUSY and INACTIVE are
+#: refusals counted on their own).
+FAILURE_CODES = tuple(code for code in ErrorCode
+                      if code not in (ErrorCode.NONE, ErrorCode.BUSY, ErrorCode.INACTIVE))
 
 
 # --- QoS ----------------------------------------------------------------------------------
@@ -126,6 +200,11 @@ def plan_topic_qos(depth=PLAN_TOPIC_DEPTH):
 def service_qos(depth=SERVICE_QUEUE_DEPTH):
     """Return the rclpy QoS profile of the planning service, the action and their clients."""
     return _profile(_SERVICE_POLICIES, depth)
+
+
+def diagnostics_qos():
+    """Return the QoS of /diagnostics: reliable, volatile, keep last 10 (the ROS default)."""
+    return _profile(('KEEP_LAST', 'RELIABLE', 'VOLATILE'), 10)
 
 
 def plan_topic_policies():

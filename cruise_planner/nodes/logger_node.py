@@ -26,6 +26,10 @@ Contract:
   running. A split that could not be written stays queued and is retried every
   ``RETRY_INTERVAL_S``, up to ``MAX_PENDING_BYTES`` (beyond that the oldest messages are
   dropped, with an error); a CSV that could not be written is logged and skipped.
+- ``/diagnostics`` (1 Hz): messages and bytes recorded, pending and dropped, the bag, the free
+  disk space and the last write error; ERROR while the bag cannot be written (the directory
+  is checked at every report, so a directory that becomes unwritable shows before a write
+  fails), WARN while the last CSV failed (:mod:`cruise_planner.nodes.diagnostics`).
 
 Measurements behind these numbers: docs/design-notes.md, "Recording".
 """
@@ -34,18 +38,23 @@ import datetime
 import errno
 import os
 from pathlib import Path
+import socket
 import struct
 import threading
 import time
 
 from cruise_planner import interface
 from cruise_planner.interface import plan_topic_qos
+from cruise_planner.nodes.diagnostics import diagnostic_array, logger_status, LoggerHealth
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.recording.bag_writer import bag_qos, BagWriteError, BagWriter
 from cruise_planner.recording.csv_export import TrajectoryCsvExport
+from cruise_planner.recording.disk import directory_problem, free_disk_bytes
 from cruise_planner.recording.typestore import build_typestore
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.exceptions import InvalidTopicNameException, ParameterException
 from rclpy.node import Node
 from rclpy.validate_full_topic_name import validate_full_topic_name
@@ -167,7 +176,12 @@ class CruiseLogger(Node):
         self._subs = {}
         self._bags = {}
         self.recorded = 0         # messages in written splits
+        self.recorded_bytes = 0   # their serialized bytes
         self.dropped = 0
+        # What went wrong last (for /diagnostics), under self._lock.
+        self._last_write_error = ''
+        self._bag_error = None    # the error of the last split while it is being retried
+        self._csv_failing = False
         self.add_on_set_parameters_callback(self._validate_parameters)
         try:
             self.declare_parameter('output_dir', '', ParameterDescriptor(
@@ -201,6 +215,7 @@ class CruiseLogger(Node):
         self._check_output_dir()
         self._thread = threading.Thread(target=self._writer_loop, name='bag_writer', daemon=True)
         self._thread.start()
+        self._start_diagnostics()
         self.get_logger().info(
             f'recording {", ".join(self._subs)} to {self._output_dir} '
             f'(csv: {"on" if self._write_csv else "off"})')
@@ -346,6 +361,8 @@ class CruiseLogger(Node):
                 if failing:
                     self.get_logger().info(f'writing to {output_dir} works again')
                 failing = False
+                with self._lock:
+                    self._bag_error = None
                 continue
             failing = True
             with self._lock:
@@ -366,14 +383,18 @@ class CruiseLogger(Node):
         try:
             bag.write_split([m[:4] for m in batch])
         except (OSError, BagWriteError) as error:
+            text = f'cannot write bag split in {output_dir}: {describe_os_error(error)}'
+            with self._lock:
+                self._bag_error = self._last_write_error = text
             if report:
                 self.get_logger().error(
-                    f'cannot write bag split in {output_dir}: {describe_os_error(error)}; '
-                    f'{len(batch)} message(s) kept, retrying every {RETRY_INTERVAL_S} s')
+                    f'{text}; {len(batch)} message(s) kept, retrying every {RETRY_INTERVAL_S} s')
             return False
         finally:
             self._log_notes(bag)
-        self.recorded += len(batch)
+        with self._lock:
+            self.recorded += len(batch)
+            self.recorded_bytes += sum(len(m[3]) for m in batch)
         if self._write_csv:
             trajectory_type = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
             for _, msgtype, _, data, *_ in batch:
@@ -389,11 +410,15 @@ class CruiseLogger(Node):
     def _write_trajectory_csv(self, output_dir, data):
         try:
             self._csv.write(output_dir, data)
-        except OSError as error:
-            self.get_logger().error(f'cannot write CSV in {output_dir}: '
-                                    f'{describe_os_error(error)} (the trajectory is in the bag)')
-        except ValueError as error:
-            self.get_logger().error(f'cannot write CSV in {output_dir}: {error}')
+        except (OSError, ValueError) as error:
+            text = (f'cannot write CSV in {output_dir}: '
+                    f'{describe_os_error(error) if isinstance(error, OSError) else error}')
+            with self._lock:
+                self._last_write_error, self._csv_failing = text, True
+            self.get_logger().error(f'{text} (the trajectory is in the bag)')
+        else:
+            with self._lock:
+                self._csv_failing = False
 
     def _requeue(self, batch):
         """Put a failed batch back in front of the queue; drop the oldest beyond the cap."""
@@ -413,6 +438,41 @@ class CruiseLogger(Node):
             self.get_logger().error(
                 f'{len(self._queue)} received message(s) could not be written to '
                 f'{self._output_dir} and are lost')
+
+    # Diagnostics ----------------------------------------------------------------------
+
+    def _start_diagnostics(self):
+        self._hardware_id = socket.gethostname()
+        self._diagnostics_name = self.get_fully_qualified_name().lstrip('/')
+        self._diagnostics_pub = self.create_publisher(
+            DiagnosticArray, interface.DIAGNOSTICS_TOPIC, interface.diagnostics_qos())
+        self._diagnostics_timer = self.create_timer(
+            interface.DIAGNOSTICS_PERIOD_S, self._publish_diagnostics,
+            callback_group=MutuallyExclusiveCallbackGroup())
+
+    def health(self):
+        """Return the recording's health now (LoggerHealth), the directory checked now."""
+        with self._lock:
+            output_dir = self._output_dir
+            figures = {
+                'messages_recorded': self.recorded, 'bytes_recorded': self.recorded_bytes,
+                'messages_pending': len(self._queue), 'messages_dropped': self.dropped,
+                'last_write_error': self._last_write_error, 'csv_failing': self._csv_failing}
+            bag_error = self._bag_error
+        problem = directory_problem(output_dir)
+        bag_problem = (f'output directory not writable: {describe_os_error(problem)}'
+                       if problem is not None else bag_error)
+        return LoggerHealth(bag=str(output_dir), free_disk_bytes=free_disk_bytes(output_dir),
+                            bag_problem=bag_problem, **figures)
+
+    def _publish_diagnostics(self):
+        try:
+            # Stamped before the figures are taken: they count every write before it.
+            stamp = self.get_clock().now().to_msg()
+            status = logger_status(self._diagnostics_name, self._hardware_id, self.health())
+            self._diagnostics_pub.publish(diagnostic_array(stamp, status))
+        except Exception as error:  # noqa: B902 - the node must never die of diagnostics
+            self.get_logger().error(f'diagnostics: {error!r}')
 
     def close(self):
         """Write every queued message, stop the writer thread (called after spinning stops)."""

@@ -11,24 +11,38 @@ Interfaces (``~`` is ``/cruise_planner``):
   cancelling stops the integration at the next chunk of samples;
 - topics ``~/trajectory``, ``~/heading``, ``~/summary`` (one message per requested model per
   plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
-  (``interface.plan_topic_qos``) so that late subscribers get the latest plans.
+  (``interface.plan_topic_qos``) so that late subscribers get the latest plans;
+- ``/diagnostics`` (diagnostic_msgs/DiagnosticArray, 1 Hz, every lifecycle state): answers
+  by outcome and the latency of the last plans (:mod:`cruise_planner.nodes.diagnostics`).
+
+Lifecycle: with ``managed:=true`` the node is a managed node (rclpy.lifecycle), driven
+through ``~/change_state`` and ``~/get_state`` (lifecycle_msgs) like nav2's servers; a
+transition not available in the current state is answered success=false
+(:mod:`cruise_planner.nodes.lifecycle`). Configure loads the configuration and creates the
+endpoints; in every state but active, service requests are answered INACTIVE and goals
+rejected; deactivate waits up to ``deactivate_timeout_s`` for the running plans (then cancels
+them). Without it (the default) the node configures and activates itself at start.
 
 Concurrency: the service and the action share one reentrant callback group, so under the
 MultiThreadedExecutor of spin.run_node a long plan does not block a short one (the compiled
-kernels release the GIL). At most ``max_concurrent_requests`` plans run at once; past that a
-request is answered at once with BUSY. The executor has more threads than the largest allowed
-cap, so a BUSY answer (and parameter services, cancel requests) never waits for a plan.
+kernels release the GIL). At most ``max_concurrent_requests`` plans run at once
+(:mod:`cruise_planner.nodes.plan_slots`); past that a service request is answered at once
+with BUSY and an action goal is rejected in its goal callback. The executor has more threads
+than the largest allowed cap, so a BUSY answer (and parameter services, cancel requests) never
+waits for a plan.
 
 Robustness: every exception inside a callback becomes success=false with INTERNAL and is
 logged; nothing propagates into the executor. The service and the action's services queue up
 to ``interface.SERVICE_QUEUE_DEPTH`` requests. Parameters (declared with the values of
 config/planner.yaml) are range-checked by their descriptors and checked for meaning (known
-aircraft, route, models, integrator) by an on-set callback, at start (bad values: exit code 2)
-and when set at run time (rejected with a reason, the old value kept).
+aircraft, route, models, integrator) by an on-set callback and on configure, at start
+(unmanaged, bad values: exit code 2; managed: configure fails) and when set at run time
+(rejected with a reason, the old value kept).
 """
 
 import gc
 import os
+import socket
 import sys
 import threading
 import time
@@ -38,6 +52,9 @@ from cruise_planner import config
 from cruise_planner import interface
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
+from cruise_planner.nodes.diagnostics import diagnostic_array, planner_status, PlannerStatistics
+from cruise_planner.nodes.lifecycle import guard_change_state
+from cruise_planner.nodes.plan_slots import Admission, PlanSlots
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.physics import (
     MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
@@ -48,14 +65,16 @@ from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_requ
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
+from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Path
 import numpy as np
 from rcl_interfaces.msg import (
     FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult)
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
-from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
+from rclpy.lifecycle import LifecycleNodeMixin, TransitionCallbackReturn
 from rclpy.node import Node
 import yaml
 
@@ -66,6 +85,8 @@ SPARE_THREADS = 4
 FEEDBACK_PERIOD_S = 0.005
 #: How long a finished goal's result is kept for a late get_result call [s].
 RESULT_TIMEOUT_S = 60
+#: How long a deactivation waits for plans it cancelled (past deactivate_timeout_s) [s].
+CANCEL_WAIT_S = 5.0
 LOG_ID_LENGTH = 40
 
 
@@ -120,6 +141,15 @@ PARAMETERS = (
     ('path_max_poses', _int(
         'Most poses per published nav_msgs/Path (evenly thinned, ends kept); 0 = every '
         'sample', 0, 1000000)),
+    (interface.MANAGED_PARAMETER, ParameterDescriptor(
+        description='Run as a managed (lifecycle) node: start unconfigured, then configure '
+                    'and activate through ~/change_state', read_only=True)),
+    ('deactivate_timeout_s', _float(
+        'How long deactivate and shutdown wait for running plans to finish before cancelling '
+        'them [s]', 0.0, 3600.0)),
+    ('diagnostics_window', _int(
+        'Requests (share rejected) and plans served (latency p50/p95) counted in the '
+        '/diagnostics window', 1, 100000, read_only=True)),
 )
 
 
@@ -127,77 +157,251 @@ def _shorten(text, limit=LOG_ID_LENGTH):
     return text if len(text) <= limit else f'{text[:limit]}...({len(text)} chars)'
 
 
-class PlannerNode(Node):
-    """The ``cruise_planner`` node: PlanRoute service and action, plan topics."""
+class PlannerNode(LifecycleNodeMixin, Node):
+    """
+    The ``cruise_planner`` node: PlanRoute service and action, plan topics, /diagnostics.
+
+    Unmanaged (``managed`` false, the default) it configures and activates itself in the
+    constructor. Managed, it starts unconfigured, and the lifecycle transitions call the same
+    steps: configure = :meth:`_configure` then :meth:`_create_endpoints`; activate = the plan
+    publishers on, then the admission gate open; deactivate = the gate closed (new requests
+    are refused: INACTIVE, goals rejected), the running plans finished, the publishers off;
+    cleanup and shutdown = :meth:`_release`. /diagnostics is published in every state.
+    """
 
     def __init__(self, **kwargs):
         """
-        Declare and check the parameters, warm up the planner, create the interfaces.
+        Declare the parameters, start /diagnostics; unmanaged, also configure and activate.
 
         Raises ValueError with a readable message for invalid parameters (spin.run_node then
         exits with code 2). Keyword arguments go to rclpy.node.Node (context, cli_args, ...).
         """
-        super().__init__(interface.PLANNER_NODE, **kwargs)
+        Node.__init__(self, interface.PLANNER_NODE, **kwargs)
         try:
-            self._setup()
+            self._start()
         except Exception:
             self.destroy_node()
             raise
 
-    # --- set-up ---------------------------------------------------------------------------
-
-    def _setup(self):
-        try:
-            self._routes, _ = config.load_routes()
-            self._known_aircraft = config.available_aircraft()
-        except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as error:
-            raise ValueError(f'cannot read the routes and aircraft in {config.config_dir()}: '
-                             f'{type(error).__name__}: {error}') from None
-        self._aircraft_cache = {}
-        self._aircraft_lock = threading.Lock()
-        self._slots_lock = threading.Lock()
-        self._active = 0
+    def _start(self):
+        self._slots = PlanSlots()
+        self._stop_plans = threading.Event()
         self._publish_lock = threading.Lock()
-        self._closing = threading.Event()
+        self._aircraft_lock = threading.Lock()
+        self._endpoints = []            # destroy functions of what _create_endpoints made
+        self._release_configuration()
         self.add_on_set_parameters_callback(self._check_parameters)
+        self._declare_parameters()
+        self.managed = bool(self.get_parameter(interface.MANAGED_PARAMETER).value)
+        self._statistics = PlannerStatistics(self.get_parameter('diagnostics_window').value)
+        self._start_diagnostics()
+        if self.managed:
+            # The lifecycle services in a reentrant group: ~/get_state answers while a
+            # deactivation waits for running plans (the guard takes transitions one by one).
+            LifecycleNodeMixin.__init__(self, callback_group=ReentrantCallbackGroup())
+            guard_change_state(self)
+            self.get_logger().info(
+                f'unconfigured (managed): configure and activate it through '
+                f'{self.get_fully_qualified_name()}/change_state')
+        else:
+            self._configure()
+            self._create_endpoints()
+            self._activate()
+
+    def _declare_parameters(self):
         defaults = config.load_planner_defaults()
         for name, descriptor in PARAMETERS:
             try:
                 self.declare_parameter(name, defaults[name], descriptor)
-            except ParameterException as error:
+            except (ParameterException, TypeError) as error:
                 raise ValueError(f'invalid parameter {name!r}: {error}') from None
-            except TypeError as error:
-                raise ValueError(f'invalid parameter {name!r}: {error}') from None
+            except KeyError:
+                raise ValueError(f'parameter {name!r} has no default in '
+                                 f'{config.config_dir()}/planner.yaml') from None
+
+    # --- the steps of the lifecycle (the unmanaged node takes the first three at once) ------
+
+    def _configure(self):
+        """
+        Load the configuration: routes, the aircraft, every parameter checked; warm up.
+
+        The one place where configuration is loaded; raises ValueError saying what is wrong.
+        """
+        try:
+            routes, _ = config.load_routes()
+            known_aircraft = config.available_aircraft()
+        except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as error:
+            raise ValueError(f'cannot read the routes and aircraft in {config.config_dir()}: '
+                             f'{type(error).__name__}: {error}') from None
+        self._routes, self._known_aircraft = routes, known_aircraft
+        for name, _ in PARAMETERS:
+            problem = self._parameter_problem(name, self.get_parameter(name).value)
+            if problem is not None:
+                raise ValueError(f'invalid parameter {name!r}: {problem}')
         self._warm_up()
 
-        depth = self.get_parameter('history_depth').value
-        qos = interface.plan_topic_qos(depth)
+    def _create_endpoints(self):
+        """Create the plan publishers, the service and the action: the one place for them."""
+        qos = interface.plan_topic_qos(self.get_parameter('history_depth').value)
         own = interface.private_name
-        self._trajectory_pub = self.create_publisher(
+        self._trajectory_pub = self._add_publisher(
             Trajectory, own(interface.TRAJECTORY_TOPIC), qos)
-        self._heading_pub = self.create_publisher(
+        self._heading_pub = self._add_publisher(
             HeadingProfile, own(interface.HEADING_TOPIC), qos)
-        self._summary_pub = self.create_publisher(RouteSummary, own(interface.SUMMARY_TOPIC), qos)
+        self._summary_pub = self._add_publisher(
+            RouteSummary, own(interface.SUMMARY_TOPIC), qos)
         self._path_pubs = {
-            model: self.create_publisher(Path, own(interface.path_topic(model)), qos)
+            model: self._add_publisher(Path, own(interface.path_topic(model)), qos)
             for model in MODEL_NAMES}
         group = ReentrantCallbackGroup()
+        self._add_service(PlanRoute, own(interface.PLAN_ROUTE_SERVICE), self._on_service, group)
         service_qos = interface.service_qos()
-        self._service = self.create_service(
-            PlanRoute, own(interface.PLAN_ROUTE_SERVICE), self._on_service,
-            qos_profile=service_qos, callback_group=group)
-        self._action = ActionServer(
+        action = ActionServer(
             self, PlanRouteAction, own(interface.PLAN_ROUTE_ACTION),
-            execute_callback=self._on_goal,
-            goal_callback=lambda goal: GoalResponse.ACCEPT,
+            execute_callback=self._on_goal, goal_callback=self._on_goal_request,
+            handle_accepted_callback=self._on_goal_accepted,
             cancel_callback=lambda goal_handle: CancelResponse.ACCEPT,
             callback_group=group, result_timeout=RESULT_TIMEOUT_S,
             goal_service_qos_profile=service_qos, result_service_qos_profile=service_qos,
             cancel_service_qos_profile=service_qos)
+        self._endpoints.append(action.destroy)
+
+    def _activate(self):
+        """Admit requests (the publishers are on already)."""
+        self._stop_plans.clear()
+        self._slots.open_gate()
+        name = self.get_fully_qualified_name()
         self.get_logger().info(
-            f'ready: {self.get_fully_qualified_name()}/plan_route (service) and '
-            f'{self.get_fully_qualified_name()}/plan_route_action (action); at most '
-            f'{self.get_parameter("max_concurrent_requests").value} concurrent plans')
+            f'ready: {name}/plan_route (service) and {name}/plan_route_action (action); at '
+            f'most {self.get_parameter("max_concurrent_requests").value} concurrent plans')
+
+    def _finish_running_plans(self):
+        """Wait for the running plans (gate closed); past deactivate_timeout_s cancel them."""
+        timeout_s = self.get_parameter('deactivate_timeout_s').value
+        running = self._slots.active
+        if running:
+            self.get_logger().info(f'waiting for {running} running plan(s) to finish (at most '
+                                   f'deactivate_timeout_s = {timeout_s:g} s)')
+        if not self._slots.wait_idle(timeout_s):
+            self.get_logger().warning(
+                f'{self._slots.active} plan(s) still running after deactivate_timeout_s = '
+                f'{timeout_s:g} s: cancelling them')
+            self._stop_plans.set()
+            if not self._slots.wait_idle(CANCEL_WAIT_S):
+                self.get_logger().error(f'{self._slots.active} plan(s) did not stop within '
+                                        f'{CANCEL_WAIT_S:g} s of being cancelled')
+
+    def _release(self):
+        """Destroy the endpoints and forget the configuration (cleanup, shutdown, error)."""
+        for destroy in reversed(self._endpoints):
+            try:
+                destroy()
+            except Exception as error:  # noqa: B902 - release the others all the same
+                self.get_logger().error(f'releasing an endpoint: {error!r}')
+        self._endpoints = []
+        self._release_configuration()
+
+    def _release_configuration(self):
+        with self._aircraft_lock:
+            self._aircraft_cache = {}
+        self._routes = None             # None: not configured
+        self._known_aircraft = ()
+
+    def _add_publisher(self, msg_type, name, qos):
+        if self.managed:
+            publisher = self.create_lifecycle_publisher(msg_type, name, qos)
+            self._endpoints.append(lambda: self.destroy_lifecycle_publisher(publisher))
+        else:
+            publisher = self.create_publisher(msg_type, name, qos)
+            self._endpoints.append(lambda: self.destroy_publisher(publisher))
+        return publisher
+
+    def _add_service(self, srv_type, name, callback, group):
+        service = self.create_service(srv_type, name, callback,
+                                      qos_profile=interface.service_qos(), callback_group=group)
+        self._endpoints.append(lambda: self.destroy_service(service))
+        return service
+
+    # --- lifecycle transitions (managed) --------------------------------------------------
+
+    def on_configure(self, state):
+        """Load the configuration and create the endpoints (publishers off, gate closed)."""
+        return self._transition('configure', self._configure, self._create_endpoints)
+
+    def on_activate(self, state):
+        """Switch the publishers on, then admit requests."""
+        return self._transition('activate', lambda: self._check(super(
+            PlannerNode, self).on_activate(state)), self._activate)
+
+    def on_deactivate(self, state):
+        """Refuse new requests, finish the running ones, switch the publishers off."""
+        return self._transition('deactivate', self._slots.close_gate, self._finish_running_plans,
+                                lambda: self._check(super(PlannerNode, self).on_deactivate(state)))
+
+    def on_cleanup(self, state):
+        """Release the endpoints and the configuration."""
+        return self._transition('cleanup', self._release)
+
+    def on_shutdown(self, state):
+        """From any state: refuse new requests, finish the running ones, release everything."""
+        return self._transition('shutdown', self._slots.close_gate, self._finish_running_plans,
+                                self._release)
+
+    def on_error(self, state):
+        """After a failed transition: stop the running plans, release everything."""
+        self._slots.close_gate()
+        self._stop_plans.set()
+        return self._transition('error recovery', self._release)
+
+    def _transition(self, name, *steps):
+        """Run the steps of a transition: SUCCESS, FAILURE (ValueError) or ERROR (a bug)."""
+        self.get_logger().info(f'lifecycle: {name}')
+        try:
+            for step in steps:
+                step()
+        except ValueError as error:
+            self.get_logger().error(f'{name} failed: {error}')
+            self._slots.close_gate()
+            self._release()
+            return TransitionCallbackReturn.FAILURE
+        except Exception as error:  # noqa: B902 - reported as ERROR, the node goes on
+            self.get_logger().error(f'{name}: internal error: {error!r}')
+            self.get_logger().error(_traceback())
+            return TransitionCallbackReturn.ERROR
+        return TransitionCallbackReturn.SUCCESS
+
+    @staticmethod
+    def _check(outcome):
+        if outcome != TransitionCallbackReturn.SUCCESS:
+            raise RuntimeError(f'a managed publisher refused the transition: {outcome}')
+
+    def _state_label(self):
+        """Return the lifecycle state's label; 'active' for the unmanaged node."""
+        return self._state_machine.current_state[1] if self.managed else 'active'
+
+    # --- diagnostics ----------------------------------------------------------------------
+
+    def _start_diagnostics(self):
+        self._hardware_id = socket.gethostname()
+        self._diagnostics_name = self.get_fully_qualified_name().lstrip('/')
+        self._diagnostics_pub = self.create_publisher(
+            DiagnosticArray, interface.DIAGNOSTICS_TOPIC, interface.diagnostics_qos())
+        self._diagnostics_timer = self.create_timer(
+            interface.DIAGNOSTICS_PERIOD_S, self._publish_diagnostics,
+            callback_group=MutuallyExclusiveCallbackGroup())
+
+    def _publish_diagnostics(self):
+        try:
+            # Stamped before the figures are taken: they count every answer sent before it.
+            stamp = self.get_clock().now().to_msg()
+            status = planner_status(self._diagnostics_name, self._hardware_id,
+                                    self._statistics.figures(), self._state_label(),
+                                    self.managed, self._slots.active)
+            self._diagnostics_pub.publish(diagnostic_array(stamp, status))
+        except Exception as error:  # noqa: B902 - the node must never die of diagnostics
+            self.get_logger().error(f'diagnostics: {error!r}')
+
+    # --- parameters -----------------------------------------------------------------------
 
     def _warm_up(self):
         """Plan the default route once: loads the compiled kernels, checks the defaults."""
@@ -221,10 +425,12 @@ class PlannerNode(Node):
         return SetParametersResult(successful=True)
 
     def _parameter_problem(self, name, value):
-        if name == 'default_aircraft' and value not in self._known_aircraft:
+        """Return why a value is wrong, or None; aircraft and route once configured only."""
+        configured = self._routes is not None
+        if name == 'default_aircraft' and configured and value not in self._known_aircraft:
             return (f'unknown aircraft {_shorten(str(value))!r}; known: '
                     f'{", ".join(self._known_aircraft)}')
-        if name == 'default_route' and value not in self._routes:
+        if name == 'default_route' and configured and value not in self._routes:
             return (f'unknown route {_shorten(str(value))!r}; known: '
                     f'{", ".join(sorted(self._routes))}')
         if name == 'default_integrator' and value not in INTEGRATORS:
@@ -253,35 +459,41 @@ class PlannerNode(Node):
                 self._aircraft_cache[name] = config.load_aircraft(name)
             return self._aircraft_cache[name]
 
-    def _acquire_slot(self):
+    def _admit(self, reserve=False):
+        """Take a plan slot; return None, or the refusal as (ErrorCode, message)."""
         cap = self.get_parameter('max_concurrent_requests').value
-        with self._slots_lock:
-            if self._active >= cap:
-                return False
-            self._active += 1
-            return True
-
-    def _release_slot(self):
-        with self._slots_lock:
-            self._active -= 1
+        admission = self._slots.take(cap, reserve)
+        if admission is Admission.TAKEN:
+            return None
+        if admission is Admission.FULL:
+            return ErrorCode.BUSY, (f'busy: already computing the maximum of {cap} concurrent '
+                                    'plans (max_concurrent_requests); retry later')
+        return ErrorCode.INACTIVE, (
+            f'inactive: the planner is {self._state_label()} (a managed node) and takes no '
+            'requests; retry once it is activated')
 
     # --- the one planning path of service and action --------------------------------------
 
-    def _serve(self, kind, request, result, progress_factory=None):
-        """Plan ``request`` into ``result`` (response or action result); never raise."""
+    def _serve(self, kind, request, result, progress_factory=None, slot_held=False):
+        """
+        Plan ``request`` into ``result`` (response or action result); never raise.
+
+        Without ``slot_held`` a slot is taken here (a refusal is answered at once); an action
+        goal holds one from its goal callback. The slot is given back here in either case.
+        """
         started = time.perf_counter()
         route_id = _shorten(request.route_id)
         models = ','.join(_shorten(m, 20) for m in request.earth_models[:4]) or 'default'
         try:
-            if not self._acquire_slot():
-                convert.fill_error(result, ErrorCode.BUSY, 'busy: already computing the maximum '
-                                   f'of {self.get_parameter("max_concurrent_requests").value} '
-                                   'concurrent plans (max_concurrent_requests); retry later')
+            refusal = None if slot_held else self._admit()
+            if refusal is not None:
+                convert.fill_error(result, *refusal)
+                result.planning_time = convert.duration_msg(time.perf_counter() - started)
             else:
                 try:
-                    self._plan_into(request, result, progress_factory)
+                    self._plan_into(request, result, progress_factory, started)
                 finally:
-                    self._release_slot()
+                    self._slots.release()
             if result.success:
                 route_id = _shorten(result.summaries[0].route_id)
                 models = ','.join(s.earth_model for s in result.summaries)
@@ -291,8 +503,10 @@ class PlannerNode(Node):
             try:
                 convert.fill_error(result, ErrorCode.INTERNAL,
                                    f'internal error: {type(error).__name__}: {error}')
+                result.planning_time = convert.duration_msg(time.perf_counter() - started)
             except Exception:  # noqa: B902
                 pass
+        self._statistics.record(result.error_code, convert.duration_ns(result.planning_time))
         outcome = 'OK' if result.success else (
             f'{_code_name(result.error_code)} '
             f'({_shorten(result.message, 120)})')
@@ -301,7 +515,8 @@ class PlannerNode(Node):
             f'{(time.perf_counter() - started) * 1e3:.1f} ms')
         return result
 
-    def _plan_into(self, request, result, progress_factory):
+    def _plan_into(self, request, result, progress_factory, started):
+        """Resolve, plan and fill result (planning_time included), then publish the plan."""
         defaults, settings = self._snapshot()
         try:
             route, aircraft = resolve_request(convert.to_inputs(request), defaults,
@@ -310,19 +525,22 @@ class PlannerNode(Node):
             route_plan = plan(route, aircraft, settings, progress=progress)
         except PlanningError as error:
             convert.fill_error(result, error_code_of(error), str(error))
+            result.planning_time = convert.duration_msg(time.perf_counter() - started)
             return
         problem = _non_finite(route_plan)
         if problem is not None:
             convert.fill_error(result, ErrorCode.INTERNAL, f'internal error: {problem}')
+            result.planning_time = convert.duration_msg(time.perf_counter() - started)
             return
         header = convert.make_header(self.get_clock().now().to_msg(),
                                      self.get_parameter('path_frame_id').value)
         convert.fill_result(result, route_plan, header)
+        result.planning_time = convert.duration_msg(time.perf_counter() - started)
         self._publish(route_plan, result, header)
 
     def _service_progress(self, route):
-        """Return the progress callback of a service request: it stops only on close."""
-        return lambda model, fraction, sim_time_s, to_go_m: not self._closing.is_set()
+        """Return the progress callback of a service request: it stops on close or cancel."""
+        return lambda model, fraction, sim_time_s, to_go_m: not self._stop_plans.is_set()
 
     def _publish(self, route_plan, result, header):
         max_poses = self.get_parameter('path_max_poses').value
@@ -342,18 +560,31 @@ class PlannerNode(Node):
         """Answer a PlanRoute service request."""
         return self._serve('service', request, response)
 
+    def _on_goal_request(self, goal):
+        """Accept a goal only with a slot reserved for it: a full planner rejects it here."""
+        refusal = self._admit(reserve=True)
+        if refusal is None:
+            return GoalResponse.ACCEPT
+        code, message = refusal
+        self._statistics.record(code)
+        self.get_logger().info(f'action route_id={_shorten(goal.route_id)!r}: goal rejected: '
+                               f'{code.name} ({message})')
+        return GoalResponse.REJECT
+
+    def _on_goal_accepted(self, goal_handle):
+        """Turn the goal's reservation into a running plan and execute it."""
+        self._slots.claim()
+        goal_handle.execute()
+
     def _on_goal(self, goal_handle):
         """Execute a PlanRoute action goal: plan with feedback; honour cancel requests."""
         result = PlanRouteAction.Result()
         try:
-            if goal_handle.is_cancel_requested:
-                convert.fill_error(result, ErrorCode.CANCELED, 'goal: canceled before start')
-            else:
-                reporter = _FeedbackReporter(goal_handle, self._closing)
-                self._serve('action', goal_handle.request, result, reporter.progress_for)
-                if result.success:
-                    reporter.finish(result)
+            reporter = _FeedbackReporter(goal_handle, self._stop_plans)
+            self._serve('action', goal_handle.request, result, reporter.progress_for,
+                        slot_held=True)
             if result.success:
+                reporter.finish(result)
                 goal_handle.succeed()
             elif result.error_code == ErrorCode.CANCELED and goal_handle.is_cancel_requested:
                 goal_handle.canceled()
@@ -372,16 +603,17 @@ class PlannerNode(Node):
         return result
 
     def close(self):
-        """Stop running integrations (spin.run_node calls this before destruction)."""
-        self._closing.set()
+        """Refuse new requests and stop running integrations (spin.run_node calls this)."""
+        self._slots.close_gate()
+        self._stop_plans.set()
 
 
 class _FeedbackReporter:
     """Turns the physics progress callback into action feedback over the whole goal."""
 
-    def __init__(self, goal_handle, closing):
+    def __init__(self, goal_handle, stop_plans):
         self._goal = goal_handle
-        self._closing = closing
+        self._stop_plans = stop_plans
         self._models = ()
         self._last_fraction = 0.0
         self._last_sent = 0.0
@@ -393,7 +625,7 @@ class _FeedbackReporter:
 
     def progress(self, model, fraction, sim_time_s, distance_to_go_m):
         """Send (throttled) feedback; return False to cancel the integration."""
-        if self._goal.is_cancel_requested or self._closing.is_set():
+        if self._goal.is_cancel_requested or self._stop_plans.is_set():
             return False
         overall = (self._models.index(model) + fraction) / len(self._models)
         self._send(model, overall, sim_time_s, distance_to_go_m, force=self._last_sent == 0.0)

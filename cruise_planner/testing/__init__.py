@@ -9,11 +9,13 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
 - :mod:`~cruise_planner.testing.processes`: a node process (start a console script, wait
   until ready, stop by signal, exit code, its log);
 - :mod:`~cruise_planner.testing.client`: a PlanRoute client (service and action) with the one
-  handshake;
+  handshake, and the lifecycle calls (change_state, get_state) of a managed planner;
+- :mod:`~cruise_planner.testing.diagnostics`: a /diagnostics subscriber (statuses by name, with
+  their stamps);
 - :mod:`~cruise_planner.testing.load_clients`: load-test clients in spawned processes;
 - :mod:`~cruise_planner.testing.reference`: independent reference formulas (haversine);
 - :mod:`~cruise_planner.testing.modules`: import a helper module beside a test file.
 
 Importing this package, ``domains``, ``environment``, ``processes``, ``reference`` or ``modules``
-loads no ROS library; ``client`` imports rclpy and the messages.
+loads no ROS library; ``client`` and ``diagnostics`` import rclpy and the messages.
 """

@@ -13,8 +13,13 @@ callback: no polling interval is added to a round trip.
 
 Before the first real request, :meth:`PlanRouteClient.wait_ready` waits for the endpoints and
 then runs the one handshake: probe requests that the planner refuses at once (Mach -1:
-INVALID_REQUEST, nothing planned or published) until one is answered. Discovery alone does
-not mean that the server can already answer this client (docs/design-notes.md).
+INVALID_REQUEST, nothing planned or published; INACTIVE from a managed planner not active)
+until one is answered. Discovery alone does not mean that the server can already answer this
+client (docs/design-notes.md).
+
+A managed planner is driven through :meth:`PlanRouteClient.change_state` and
+:meth:`PlanRouteClient.get_state` (its lifecycle_msgs services ``~/change_state`` and
+``~/get_state``, as nav2's lifecycle manager calls them).
 """
 
 import contextlib
@@ -27,6 +32,8 @@ from cruise_planner.testing.environment import DISCOVERY_RANGE
 from cruise_planner.testing.processes import wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
+from lifecycle_msgs.msg import Transition
+from lifecycle_msgs.srv import ChangeState, GetState
 import rclpy
 from rclpy.action import ActionClient
 from rclpy.executors import SingleThreadedExecutor
@@ -70,6 +77,8 @@ class PlanRouteClient:
             PlanRoute, interface.planner_endpoint(interface.PLAN_ROUTE_SERVICE, planner_node),
             qos_profile=qos)
         self.action_name = interface.planner_endpoint(interface.PLAN_ROUTE_ACTION, planner_node)
+        self.planner_node = planner_node
+        self._lifecycle = None
         self.action = None
         if action:
             self.action = ActionClient(
@@ -195,6 +204,63 @@ class PlanRouteClient:
     def cancel(self, handle, timeout_s=10.0):
         """Cancel a goal; return the cancel response."""
         return self.result(self.cancel_async(handle), timeout_s, 'cancel response')
+
+    # --- the lifecycle of a managed planner ------------------------------------------------
+
+    def _lifecycle_clients(self):
+        """Return (change_state, get_state) clients of the planner, created on first use."""
+        if self._lifecycle is None:
+            with self.holding_lock():
+                self._lifecycle = tuple(
+                    self.node.create_client(srv_type, interface.planner_endpoint(
+                        name, self.planner_node))
+                    for srv_type, name in ((ChangeState, 'change_state'),
+                                           (GetState, 'get_state')))
+        return self._lifecycle
+
+    def lifecycle_ready(self):
+        """Whether the planner's ~/change_state and ~/get_state have been discovered."""
+        return all(client.service_is_ready() for client in self._lifecycle_clients())
+
+    def wait_lifecycle_ready(self, timeout_s=60.0, processes=(), attempt_s=2.0):
+        """
+        Wait for the planner's ~/change_state and ~/get_state, then for a get_state answer.
+
+        As with :meth:`handshake`, discovery alone does not mean the server answers yet (or
+        it may be a stopped planner of the same name still in the graph); the get_state
+        probe is harmless. TimeoutError after timeout_s.
+        """
+        deadline = time.monotonic() + timeout_s
+        wait_until(self.lifecycle_ready, timeout_s, processes,
+                   f'the lifecycle services of {self.planner_node}')
+        get_state = self._lifecycle_clients()[1]
+        while time.monotonic() < deadline:
+            for process in processes:
+                process.check_alive()
+            future = get_state.call_async(GetState.Request())
+            if self.wait_for_future(future, attempt_s):
+                return
+            get_state.remove_pending_request(future)
+        raise TimeoutError(f'no answer from {get_state.srv_name} within {timeout_s:g} s')
+
+    def change_state_async(self, transition):
+        """Request a transition (a Transition id, or its label like 'configure'); a future."""
+        request = ChangeState.Request()
+        if isinstance(transition, str):
+            request.transition = Transition(label=transition)
+        else:
+            request.transition = Transition(id=int(transition))
+        return self._lifecycle_clients()[0].call_async(request)
+
+    def change_state(self, transition, timeout_s=60.0):
+        """Request a transition; return whether the planner answered success."""
+        future = self.change_state_async(transition)
+        return self.result(future, timeout_s, f'change_state {transition!r} answer').success
+
+    def get_state(self, timeout_s=10.0):
+        """Return the planner's lifecycle state label (unconfigured, inactive, active, ...)."""
+        future = self._lifecycle_clients()[1].call_async(GetState.Request())
+        return self.result(future, timeout_s, 'get_state answer').current_state.label
 
     # --- the end --------------------------------------------------------------------------
 

@@ -3,8 +3,8 @@
 """
 The cap on concurrent plans: a planner process started with max_concurrent_requests:=1.
 
-Past the cap a request is answered at once with BUSY (not queued, not lost); a cancelled goal
-frees its slot at once.
+Past the cap a service request is answered at once with BUSY (not queued, not lost) and an
+action goal is rejected at once; a cancelled goal frees its slot at once.
 """
 
 import time
@@ -55,13 +55,17 @@ def test_second_long_request_past_the_cap_is_busy(client, tools, planner):
     assert not second.success
     assert second.error_code == PlanRoute.Response.BUSY, second.message
     assert 'max_concurrent_requests' in second.message
-    # Also an action goal past the cap: aborted with BUSY.
-    status_goal = wait(client, client.send_goal_async(
+    # An action goal past the cap is rejected in the goal callback (GOAL_REJECTED, as nav2
+    # does), at once: never accepted and then aborted.
+    sent = time.monotonic()
+    third = wait(client, client.send_goal_async(
         tools.long_request(PlanRouteAction.Goal, route_id='third')), 10.0, planner,
-        'BUSY goal response')
-    third = wait(client, client.result_async(status_goal), 10.0, planner, 'BUSY result')
-    assert third.status == GoalStatus.STATUS_ABORTED
-    assert third.result.error_code == PlanRoute.Response.BUSY
+        'the goal response past the cap')
+    rejected_after_s = time.monotonic() - sent
+    assert not third.accepted
+    assert not first.done(), 'the first plan ended before the goal past the cap was answered'
+    assert rejected_after_s < 0.5, rejected_after_s
+    assert 'goal rejected: BUSY' in planner.output()
     answer = wait(client, first, 60.0, planner, 'long result')
     assert answer.status == GoalStatus.STATUS_SUCCEEDED, answer.result.message
     assert busy_after_s < 0.5, busy_after_s
