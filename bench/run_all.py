@@ -19,7 +19,7 @@ import time
 import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
-           'bench_service', 'bench_memory', 'bench_batch', 'bench_recording')
+           'bench_service', 'bench_memory', 'bench_batch', 'bench_recording', 'bench_lifecycle')
 
 
 def machine():
@@ -158,6 +158,13 @@ def table_rows(r):
     single('R', '  bytes per split, metadata bytes per split',
            f'{g["split_bytes"]:,}, {g["metadata_bytes_per_split"]:.0f}', '')
     figure('R', 'CSV of one trajectory', g['csv_ms_per_trajectory'], 'ms')
+    life = r['bench_lifecycle']
+    for name, stats in life['transition_ms'].items():
+        figure('L', f'managed planner: {name} (change_state round trip)', stats, 'ms')
+    figure('L', 'full planner: goal rejected (goal response)', life['goal_rejected_ms'], 'ms')
+    figure('L', 'full planner: BUSY service answer', life['busy_answer_ms'], 'ms')
+    single('L', 'deactivate while a plan runs (waits for it)',
+           life['deactivate_with_a_running_plan_s'], 's')
     return rows
 
 
