@@ -17,3 +17,6 @@ cruise_planner:
     path_max_poses: 2000              # nav_msgs/Path per model thinned to this many poses; 0 = all
     weather_dir: ''                   # folder of the GRIB2/NetCDF files requests name by weather_id; '' = none
     weather_cache_mb: 2048            # memory the loaded weather fields may take (least recently used evicted)
+    managed: false                    # true: a lifecycle node, started unconfigured
+    deactivate_timeout_s: 30.0        # deactivate waits this long for running plans, then cancels
+    diagnostics_window: 100           # /diagnostics: last N requests (share rejected) and plans (latency)

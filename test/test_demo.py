@@ -40,7 +40,7 @@ AIRCRAFT_CASES = {f'{a}_{r}': (a, r) for r in ROUTES for a in AIRCRAFT}
 ALL_CASES = {**{c: MODELS for c in EARTH_MODEL_CASES},
              **{c: ('rotating_ellipsoid',) for c in AIRCRAFT_CASES}}
 #: Summary fields that depend on the run, not on the request.
-RUN_DEPENDENT = ('compute_time_s', 'header')
+RUN_DEPENDENT = ('compute_time_s', 'planning_time', 'header')
 
 
 def _run_demo(out_dir, *extra, timeout_s=90):

@@ -47,6 +47,7 @@ ROUTE_SUMMARY = {
     'mean_ground_speed_mps': 'double', 'mean_true_airspeed_mps': 'double',
     'mean_wind_component_mps': 'double', 'max_thrust_fraction': 'double',
     'integrator': 'string', 'step_count': 'uint32', 'compute_time_s': 'double',
+    'planning_time': 'builtin_interfaces/Duration',
 }
 MODEL_COMPARISON = {
     'reference_model': 'string', 'other_model': 'string',
@@ -68,6 +69,7 @@ PLAN_RESPONSE = {
     'trajectories': 'sequence<cruise_planner_msgs/Trajectory>',
     'summaries': 'sequence<cruise_planner_msgs/RouteSummary>',
     'comparisons': 'sequence<cruise_planner_msgs/ModelComparison>',
+    'planning_time': 'builtin_interfaces/Duration',
 }
 PLAN_FEEDBACK = {
     'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
@@ -98,7 +100,7 @@ LIST_WEATHER_RESPONSE = {
     'fields': 'sequence<cruise_planner_msgs/WeatherInfo>',
 }
 ERROR_CODES = {'NONE': 0, 'INVALID_REQUEST': 1, 'INFEASIBLE': 2, 'BUSY': 3, 'CANCELED': 4,
-               'INTERNAL': 5}
+               'INTERNAL': 5, 'INACTIVE': 6}
 
 
 def fields(msg_type):
