@@ -503,7 +503,12 @@ class PlannerNode(LifecycleNodeMixin, Node):
     def _admit(self, reserve=False):
         """Take a plan slot; return None, or the refusal as (ErrorCode, message)."""
         cap = self.get_parameter('max_concurrent_requests').value
-        admission = self._slots.take(cap, reserve)
+        if self._state_label() != 'active':
+            # The state machine enters 'deactivating' a moment before on_deactivate closes
+            # the gate: a request in between is refused all the same.
+            admission = Admission.CLOSED
+        else:
+            admission = self._slots.take(cap, reserve)
         if admission is Admission.TAKEN:
             return None
         if admission is Admission.FULL:
