@@ -5,6 +5,9 @@ SHELL := /bin/bash
 VENV := .venv
 # Extra pytest arguments, e.g. make test PYTEST_ARGS='-k interfaces -x'
 PYTEST_ARGS ?=
+# Test processes (pytest-xdist); each test module stays in one process (--dist loadscope), so
+# a module's fixtures (its ROS domain, its node processes) are made once. 1 = no xdist.
+TEST_WORKERS ?= 2
 # Runs a command inside the project's environment (scripts/env.sh is the one place for it).
 IN_ENV := . scripts/env.sh &&
 
@@ -21,7 +24,7 @@ demo: setup
 	@$(IN_ENV) $(VENV)/bin/cruise-planner demo $(DEMO_ARGS)
 
 test: setup
-	@$(IN_ENV) $(VENV)/bin/python -m pytest test $(PYTEST_ARGS)
+	@$(IN_ENV) $(VENV)/bin/python -m pytest test $(if $(filter-out 1,$(TEST_WORKERS)),-n $(TEST_WORKERS) --dist loadscope) $(PYTEST_ARGS)
 
 lint: setup
 	@$(IN_ENV) $(VENV)/bin/python -m pytest test -m linter $(PYTEST_ARGS)
