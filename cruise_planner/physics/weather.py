@@ -497,3 +497,70 @@ def covers(latitude_rad, longitude_rad, pressure_pa, field_time_s, p, tables):
                                    int(p[L.P_WEATHER_LEVEL_COUNT]), math.log(pressure_pa),
                                    _LOG_PRESSURE_TOLERANCE)[2]
     return lat_in and lon_in and level_in and _time_position(p, tables, field_time_s)[2]
+
+
+@njit(cache=True, error_model='numpy')
+def level_table(pressure_pa, p, tables):
+    """
+    Return the field of p/tables at one pressure, for :func:`level_weather_at`.
+
+    A float64 array indexed [time, latitude, longitude, variable] (flattened), linear in
+    ln(pressure) between the two levels around ``pressure_pa`` exactly as :func:`weather_at`
+    weighs them (the nearest level's values off the levels). Multilinear interpolation is
+    separable, so interpolating this table in latitude, longitude and time gives weather_at's
+    values at that pressure (to rounding), at half the corners: what a search that evaluates
+    the air at one level many times uses.
+    """
+    level_offset = int(p[L.P_WEATHER_LEVEL_OFFSET])
+    level_count = int(p[L.P_WEATHER_LEVEL_COUNT])
+    lat_count = int(p[L.P_WEATHER_LATITUDE_COUNT])
+    lon_count = int(p[L.P_WEATHER_LONGITUDE_COUNT])
+    time_count = int(p[L.P_WEATHER_TIME_COUNT])
+    variables = int(p[L.P_WEATHER_VARIABLES])
+    base = int(p[L.P_WEATHER_DATA_OFFSET])
+    level_i, level_f, _ = _ascending_position(tables, level_offset, level_count,
+                                              math.log(pressure_pa), _LOG_PRESSURE_TOLERANCE)
+    plane = lat_count * lon_count * variables
+    out = np.empty(time_count * plane)
+    for a in range(time_count):
+        below = base + (a * level_count + level_i) * plane
+        above = below + plane
+        for k in range(plane):
+            out[a * plane + k] = ((1.0 - level_f) * tables[below + k]
+                                  + level_f * tables[above + k])
+    return out
+
+
+@njit(cache=True, error_model='numpy')
+def level_weather_at(latitude_rad, longitude_rad, field_time_s, p, tables, level):
+    """
+    Interpolate a :func:`level_table` ``level`` of the field of p/tables at a point.
+
+    Returns (wind_east_mps, wind_north_mps, t_k, inside) as :func:`weather_at` at the table's
+    pressure (inside: within the field's area and times).
+    """
+    lat_offset = int(p[L.P_WEATHER_LATITUDE_OFFSET])
+    lat_count = int(p[L.P_WEATHER_LATITUDE_COUNT])
+    lon_count = int(p[L.P_WEATHER_LONGITUDE_COUNT])
+    variables = int(p[L.P_WEATHER_VARIABLES])
+    lat_i, lat_f, lat_in = _ascending_position(tables, lat_offset, lat_count, latitude_rad,
+                                               _ANGLE_TOLERANCE_RAD)
+    west, east, lon_f, lon_in = _longitude_position(p, longitude_rad)
+    time_i, time_f, time_in = _time_position(p, tables, field_time_s)
+    times = 1 if int(p[L.P_WEATHER_TIME_COUNT]) == 1 else 2
+    wind_e = wind_n = temperature = 0.0
+    for a in range(times):
+        w_time = 1.0 - time_f if a == 0 else time_f
+        for c in range(2):
+            w_lat = 1.0 - lat_f if c == 0 else lat_f
+            row = ((time_i + a) * lat_count + lat_i + c) * lon_count
+            for d in range(2):
+                weight = w_time * w_lat * (1.0 - lon_f if d == 0 else lon_f)
+                k = (row + (west if d == 0 else east)) * variables
+                wind_e += weight * level[k]
+                wind_n += weight * level[k + 1]
+                if variables > 2:
+                    temperature += weight * level[k + 2]
+    if variables < 3:
+        temperature = math.nan
+    return wind_e, wind_n, temperature, lat_in and lon_in and time_in

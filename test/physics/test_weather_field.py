@@ -24,6 +24,9 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics import plan
 from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.physics.air import air_at
+from cruise_planner.physics.weather import covers
+from cruise_planner.physics.weather import level_table
+from cruise_planner.physics.weather import level_weather_at
 from cruise_planner.physics.weather import weather_at
 from cruise_planner.physics.weather import WeatherField
 import numpy as np
@@ -145,6 +148,26 @@ def test_a_linear_field_is_interpolated_to_its_closed_form():
     assert wind_n == pytest.approx(linear_v(T0 + 3000.0, P_ISA, 47.3, 8.1), rel=1e-9)
     assert density == pytest.approx(P_ISA / (287.05287 * temperature), rel=1e-12)
     assert sound == pytest.approx(math.sqrt(1.4 * 287.05287 * temperature), rel=1e-12)
+
+
+def test_a_level_table_interpolates_as_weather_at_at_its_pressure():
+    # Uneven levels and three times; pressures between levels, on a level and off the levels.
+    field = grid_field([linear_u, linear_v, linear_t], np.arange(38.0, 62.01, 2.0),
+                       np.arange(-12.0, 28.01, 2.0), [400, 300, 250, 200, 150],
+                       [T0, T0 + 3 * 3600.0, T0 + 9 * 3600.0])
+    p = np.zeros(L.PARAMETER_SIZE)
+    tables = field.write_parameters(p, T0)
+    rng = np.random.default_rng(3)
+    for pressure_pa in (P_ISA, 25000.0, 12000.0, 45000.0):
+        level = level_table(pressure_pa, p, tables)
+        for _ in range(100):
+            lat, lon = rng.uniform(37.0, 63.0), rng.uniform(-13.0, 29.0)
+            t = rng.uniform(-600.0, 9.5 * 3600.0)
+            args = (math.radians(lat), math.radians(lon))
+            got = level_weather_at(*args, t, p, tables, level)
+            expected = weather_at(*args, pressure_pa, t, p, tables)
+            np.testing.assert_allclose(got[:3], expected[:3], rtol=1e-12, atol=1e-12)
+            assert got[3] == covers(*args, 25000.0, t, p, tables)
 
 
 def _unit(lat_deg, lon_deg):
