@@ -218,6 +218,8 @@ TARGETS = {
     '9': ('plan with an OpenAP type / the B747, same run (worst type)', '<=', 1.3, 'x'),
     '10a': ('plan through a weather field / same plan in a constant wind', '<=', 2.0, 'x'),
     '10b': ('loads of a 0.25 deg global field in 20 requests', '<=', 1.0, ''),
+    '12': ('least-time track of 6,190 km through a 0.25 deg field, plan flown (worst way)',
+           '<=', 100.0, 'ms'),
 }
 
 

@@ -20,7 +20,8 @@ import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
-           'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle')
+           'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
+           'bench_optimal')
 
 
 def machine():
@@ -191,6 +192,15 @@ def table_rows(r):
     figure('L', 'full planner: BUSY service answer', life['busy_answer_ms'], 'ms')
     single('L', 'deactivate while a plan runs (waits for it)',
            life['deactivate_with_a_running_plan_s'], 's')
+    o = r['bench_optimal']
+    for way, d in o['directions'].items():
+        figure('12', f'least-time track {o["route_km"]:,.0f} km {way}: search + flown plan',
+               d['total_ms'], 'ms')
+        figure('12', '  the search alone', d['search_ms'], 'ms')
+        single('12', '  predicted saving over the great circle', d['predicted_saving_s'], 's')
+    for case, figures in o['opentop_s'].items():
+        single('12', f'ctx: opentop {case}, level and Mach fixed, free (issue 17)',
+               _triple(figures['fixed'], figures['free']), 's')
     return rows
 
 
@@ -209,6 +219,7 @@ def target_values(r):
         '9': r['bench_aircraft']['worst_ratio'],
         '10a': r['bench_weather']['jet_stream']['plan_ratio'],
         '10b': r['bench_weather']['global']['loads'],
+        '12': r['bench_optimal']['worst_total_ms'],
     }
 
 
@@ -236,7 +247,7 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
             '6': [('bench_batch', 'profile')],
             '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
-            '10a': [('bench_weather', 'profile')]}
+            '10a': [('bench_weather', 'profile')], '12': [('bench_optimal', 'profile')]}
 
 
 def main():

@@ -142,7 +142,8 @@ def write_weather_file(path, latitude_deg, longitude_deg, pressure_pa, unix_time
     return path
 
 
-def jet_stream_arrays(resolution_deg: float = 0.5):
+def jet_stream_arrays(resolution_deg: float = 0.5, area_deg=(30.0, 70.0, -40.0, 40.0),
+                      hours=(0.0, 6.0)):
     """
     Return a realistic synthetic field over the North Atlantic and Europe, as a dict.
 
@@ -153,11 +154,14 @@ def jet_stream_arrays(resolution_deg: float = 0.5):
     (amplitude 6 deg, wavelength 60 deg of longitude) drifting east at 0.5 deg/h over a 10 m/s
     background westerly; the wind follows the axis. Temperature: the ISA at each level, 6 K
     colder north of the jet below the tropopause (the front) and 4 K warmer above it.
+    ``area_deg`` (south, north, west, east) and ``hours`` (after the first time) give the
+    same jet over another area (e.g. the whole North Atlantic) or for longer flights.
     """
-    latitude_deg = np.arange(30.0, 70.0 + 1e-9, resolution_deg)
-    longitude_deg = np.arange(-40.0, 40.0 + 1e-9, resolution_deg)
+    south, north, west, east = area_deg
+    latitude_deg = np.arange(south, north + 1e-9, resolution_deg)
+    longitude_deg = np.arange(west, east + 1e-9, resolution_deg)
     pressure_pa = np.array([150.0, 200.0, 250.0, 300.0, 400.0, 500.0]) * 100.0
-    unix_time_s = JET_STREAM_FIRST_TIME_S + np.array([0.0, 6.0 * 3600.0])
+    unix_time_s = JET_STREAM_FIRST_TIME_S + 3600.0 * np.asarray(hours, dtype=float)
     hours = (unix_time_s - unix_time_s[0]) / 3600.0
     t, p, lat, lon = np.meshgrid(hours, pressure_pa, latitude_deg, longitude_deg,
                                  indexing='ij')
@@ -180,8 +184,12 @@ def jet_stream_arrays(resolution_deg: float = 0.5):
 
 def write_jet_stream_file(path, file_format: str = FORMAT_GRIB2,
                           resolution_deg: float = 0.5,
-                          bits_per_value: Optional[int] = 16) -> str:
-    """Write :func:`jet_stream_arrays` to ``path`` (16-bit packing, as real GRIB2); the path."""
-    arrays = jet_stream_arrays(resolution_deg)
+                          bits_per_value: Optional[int] = 16, **area) -> str:
+    """
+    Write :func:`jet_stream_arrays` to ``path`` (16-bit packing, as real GRIB2); the path.
+
+    ``area``: jet_stream_arrays' ``area_deg`` and ``hours``.
+    """
+    arrays = jet_stream_arrays(resolution_deg, **area)
     return write_weather_file(path, **arrays, file_format=file_format,
                               bits_per_value=bits_per_value)
