@@ -4,10 +4,10 @@
 The one way from what a caller asked for to a physics request.
 
 The command line, the planner node (service and action) and a batch row each turn their input
-into :class:`RequestInputs`, in which ``None`` means "not given". :func:`resolve_request` fills
+into :class:`RequestInputs`, in which ``None`` means "not given". :func:`resolve_inputs` fills
 every gap from :class:`RequestDefaults` (the planner parameters of ``config/planner.yaml``, or
 the node's current values of them) and looks the aircraft up, giving a fully specified
-:class:`~cruise_planner.physics.request.RouteRequest`; :func:`resolve_inputs` also resolves
+:class:`~cruise_planner.physics.request.RouteRequest`; it also resolves
 the weather field a request names, through a callable as for the aircraft (the CLI reads a
 path, the node a file of its weather directory through its cache). Nothing is range-checked
 here: values are passed through unchanged, so that ``physics.validate_request``, the one
@@ -95,18 +95,6 @@ class ResolvedRequest:
     request: RouteRequest
     aircraft: Aircraft
     weather: Optional[WeatherField] = None
-
-
-def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
-                    aircraft_named: Callable[[str], Aircraft]) -> Tuple[RouteRequest, Aircraft]:
-    """
-    Fill the gaps of ``inputs`` from ``defaults``; return the RouteRequest and its Aircraft.
-
-    As :func:`resolve_inputs` for a caller without weather fields (a weather_id is then
-    InvalidRequest).
-    """
-    resolved = resolve_inputs(inputs, defaults, aircraft_named)
-    return resolved.request, resolved.aircraft
 
 
 def resolve_inputs(inputs: RequestInputs, defaults: RequestDefaults,

@@ -18,7 +18,7 @@ def fly(sample_interval_s=0.0):
     from cruise_planner import config, fleet
     from cruise_planner.conversion.messages import message_with, to_inputs
     from cruise_planner.physics import plan, PlannerSettings
-    from cruise_planner.resolver import RequestDefaults, resolve_request
+    from cruise_planner.resolver import RequestDefaults, resolve_inputs
     from cruise_planner_msgs.srv import PlanRoute
     parameters = config.load_planner_defaults()
     defaults = RequestDefaults.from_parameters(parameters, config.load_routes()[0])
@@ -28,6 +28,6 @@ def fly(sample_interval_s=0.0):
         message = message_with(PlanRoute.Request, {
             **fields, 'route_id': route, 'earth_models': list(MODELS),
             'sample_interval_s': float(sample_interval_s)})
-        request, aircraft = resolve_request(to_inputs(message), defaults, fleet.aircraft_named)
-        plans[route] = plan(request, aircraft, settings, replays=True)
+        resolved = resolve_inputs(to_inputs(message), defaults, fleet.aircraft_named)
+        plans[route] = plan(resolved.request, resolved.aircraft, settings, replays=True)
     return plans

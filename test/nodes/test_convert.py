@@ -13,7 +13,7 @@ from cruise_planner.physics import (
     plan, PlannerSettings, PlanningError, RouteRequest, TRAJECTORY_FIELDS)
 from cruise_planner.physics.errors import Canceled, Infeasible, InvalidRequest
 from cruise_planner.physics.results import Trajectory as PhysicsTrajectory
-from cruise_planner.resolver import RequestDefaults, resolve_request
+from cruise_planner.resolver import RequestDefaults, resolve_inputs
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
@@ -30,7 +30,7 @@ DEFAULTS = RequestDefaults(
 
 def resolved(message, b747):
     """Resolve a request message against DEFAULTS, as the node does."""
-    return resolve_request(convert.to_inputs(message), DEFAULTS, lambda name: b747)[0]
+    return resolve_inputs(convert.to_inputs(message), DEFAULTS, lambda name: b747).request
 
 
 @pytest.fixture(scope='module')
@@ -91,10 +91,10 @@ def test_aircraft_name_defaults_only_when_empty():
     assert convert.to_inputs(PlanRoute.Request()).aircraft is None
     assert convert.to_inputs(PlanRoute.Request(aircraft='x')).aircraft == 'x'
     named = []
-    resolve_request(convert.to_inputs(PlanRoute.Request(aircraft='x')), DEFAULTS,
-                    lambda name: named.append(name) or load_aircraft('b747'))
-    resolve_request(convert.to_inputs(PlanRoute.Request()), DEFAULTS,
-                    lambda name: named.append(name) or load_aircraft('b747'))
+    resolve_inputs(convert.to_inputs(PlanRoute.Request(aircraft='x')), DEFAULTS,
+                   lambda name: named.append(name) or load_aircraft('b747'))
+    resolve_inputs(convert.to_inputs(PlanRoute.Request()), DEFAULTS,
+                   lambda name: named.append(name) or load_aircraft('b747'))
     assert named == ['x', 'b747']
 
 

@@ -33,7 +33,7 @@ from cruise_planner.interface import error_code_of, ErrorCode, PLANNER_NODE
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
-from cruise_planner.resolver import RequestDefaults, resolve_request
+from cruise_planner.resolver import RequestDefaults, resolve_inputs
 from cruise_planner.testing import load_clients
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
@@ -168,9 +168,9 @@ class LocalPlanner:
     def outcome(self, message):
         """Return (error code, message) the node should answer, (NONE, '') for a success."""
         try:
-            request, aircraft = resolve_request(convert.to_inputs(message), self.defaults,
-                                                config.load_aircraft)
-            plan(request, aircraft, self.settings)
+            resolved = resolve_inputs(convert.to_inputs(message), self.defaults,
+                                      config.load_aircraft)
+            plan(resolved.request, resolved.aircraft, self.settings, replays=False)
         except PlanningError as error:
             return error_code_of(error), str(error)
         return ErrorCode.NONE, ''
