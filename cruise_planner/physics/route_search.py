@@ -51,8 +51,8 @@ Method (global within the corridor, then continuous):
    best distinct ones within ``candidate_margin`` of the best go on: the grid's coarse
    quadrature may rank two ways that differ by less than its error in the wrong order, so the
    choice among them is made after the refinement, at full accuracy.
-4. Refinement: the node offsets become continuous, the stations twice as dense
-   (``track_stage_m``), and Newton's method on the total objective moves each candidate to
+4. Refinement: the node offsets become continuous, the stations twice as dense (125 km
+   apart), and Newton's method on the total objective moves each candidate to
    the optimum between grid points (the Hessian is tridiagonal: an edge couples two
    neighbours; nodes pressed against the corridor's edge are held there). Every step is a
    descent step (backtracking), so a refined track is never worse than its grid track; the
@@ -124,8 +124,9 @@ class SearchSettings:
 
     The corridor's half-width is ``corridor_fraction`` of the route's length, bounded by
     ``min_half_width_m`` and ``max_half_width_m``; ``lateral_nodes`` (odd) span it; the search
-    stations are at most ``search_stage_m`` apart (at least ``min_stages``), the track's at
-    most ``track_stage_m``; no edge is more than ``max_track_angle_deg`` off the reference.
+    stations are at most ``search_stage_m`` apart (at least ``min_stages`` stages, at most
+    half of ``max_waypoints`` + 1), the track's are them and their middles; no edge of the
+    search is more than ``max_track_angle_deg`` off the reference.
     """
 
     corridor_fraction: float = 0.2
@@ -133,8 +134,9 @@ class SearchSettings:
     max_half_width_m: float = 1500000.0
     lateral_nodes: int = 41
     search_stage_m: float = 250000.0
-    track_stage_m: float = 125000.0
     min_stages: int = 6
+    #: At most this many waypoints (the track's stations between the ends).
+    max_waypoints: int = 99
     max_track_angle_deg: float = 45.0
     max_newton_iterations: int = 20
     #: The search's distinct best tracks refined (see _candidates), within this fraction of
@@ -606,6 +608,7 @@ class _Reference:
                 Geodesic.LATITUDE | Geodesic.LONGITUDE | Geodesic.AZIMUTH
                 | Geodesic.DISTANCE_IN)
             self.length_m = self.line.s13
+            self.ends = np.radians([origin_deg, destination_deg])
 
     def frames(self, stations):
         """
@@ -614,7 +617,9 @@ class _Reference:
         A node at lateral offset c of station k is cos(c s) base + sin(c s) direction on the
         n-vector sphere (base: the station's n-vector; direction: the n-image of a step to the
         right, the azimuth + 90 deg; s = its n-angle per metre), base + c direction in the
-        plane.
+        plane. On the sphere the great circle's frames are written out (the right-hand
+        direction is minus the plane's normal); on the ellipsoid the stations are
+        geographiclib's.
         """
         station_m = np.linspace(0.0, self.length_m, stations)
         bases = np.zeros((stations, 3))
@@ -626,6 +631,21 @@ class _Reference:
             directions[:, 0], directions[:, 1] = along[1], -along[0]
             return station_m, bases, directions, scales
         f = self.geometry[_G_FLATTENING]
+        if f == 0.0:
+            (lat1, lon1), (lat2, lon2) = self.ends
+            origin = np.array([math.cos(lat1) * math.cos(lon1), math.cos(lat1) * math.sin(lon1),
+                               math.sin(lat1)])
+            destination = np.array([math.cos(lat2) * math.cos(lon2),
+                                    math.cos(lat2) * math.sin(lon2), math.sin(lat2)])
+            normal = np.cross(origin, destination)
+            normal /= np.linalg.norm(normal)
+            along = np.cross(normal, origin)
+            angle = station_m / self.length_m * math.atan2(
+                float(np.linalg.norm(np.cross(origin, destination))), float(origin @ destination))
+            bases[:] = np.cos(angle)[:, None] * origin + np.sin(angle)[:, None] * along
+            directions[:] = -normal
+            scales[:] = 1.0 / self.geometry[_G_SEMI_MAJOR]
+            return station_m, bases, directions, scales
         e2 = f * (2.0 - f)
         mask = Geodesic.LATITUDE | Geodesic.LONGITUDE | Geodesic.AZIMUTH
         for k, s in enumerate(station_m):
@@ -690,7 +710,6 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
     field = tables[L.FIELD]
     geometry = _geometry_vector(params, origin_deg)
     weathered = params[L.P_WEATHER] != 0.0
-    level = level_table(geometry[_G_PRESSURE], params, field) if weathered else np.zeros(1)
     reference = _Reference(geometry, origin_deg, destination_deg)
     length_m = reference.length_m
     half_width_m = min(search.max_half_width_m,
@@ -698,17 +717,24 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
     max_angle = math.radians(search.max_track_angle_deg)
     cell_m = _cell_m(params, field, geometry[_G_SEMI_MAJOR])
 
-    # 1. The corridor's graph.
-    search_stations = max(search.min_stages, math.ceil(length_m / search.search_stage_m)) + 1
-    station_m, bases, directions, scales = reference.frames(search_stations)
+    # 1. The corridor's graph: the search stations, and the track's (them and their middles).
+    stages = max(search.min_stages, math.ceil(length_m / search.search_stage_m))
+    stages = min(stages, (search.max_waypoints + 1) // 2)
+    track_frames = reference.frames(2 * stages + 1)
+    station_m, bases, directions, scales = (array[::2] for array in track_frames)
+    search_stations = stages + 1
     offsets = np.linspace(-half_width_m, half_width_m, search.lateral_nodes | 1)
     spacing_m = offsets[1] - offsets[0]
     bounds = _bounds_m(station_m, length_m, half_width_m, max_angle)
     allowed = np.abs(offsets)[None, :] <= bounds[:, None] + 1e-6 * spacing_m
     reach = max(1, int(math.tan(max_angle) * station_m[1] / spacing_m + 1e-9))
     nodes = _nodes(bases, directions, scales, offsets, geometry)
+    level = np.zeros(1)
     if weathered:
-        _check_coverage(nodes, allowed, geometry, params, field, weather, half_width_m)
+        latitude, longitude = _latitudes_longitudes(nodes[allowed], geometry)
+        _check_coverage(latitude, longitude, geometry, params, field, weather, half_width_m)
+        level = level_table(geometry[_G_PRESSURE], params, field,
+                            *_rows(params, field, latitude.min(), latitude.max()))
 
     # 2. The search (a quadrature coarse enough to rank tracks; the refinement measures).
     if progress is not None:
@@ -724,9 +750,8 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
         progress('search', 1.0)
 
     # 3. The refinement of each candidate at the track's stations; the best is the track.
-    track_stations = max(search_stations, math.ceil(length_m / search.track_stage_m) + 1)
     search_station_m = station_m
-    station_m, bases, directions, scales = reference.frames(track_stations)
+    station_m, bases, directions, scales = track_frames
     parts = _parts(station_m[1], cell_m, 1.0)
     bounds = _bounds_m(station_m, length_m, half_width_m, max_angle)
     curvature_step_m = max(1000.0, min(0.25 * cell_m, 0.1 * spacing_m))
@@ -851,9 +876,22 @@ def _refine(bases, directions, scales, track, bounds, parts, with_fuel, mass_kg,
     return track, best, steps
 
 
-def _check_coverage(nodes, allowed, geometry, params, field, weather, half_width_m):
+def _rows(params, field, south_rad, north_rad):
+    """
+    Return (first row, rows) of the field's latitudes a corridor needs.
+
+    Its nodes' latitudes and two rows more either side (an arc between two nodes bulges
+    poleward by less than a kilometre).
+    """
+    offset = int(params[L.P_WEATHER_LATITUDE_OFFSET])
+    latitudes = field[offset:offset + int(params[L.P_WEATHER_LATITUDE_COUNT])]
+    first = max(0, int(np.searchsorted(latitudes, south_rad, side='right')) - 3)
+    last = min(latitudes.size - 1, int(np.searchsorted(latitudes, north_rad)) + 2)
+    return first, last - first + 1
+
+
+def _check_coverage(latitude, longitude, geometry, params, field, weather, half_width_m):
     """Raise InvalidRequest (weather_id) at the first corridor node the field does not cover."""
-    latitude, longitude = _latitudes_longitudes(nodes[allowed], geometry)
     index = _first_uncovered(latitude, longitude, geometry[_G_PRESSURE], params, field)
     if index < 0:
         return

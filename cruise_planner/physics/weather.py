@@ -500,16 +500,17 @@ def covers(latitude_rad, longitude_rad, pressure_pa, field_time_s, p, tables):
 
 
 @njit(cache=True, error_model='numpy')
-def level_table(pressure_pa, p, tables):
+def level_table(pressure_pa, p, tables, first_row=0, rows=0):
     """
     Return the field of p/tables at one pressure, for :func:`level_weather_at`.
 
-    A float64 array indexed [time, latitude, longitude, variable] (flattened), linear in
-    ln(pressure) between the two levels around ``pressure_pa`` exactly as :func:`weather_at`
-    weighs them (the nearest level's values off the levels). Multilinear interpolation is
-    separable, so interpolating this table in latitude, longitude and time gives weather_at's
-    values at that pressure (to rounding), at half the corners: what a search that evaluates
-    the air at one level many times uses.
+    Linear in ln(pressure) between the two levels around ``pressure_pa`` exactly as
+    :func:`weather_at` weighs them (the nearest level's values off the levels). Multilinear
+    interpolation is separable, so interpolating this table in latitude, longitude and time
+    gives weather_at's values at that pressure (to rounding), at half the corners: what a
+    search that evaluates the air at one level many times uses. ``first_row`` and ``rows``
+    (0: all) keep the latitude rows a search needs. A float64 array: the first row and the
+    number of rows, then the data indexed [time, row, longitude, variable].
     """
     level_offset = int(p[L.P_WEATHER_LEVEL_OFFSET])
     level_count = int(p[L.P_WEATHER_LEVEL_COUNT])
@@ -518,16 +519,21 @@ def level_table(pressure_pa, p, tables):
     time_count = int(p[L.P_WEATHER_TIME_COUNT])
     variables = int(p[L.P_WEATHER_VARIABLES])
     base = int(p[L.P_WEATHER_DATA_OFFSET])
+    first_row = min(max(0, first_row), lat_count - 2)
+    rows = lat_count - first_row if rows <= 0 else min(max(2, rows), lat_count - first_row)
     level_i, level_f, _ = _ascending_position(tables, level_offset, level_count,
                                               math.log(pressure_pa), _LOG_PRESSURE_TOLERANCE)
-    plane = lat_count * lon_count * variables
-    out = np.empty(time_count * plane)
+    row_size = lon_count * variables
+    plane = lat_count * row_size
+    kept = rows * row_size
+    out = np.empty(2 + time_count * kept)
+    out[0], out[1] = first_row, rows
     for a in range(time_count):
-        below = base + (a * level_count + level_i) * plane
+        below = base + (a * level_count + level_i) * plane + first_row * row_size
         above = below + plane
-        for k in range(plane):
-            out[a * plane + k] = ((1.0 - level_f) * tables[below + k]
-                                  + level_f * tables[above + k])
+        start = 2 + a * kept
+        for k in range(kept):
+            out[start + k] = (1.0 - level_f) * tables[below + k] + level_f * tables[above + k]
     return out
 
 
@@ -537,14 +543,20 @@ def level_weather_at(latitude_rad, longitude_rad, field_time_s, p, tables, level
     Interpolate a :func:`level_table` ``level`` of the field of p/tables at a point.
 
     Returns (wind_east_mps, wind_north_mps, t_k, inside) as :func:`weather_at` at the table's
-    pressure (inside: within the field's area and times).
+    pressure; inside is False off the field's area or times and off the table's rows (where
+    the values are those of the table's nearest row).
     """
     lat_offset = int(p[L.P_WEATHER_LATITUDE_OFFSET])
     lat_count = int(p[L.P_WEATHER_LATITUDE_COUNT])
     lon_count = int(p[L.P_WEATHER_LONGITUDE_COUNT])
     variables = int(p[L.P_WEATHER_VARIABLES])
+    first_row, rows = int(level[0]), int(level[1])
     lat_i, lat_f, lat_in = _ascending_position(tables, lat_offset, lat_count, latitude_rad,
                                                _ANGLE_TOLERANCE_RAD)
+    if lat_i < first_row:
+        lat_i, lat_f, lat_in = first_row, 0.0, False
+    elif lat_i > first_row + rows - 2:
+        lat_i, lat_f, lat_in = first_row + rows - 2, 1.0, False
     west, east, lon_f, lon_in = _longitude_position(p, longitude_rad)
     time_i, time_f, time_in = _time_position(p, tables, field_time_s)
     times = 1 if int(p[L.P_WEATHER_TIME_COUNT]) == 1 else 2
@@ -553,10 +565,10 @@ def level_weather_at(latitude_rad, longitude_rad, field_time_s, p, tables, level
         w_time = 1.0 - time_f if a == 0 else time_f
         for c in range(2):
             w_lat = 1.0 - lat_f if c == 0 else lat_f
-            row = ((time_i + a) * lat_count + lat_i + c) * lon_count
+            row = ((time_i + a) * rows + lat_i - first_row + c) * lon_count
             for d in range(2):
                 weight = w_time * w_lat * (1.0 - lon_f if d == 0 else lon_f)
-                k = (row + (west if d == 0 else east)) * variables
+                k = 2 + (row + (west if d == 0 else east)) * variables
                 wind_e += weight * level[k]
                 wind_n += weight * level[k + 1]
                 if variables > 2:

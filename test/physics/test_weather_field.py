@@ -151,23 +151,29 @@ def test_a_linear_field_is_interpolated_to_its_closed_form():
 
 
 def test_a_level_table_interpolates_as_weather_at_at_its_pressure():
-    # Uneven levels and three times; pressures between levels, on a level and off the levels.
+    # Uneven levels and three times; pressures between levels, on a level and off the levels;
+    # all rows, and rows 3..8 (44-54 N) only.
     field = grid_field([linear_u, linear_v, linear_t], np.arange(38.0, 62.01, 2.0),
                        np.arange(-12.0, 28.01, 2.0), [400, 300, 250, 200, 150],
                        [T0, T0 + 3 * 3600.0, T0 + 9 * 3600.0])
     p = np.zeros(L.PARAMETER_SIZE)
     tables = field.write_parameters(p, T0)
     rng = np.random.default_rng(3)
-    for pressure_pa in (P_ISA, 25000.0, 12000.0, 45000.0):
-        level = level_table(pressure_pa, p, tables)
+    for pressure_pa, rows, south, north in ((P_ISA, (0, 0), 38.0, 62.0),
+                                            (25000.0, (3, 6), 44.0, 54.0),
+                                            (12000.0, (0, 0), 38.0, 62.0),
+                                            (45000.0, (3, 6), 44.0, 54.0)):
+        level = level_table(pressure_pa, p, tables, *rows)
         for _ in range(100):
-            lat, lon = rng.uniform(37.0, 63.0), rng.uniform(-13.0, 29.0)
+            lat, lon = rng.uniform(south - 1.0, north + 1.0), rng.uniform(-13.0, 29.0)
             t = rng.uniform(-600.0, 9.5 * 3600.0)
             args = (math.radians(lat), math.radians(lon))
             got = level_weather_at(*args, t, p, tables, level)
-            expected = weather_at(*args, pressure_pa, t, p, tables)
-            np.testing.assert_allclose(got[:3], expected[:3], rtol=1e-12, atol=1e-12)
-            assert got[3] == covers(*args, 25000.0, t, p, tables)
+            inside = covers(*args, 25000.0, t, p, tables) and south <= lat <= north
+            assert got[3] == inside
+            if inside or rows == (0, 0):
+                expected = weather_at(*args, pressure_pa, t, p, tables)
+                np.testing.assert_allclose(got[:3], expected[:3], rtol=1e-12, atol=1e-12)
 
 
 def _unit(lat_deg, lon_deg):
