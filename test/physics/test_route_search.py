@@ -13,6 +13,9 @@ The wind-optimal track search (physics/route_search.py) against independent resu
   own geometry and scipy's interpolation of the field's arrays; the track's predicted time is
   that integral;
 - the synthetic jet stream: eastbound the track moves into the jet, westbound out of it;
+  through the jet as it drifts, the predicted time is that of an integration here that takes
+  the air at the time the aircraft gets there, and the track beats the one searched in the
+  jet frozen at departure;
 - the fuel objective leans toward the equator (lower normal gravity, more Eotvos relief).
 """
 
@@ -281,6 +284,58 @@ def test_eastbound_rides_the_jet_westbound_leaves_it(b747, settings):
                                          np.degrees(np.arctan2(line[:, 1], line[:, 0])))
         assert (on_track < on_line - 0.5) if toward else (on_track > on_line + 1.0)
         assert track.time_s < track.great_circle_time_s * (0.99 if toward else 0.97)
+
+
+def timed_track_s(arrays, latitude_deg, longitude_deg, samples=24):
+    """
+    Return the time (s) along great-circle legs through a field that changes in time.
+
+    The air at each point is the field's at the time the aircraft gets there (the sum of
+    ds / ground speed so far), interpolated by scipy in time, ln(pressure), latitude and
+    longitude; the TAS is the Mach times the speed of sound of its temperature.
+    """
+    grid = ((arrays['unix_time_s'] - arrays['unix_time_s'][0]),
+            np.log(arrays['pressure_pa']), arrays['latitude_deg'], arrays['longitude_deg'])
+    u, v, t = (RegularGridInterpolator(grid, arrays[name]) for name in
+               ('wind_east_mps', 'wind_north_mps', 'temperature_k'))
+    level = math.log(101325.0 * (T_ISA / 288.15) ** (9.80665 / (0.0065 * 287.05287)))
+    points = unit(np.asarray(latitude_deg), np.asarray(longitude_deg))
+    elapsed = 0.0
+    for a, b in zip(points[:-1], points[1:]):
+        angle = math.acos(min(1.0, float(a @ b)))
+        tangent = (b - (a @ b) * a) / math.sin(angle)
+        for theta in (np.arange(samples) + 0.5) / samples * angle:
+            point = math.cos(theta) * a + math.sin(theta) * tangent
+            travel = -math.sin(theta) * a + math.cos(theta) * tangent
+            lat, lon = math.asin(point[2]), math.atan2(point[1], point[0])
+            sin_c = travel @ np.array([-math.sin(lon), math.cos(lon), 0.0])
+            cos_c = travel @ np.array([-math.sin(lat) * math.cos(lon),
+                                       -math.sin(lat) * math.sin(lon), math.cos(lat)])
+            where = (elapsed, level, math.degrees(lat), math.degrees(lon))
+            w_e, w_n, temperature = (float(f(where)) for f in (u, v, t))
+            airspeed = MACH * sound_speed(temperature)
+            along, cross = w_e * sin_c + w_n * cos_c, w_e * cos_c - w_n * sin_c
+            elapsed += (R + ALTITUDE_M) * angle / samples / (
+                along + math.sqrt(airspeed ** 2 - cross ** 2))
+    return elapsed
+
+
+def test_through_a_moving_jet_the_air_is_taken_when_the_aircraft_gets_there(b747, settings):
+    arrays = jet_stream_arrays(0.5, hours=(0.0, 6.0, 12.0))
+    moving = WeatherField(**arrays, name='moving')
+    steady = WeatherField(**{**arrays, 'unix_time_s': arrays['unix_time_s'][:1],
+                             **{name: arrays[name][:1] for name in
+                                ('wind_east_mps', 'wind_north_mps', 'temperature_k')}},
+                          name='steady')
+    for origin, destination in (((44.0, -32.0), (47.0, 32.0)), ((47.0, 32.0), (44.0, -32.0))):
+        track = search(moving, origin, destination, b747, settings)
+        assert track.time_s == pytest.approx(
+            timed_track_s(arrays, track.latitude_deg, track.longitude_deg), rel=1e-4)
+        frozen = search(steady, origin, destination, b747, settings)
+        # The jet drifts east 0.5 deg/h: flown through the moving field, the track searched
+        # in the frozen one is slower than the one searched in the moving field.
+        assert timed_track_s(arrays, frozen.latitude_deg, frozen.longitude_deg) > \
+            track.time_s + 10.0
 
 
 def test_the_fuel_track_leans_toward_the_equator(b747, settings):
