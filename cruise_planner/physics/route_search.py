@@ -81,6 +81,7 @@ from cruise_planner.physics.atmosphere import GAS_CONSTANT_JPKGK
 from cruise_planner.physics.atmosphere import HEAT_CAPACITY_RATIO
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.dynamics import model_accelerations
+from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
@@ -691,7 +692,7 @@ def _parts(stage_m, cell_m, cells_per_part):
 def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
                   objective: str = 'time', search: SearchSettings = SearchSettings(),
                   weather=None,
-                  progress: Optional[Callable[[str, float], None]] = None) -> OptimalTrack:
+                  progress: Optional[Callable[[str, float], bool]] = None) -> OptimalTrack:
     """
     Search the track that minimises ``objective`` ('time' or 'fuel'); see the module docstring.
 
@@ -700,8 +701,9 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
     field, or none: the ISA and the constant wind); ``origin_deg`` / ``destination_deg``
     (latitude, longitude); ``mass_kg`` the mass at the origin. ``weather`` is the WeatherField
     of ``tables[FIELD]``, to name its bounds when the corridor leaves it (InvalidRequest naming
-    ``weather_id``). ``progress(phase, fraction)`` is told 'search' (0 and 1) and 'refine'
-    (after each Newton step, the fraction of the steps allowed).
+    ``weather_id``). ``progress(phase, fraction)`` is told 'search' (0, then 1 when the
+    graph is searched) and 'refine' (the fraction of the candidates refined); returning False
+    cancels (Canceled).
     """
     if objective not in ('time', 'fuel'):
         raise InvalidRequest('route_objective', f'the search minimises time or fuel, got '
@@ -737,8 +739,7 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
                             *_rows(params, field, latitude.min(), latitude.max()))
 
     # 2. The search (a quadrature coarse enough to rank tracks; the refinement measures).
-    if progress is not None:
-        progress('search', 0.0)
+    _report(progress, 'search', 0.0)
     to_here, from_here, before, after = _search(
         nodes, allowed, reach, with_fuel, _parts(station_m[1], cell_m, 4.0), mass_kg,
         geometry, params, field, level)
@@ -746,8 +747,7 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
         raise InvalidRequest('weather_id', 'no track through the corridor is flyable: the '
                              'wind is faster than the airspeed somewhere across every one')
     candidates = _candidates(to_here + from_here, before, after, search)
-    if progress is not None:
-        progress('search', 1.0)
+    _report(progress, 'search', 1.0)
 
     # 3. The refinement of each candidate at the track's stations; the best is the track.
     search_station_m = station_m
@@ -765,8 +765,7 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
         iterations += steps
         if best is None or value < best[1]:
             best = (refined, value)
-        if progress is not None:
-            progress('refine', (number + 1) / len(candidates))
+        _report(progress, 'refine', (number + 1) / len(candidates))
     track = best[0]
     times = np.empty(len(track))
     masses = np.empty(len(track))
@@ -786,6 +785,12 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
                         great_circle_time_s=float(gc_time_s),
                         great_circle_fuel_kg=float(gc_fuel_kg), half_width_m=half_width_m,
                         search_stations=search_stations, iterations=iterations)
+
+
+def _report(progress, phase, fraction):
+    """Tell progress (if any) the phase and its fraction done; Canceled if it returns False."""
+    if progress is not None and progress(phase, fraction) is False:
+        raise Canceled()
 
 
 def _track_nodes(bases, directions, scales, track, geometry):

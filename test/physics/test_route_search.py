@@ -22,6 +22,7 @@ The wind-optimal track search (physics/route_search.py) against independent resu
 import math
 
 from cruise_planner.physics import WeatherField
+from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.planner import kernel_parameters
 from cruise_planner.physics.request import RouteRequest
@@ -368,6 +369,24 @@ def test_a_field_that_does_not_cover_the_corridor_is_an_error_naming_its_bounds(
     # A corridor narrow enough for the field is searched.
     track = search(narrow, (46.0, -20.0), (50.0, 20.0), b747, settings, corridor_fraction=0.05)
     assert track.half_width_m == pytest.approx(0.05 * track.station_m[-1])
+
+
+def test_the_search_reports_its_phases_and_can_be_canceled(b747, settings):
+    lat, lon = np.arange(40.0, 56.01, 1.0), np.arange(-10.0, 30.01, 1.0)
+    calm = level_field(lat, lon, np.zeros((lat.size, lon.size)), np.zeros((lat.size, lon.size)))
+    request = RouteRequest(45.8, 16.0, 51.5, -0.1, ALTITUDE_M, MACH, b747.reference_mass_kg,
+                           'b747', ('rotating_sphere',), 30.0, 'rk4', weather_id=calm.name)
+    params, tables = kernel_parameters(request, b747, 'rotating_sphere', settings, weather=calm)
+    told = []
+    optimal_track(params, tables, (45.8, 16.0), (51.5, -0.1), request.mass_kg,
+                  progress=lambda phase, fraction: told.append((phase, fraction)))
+    assert told[:2] == [('search', 0.0), ('search', 1.0)]
+    assert [phase for phase, _ in told[2:]] == ['refine'] * (len(told) - 2)
+    assert told[-1] == ('refine', 1.0) and len(told) > 2
+    for stop_at in ('search', 'refine'):
+        with pytest.raises(Canceled):
+            optimal_track(params, tables, (45.8, 16.0), (51.5, -0.1), request.mass_kg,
+                          progress=lambda phase, fraction: phase != stop_at)
 
 
 def test_the_search_refuses_other_objectives(b747, settings):
