@@ -63,13 +63,13 @@ Method (global within the corridor, then continuous):
 ``time`` and ``fuel``: at a constant Mach and pressure level the dynamic pressure
 0.7 p M^2 and so the drag, the thrust and the fuel flow do not depend on the temperature or
 the wind, only on the mass and the lift, and the lift is the weight less the model's
-centripetal and Coriolis (Eotvos) relief. Fuel is then nearly a fixed function of the time,
-and the two objectives give the same track to within metres; ``fuel`` differs by the lift:
-normal gravity grows by 0.5 % from the equator to the poles (a fuel track leans toward the
-equator) and, on the rotating models, an eastward ground speed relieves the lift by
-2 Omega V_east cos(lat) (it favours fast eastbound legs and low latitudes, where cos(lat) is
-larger). These are tenths of a percent of the lift, a few hundredths of a percent of the
-fuel.
+centripetal and Coriolis (Eotvos) relief. Fuel is then nearly a fixed function of the time and
+the two objectives give nearly the same track; ``fuel`` differs by the lift: normal gravity
+grows by 0.5 % from the equator to the poles (a fuel track leans toward the equator) and, on
+the rotating models, an eastward ground speed relieves the lift by 2 Omega V_east cos(lat)
+(it favours fast eastbound legs and low latitudes). These are tenths of a percent of the
+lift: the fuel track lies a few kilometres from the time track and saves grams to kilograms
+(docs/design-notes.md).
 """
 
 from dataclasses import dataclass
