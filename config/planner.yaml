@@ -12,6 +12,7 @@ cruise_planner:
     max_concurrent_requests: 4
     rk4_max_step_s: 30.0
     bank_limit_deg: 25.0
+    level_change_vertical_speed_mps: 5.08   # 1000 ft/min: climbs and descents to a new level
     history_depth: 10
     path_frame_id: route_enu
     path_max_poses: 2000              # nav_msgs/Path per model thinned to this many poses; 0 = all

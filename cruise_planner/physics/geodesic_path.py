@@ -143,14 +143,24 @@ def geodesic_track(y, p, tables):
     of the direction of travel, along-track from the origin, both on the ellipsoid's surface
     (the foot of the normal through the aircraft).
     """
+    return geodesic_leg_track(y, p, tables, int(p[L.P_GEODESIC_OFFSET]),
+                              int(p[L.P_GEODESIC_SEGMENTS]), p[L.P_GEODESIC_SPACING], 0.0)
+
+
+@njit(cache=True, error_model='numpy')
+def geodesic_leg_track(y, p, tables, base, count, spacing_m, start_m):
+    """
+    Return what :func:`geodesic_track` does for the geodesic table at ``base`` in ``tables``.
+
+    ``count`` segments of ``spacing_m``; ``start_m`` is the route length before this geodesic
+    (a leg of a route), so that the distance flown less it guesses the segment.
+    """
     lat, lon = y[L.LATITUDE], y[L.LONGITUDE]
     cl, sl = math.cos(lat), math.sin(lat)
     co, so = math.cos(lon), math.sin(lon)
     nx, ny, nz = cl * co, cl * so, sl
-    base = int(p[L.P_GEODESIC_OFFSET])
-    count = int(p[L.P_GEODESIC_SEGMENTS])
     # The segment: first guess from the distance flown, then step to the one that holds n.
-    segment = min(count - 1, max(0, int(y[L.DISTANCE] / p[L.P_GEODESIC_SPACING])))
+    segment = min(count - 1, max(0, int((y[L.DISTANCE] - start_m) / spacing_m)))
     row, u = base, 0.0
     for _ in range(count):
         row = base + segment * L.GEODESIC_ROW

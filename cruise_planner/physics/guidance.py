@@ -1,7 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Guidance: hold altitude and Mach and follow the great circle (numba kernels).
+Guidance: hold altitude and Mach and follow the route's legs and turns (numba kernels).
 
 The hold laws are model-based (inverse dynamics): the guidance asks for the accelerations
 of a first-order approach to the references and removes the model's own gravity, curvature
@@ -25,6 +25,19 @@ Path geometry, in each model's own geometry:
 - ``rotating_ellipsoid``: the WGS-84 geodesic, from a table of geographiclib's GeodesicLine
   (``geodesic_path``).
 
+A route is a table of legs (``layout.LEG_*``), each on its own path of the kind above (the
+flat model's legs are straight lines between the points projected into the origin's plane);
+``y[LEG]`` is the active leg, advanced by the integrators where the next leg's fly-by turn
+begins. The turn is an arc tangent to both legs (:func:`path_geometry`), which the same hold
+laws follow with the arc's turn rate as feed-forward.
+
+Level and speed changes (a leg with another altitude or Mach than the one before): constant
+Mach (the leg's) at a vertical speed of at most ``P_CLIMB_RATE`` up or ``P_DESCENT_RATE``
+down, approaching the new level as (h_ref - h) / tau_h. A climb or a speed increase is
+limited by the thrust available: the thrust available less a reserve (``P_THRUST_RESERVE``,
+for the loops' transients) minus the drag of level flight is spent on the speed change first
+and on the climb after it, so the climb slows down (to nothing) where the thrust runs out.
+
 Controls (``p[P_CONTROLS]``): the guidance above (closed loop), fixed specific forces (open
 loop, tests), or a control history against time: thrust, lift coefficient and bank read at
 y[TIME] (the replay of a plan in another Earth model). The history holds the lift
@@ -42,12 +55,20 @@ from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
 from cruise_planner.physics.air import air_at
 from cruise_planner.physics.dynamics import model_accelerations
 from cruise_planner.physics.dynamics import state_derivative
+from cruise_planner.physics.geodesic_path import geodesic_leg_track
 from cruise_planner.physics.geodesic_path import geodesic_track
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.performance import trim_at
 from numba import njit
+
+#: Commanded vertical speed (m/s) above which the altitude hold is a level change: the
+#: climb law's limits apply (below it, the hold keeps a level within a few metres).
+LEVEL_CHANGE_MPS = 0.1
+#: Ground-speed shortfall (m/s) above which the speed hold is a speed change bounded by the
+#: thrust available (a Mach increase at a waypoint).
+SPEED_CHANGE_MPS = 0.5
 
 
 @njit(cache=True, error_model='numpy')
@@ -57,19 +78,41 @@ def wrap_angle_rad(angle_rad):
 
 
 @njit(cache=True, error_model='numpy')
-def path_geometry(y, p, tables):
+def leg_row(y, p, tables):
     """
-    Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
+    Return (data, base): the array and index of the active leg's row (layout.LEG_*).
 
-    Cross-track is positive right of the path; the course rate is the feed-forward turn rate
-    of the great circle itself (zero for the flat model's straight line).
+    A plan's legs are rows of the leg table in ``tables`` (y[LEG] selects one); a hand-made
+    ``p`` without a leg table (P_LEG_COUNT = 0) has its one leg at P_LEG.
     """
+    if p[L.P_LEG_COUNT] == 0.0:
+        return p, L.P_LEG
+    return tables, int(p[L.P_LEG_TABLE_OFFSET]) + int(y[L.LEG]) * L.LEG_ROW
+
+
+@njit(cache=True, error_model='numpy')
+def leg_references(y, p, tables):
+    """Return the commanded (altitude_m, mach) of the active leg."""
+    if p[L.P_LEG_COUNT] == 0.0:
+        return p[L.P_ALTITUDE], p[L.P_MACH]
+    data, base = leg_row(y, p, tables)
+    return data[base + L.LEG_ALTITUDE], data[base + L.LEG_MACH]
+
+
+@njit(cache=True, error_model='numpy')
+def _line_geometry(y, p, tables, data, base):
+    # The leg itself in the model's geometry: (cross, along, path course, path course rate).
     model = int(p[L.P_MODEL])
     if model == L.MODEL_ROTATING_ELLIPSOID:
-        return geodesic_track(y, p, tables)
+        if p[L.P_LEG_COUNT] == 0.0:
+            return geodesic_track(y, p, tables)
+        return geodesic_leg_track(y, p, tables, int(data[base + L.LEG_GEODESIC_OFFSET]),
+                                  int(data[base + L.LEG_GEODESIC_SEGMENTS]),
+                                  data[base + L.LEG_GEODESIC_SPACING], data[base + L.LEG_START_M])
     if model == L.MODEL_FLAT:
-        course0 = p[L.P_INITIAL_COURSE]
-        east, north = y[L.FLAT_EAST], y[L.FLAT_NORTH]
+        course0 = data[base + L.LEG_COURSE]
+        east = y[L.FLAT_EAST] - data[base + L.LEG_FLAT_EAST]
+        north = y[L.FLAT_NORTH] - data[base + L.LEG_FLAT_NORTH]
         along = east * math.sin(course0) + north * math.cos(course0)
         cross = east * math.cos(course0) - north * math.sin(course0)
         return cross, along, course0, 0.0
@@ -77,14 +120,15 @@ def path_geometry(y, p, tables):
     cl, sl = math.cos(lat), math.sin(lat)
     co, so = math.cos(lon), math.sin(lon)
     ux, uy, uz = cl * co, cl * so, sl
-    nx, ny, nz = p[L.P_NORMAL], p[L.P_NORMAL + 1], p[L.P_NORMAL + 2]
+    normal, origin, tangent = base + L.LEG_NORMAL, base + L.LEG_ORIGIN, base + L.LEG_TANGENT
+    nx, ny, nz = data[normal], data[normal + 1], data[normal + 2]
     radius = p[L.P_RADIUS]
     s_n = ux * nx + uy * ny + uz * nz
     s_n = min(1.0, max(-1.0, s_n))
     cross = -radius * math.asin(s_n)
     along = radius * math.atan2(
-        ux * p[L.P_TANGENT] + uy * p[L.P_TANGENT + 1] + uz * p[L.P_TANGENT + 2],
-        ux * p[L.P_ORIGIN] + uy * p[L.P_ORIGIN + 1] + uz * p[L.P_ORIGIN + 2])
+        ux * data[tangent] + uy * data[tangent + 1] + uz * data[tangent + 2],
+        ux * data[origin] + uy * data[origin + 1] + uz * data[origin + 2])
     # Direction of travel parallel to the great circle: n x u, expressed east / north.
     dx, dy, dz = ny * uz - nz * uy, nz * ux - nx * uz, nx * uy - ny * ux
     d_east = -so * dx + co * dy
@@ -97,16 +141,81 @@ def path_geometry(y, p, tables):
 
 
 @njit(cache=True, error_model='numpy')
+def path_geometry(y, p, tables):
+    """
+    Return (cross_track_m, along_track_m, path_course_rad, path_course_rate_radps).
+
+    Cross-track is positive right of the path; the course rate is the feed-forward turn rate
+    of the path itself (zero for the flat model's straight line). Along-track is the active
+    leg's, from its start. Where the leg begins with a fly-by turn and the along-track is
+    short of the turn's anticipation distance, the path is the turn's arc: a circle of the
+    turn radius whose centre lies that far along the leg and the radius to the side of the
+    turn, in the leg's own (along, cross) coordinates (on the sphere and the ellipsoid these
+    are distances along and normal to the leg: over an arc of tens of km their metric differs
+    from the plane's by parts in 1e6, so the circle is tangent to both legs to a fraction of
+    a metre).
+    """
+    data, base = leg_row(y, p, tables)
+    cross, along, path_course, rate = _line_geometry(y, p, tables, data, base)
+    direction = data[base + L.LEG_TURN_DIRECTION]
+    anticipation = data[base + L.LEG_TURN_ANTICIPATION]
+    if direction == 0.0 or along >= anticipation:
+        return cross, along, path_course, rate
+    radius = data[base + L.LEG_TURN_RADIUS]
+    offset_along = along - anticipation
+    offset_cross = cross - direction * radius
+    distance = math.sqrt(offset_along * offset_along + offset_cross * offset_cross)
+    # Course offset from the leg of the direction of travel round the centre.
+    turned = math.atan2(offset_cross, offset_along) + direction * 0.5 * math.pi
+    ground = y[L.SPEED] * math.cos(y[L.GAMMA])
+    if int(p[L.P_MODEL]) != L.MODEL_FLAT:
+        ground *= p[L.P_RADIUS] / (p[L.P_RADIUS] + y[L.ALTITUDE])
+    return (direction * (radius - distance), along, path_course + turned,
+            rate + direction * ground / max(distance, 1.0))
+
+
+@njit(cache=True, error_model='numpy')
 def distance_to_go_m(y, p, tables):
     """
-    Route length minus the along-track distance flown (m), the arrival event function.
+    Route length left along the legs (m), the arrival event function.
 
-    Under a control history (a replay) it is the time left (s) instead: the flight ends
-    where its history does.
+    The active leg's length minus its along-track, plus the later legs' lengths. Under a
+    control history (a replay) it is the time left (s) instead: the flight ends where its
+    history does.
     """
     if p[L.P_CONTROLS] == L.CONTROLS_HISTORY:
         return p[L.P_HISTORY_END_TIME] - y[L.TIME]
-    return p[L.P_ROUTE_LENGTH] - path_geometry(y, p, tables)[1]
+    return route_to_go_m(y, p, tables, path_geometry(y, p, tables)[1])
+
+
+@njit(cache=True, error_model='numpy')
+def route_to_go_m(y, p, tables, along_m):
+    """Route length left along the legs (m) at the active leg's along-track ``along_m``."""
+    if p[L.P_LEG_COUNT] == 0.0:
+        return p[L.P_ROUTE_LENGTH] - along_m
+    data, base = leg_row(y, p, tables)
+    return data[base + L.LEG_LENGTH] - along_m + data[base + L.LEG_REMAINING_M]
+
+
+@njit(cache=True, error_model='numpy')
+def distance_to_arc_end_m(y, p, tables):
+    """
+    Along-track left (m) to the end of the active leg's fly-by arc; negative past it.
+
+    The arc end event: the path's turn rate stops there, so the integrators split a step at
+    it. Legs without a turn at their start give -1.
+    """
+    data, base = leg_row(y, p, tables)
+    if data[base + L.LEG_TURN_DIRECTION] == 0.0:
+        return -1.0
+    return data[base + L.LEG_TURN_ANTICIPATION] - path_geometry(y, p, tables)[1]
+
+
+@njit(cache=True, error_model='numpy')
+def distance_to_switch_m(y, p, tables):
+    """Along-track left (m) before the next leg begins: the leg switch event function."""
+    data, base = leg_row(y, p, tables)
+    return data[base + L.LEG_SWITCH_ALONG] - path_geometry(y, p, tables)[1]
 
 
 @njit(cache=True, error_model='numpy')
@@ -166,13 +275,33 @@ def evaluate(y, p, tables, dydt, aux):
     mach = airspeed / sound_speed
     if controls == L.CONTROLS_GUIDANCE:
         # Desired accelerations (first-order approach to the references).
-        airspeed_ref = p[L.P_MACH] * sound_speed
+        altitude_ref, mach_ref = leg_references(y, p, tables)
+        airspeed_ref = mach_ref * sound_speed
         wind_along = wind_e * sc + wind_n * cc
         wind_cross = wind_e * cc - wind_n * sc
         speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
                                                - wind_cross * wind_cross))
         acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]
-        climb = (p[L.P_ALTITUDE] - altitude) / (p[L.P_TAU_ALTITUDE] * speed)
+        # sin of the commanded flight-path angle: vertical speed (h_ref - h) / tau_h.
+        climb = (altitude_ref - altitude) / (p[L.P_TAU_ALTITUDE] * speed)
+        speeding_up = speed_ref - speed > SPEED_CHANGE_MPS
+        climbing = climb * speed > LEVEL_CHANGE_MPS
+        if speeding_up or climbing:
+            # What the thrust available (less the reserve) leaves above the drag of level
+            # flight: the speed is held first (constant Mach), the climb gets the rest.
+            lift_estimate = mass * max(0.0, -grav_n)
+            drag_estimate = q * p[L.P_AREA] * drag_coefficient_at(
+                lift_estimate / (q * p[L.P_AREA]), mach, p)
+            excess = ((1.0 - p[L.P_THRUST_RESERVE]) * thrust_available_at(
+                pressure, density, mach, altitude, p) - drag_estimate) / mass
+            if speeding_up:
+                acc_t = min(acc_t, excess + grav_t)
+            if climbing:
+                gravity = math.sqrt(grav_t * grav_t + grav_n * grav_n)
+                climb = min(climb, p[L.P_CLIMB_RATE] / speed,
+                            max(0.0, (excess - acc_t) / gravity))
+        elif climb * speed < -LEVEL_CHANGE_MPS:
+            climb = max(climb, -p[L.P_DESCENT_RATE] / speed)
         limit = math.sin(p[L.P_GAMMA_LIMIT])
         gamma_cmd = math.asin(min(limit, max(-limit, climb)))
         acc_n = speed * (gamma_cmd - gamma) / p[L.P_TAU_GAMMA]
@@ -240,7 +369,7 @@ def evaluate(y, p, tables, dydt, aux):
     aux[L.AUX_FUEL_FLOW] = fuel_flow
     aux[L.AUX_CROSS_TRACK] = cross
     aux[L.AUX_ALONG_TRACK] = along
-    aux[L.AUX_TO_GO] = p[L.P_ROUTE_LENGTH] - along
+    aux[L.AUX_TO_GO] = route_to_go_m(y, p, tables, along)
     aux[L.AUX_LIFT] = lift
     aux[L.AUX_DRAG] = drag
     aux[L.AUX_WIND_EAST] = wind_e

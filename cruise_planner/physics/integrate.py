@@ -16,16 +16,21 @@ to go along the model's own path crosses zero (an event, not a fixed end time).
   the reference path of the tests and the converged run of the benchmarks.
 
 Each returns (times_s, states) with the arrival state last, and the number of steps taken.
+Both advance the route's leg index (``layout.LEG``) where the next leg's fly-by turn begins
+(the leg switch event, located like the arrival); a one-leg plan never switches.
 """
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.guidance import distance_to_arc_end_m
 from cruise_planner.physics.guidance import distance_to_go_m
+from cruise_planner.physics.guidance import distance_to_switch_m
 from cruise_planner.physics.guidance import evaluate
 from numba import njit
 import numpy as np
 
+#: Absolute tolerances of the states DOP853 integrates (all but the leg index).
 ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-6])
 ARRIVAL_TOLERANCE_M = 1e-6
 
@@ -46,6 +51,41 @@ def _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, out):
         out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
 
 
+_ARRIVAL, _SWITCH, _ARC_END = 0, 1, 2
+
+
+@njit(cache=True, error_model='numpy')
+def _event(kind, y, p, tables):
+    if kind == _SWITCH:
+        return distance_to_switch_m(y, p, tables)
+    if kind == _ARC_END:
+        return distance_to_arc_end_m(y, p, tables)
+    return distance_to_go_m(y, p, tables)
+
+
+@njit(cache=True, error_model='numpy')
+def _locate(y, p, tables, h_full, f_before, f_after, kind, k1, k2, k3, k4, stage, aux,
+            trial):
+    # Secant (regula falsi) on the step length for the zero of an event (_ARRIVAL, _SWITCH,
+    # _ARC_END) within a step of h_full; trial holds the state there.
+    lo, hi = 0.0, h_full
+    f_lo, f_hi = f_before, f_after
+    h = h_full * f_lo / (f_lo - f_hi)
+    steps = 0
+    for _ in range(30):
+        _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, trial)
+        steps += 1
+        f_h = _event(kind, trial, p, tables)
+        if abs(f_h) < ARRIVAL_TOLERANCE_M:
+            break
+        if f_h > 0.0:
+            lo, f_lo = h, f_h
+        else:
+            hi, f_hi = h, f_h
+        h = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+    return h, steps
+
+
 @njit(cache=True, nogil=True, error_model='numpy')
 def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
     """
@@ -53,7 +93,9 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
 
     Returns (written, arrived, steps, arrival_offset_s). When the arrival event falls inside
     a step, that step is shortened to reach it; the arrival state is then the last written
-    sample and arrival_offset_s its time after the sample before it.
+    sample and arrival_offset_s its time after the sample before it. When a leg switch (the
+    next leg's turn begins) falls inside a step, the step is split there: the part up to the
+    switch, y[LEG] advanced, the rest of the step; samples stay on the step grid.
     """
     k1 = np.empty(L.STATE_SIZE)
     k2 = np.empty(L.STATE_SIZE)
@@ -62,35 +104,53 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
     stage = np.empty(L.STATE_SIZE)
     aux = np.empty(L.AUX_SIZE)
     trial = np.empty(L.STATE_SIZE)
+    last_leg = max(0.0, p[L.P_LEG_COUNT] - 1.0)
     steps = 0
     to_go_before = distance_to_go_m(y, p, tables)
     for written in range(sample_count):
         for whole_steps in range(steps_per_sample):
-            _rk4_step(y, p, tables, step_s, k1, k2, k3, k4, stage, aux, trial)
-            steps += 1
-            to_go_after = distance_to_go_m(trial, p, tables)
-            if to_go_after > 0.0:
-                y[:] = trial
-                to_go_before = to_go_after
-                continue
-            # Arrival inside this step: secant (regula falsi) on the step length.
-            lo, hi = 0.0, step_s
-            f_lo, f_hi = to_go_before, to_go_after
-            h = step_s * f_lo / (f_lo - f_hi)
-            for _ in range(30):
-                _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, trial)
+            done_s = 0.0
+            while True:
+                h_rest = step_s - done_s
+                _rk4_step(y, p, tables, h_rest, k1, k2, k3, k4, stage, aux, trial)
                 steps += 1
-                f_h = distance_to_go_m(trial, p, tables)
-                if abs(f_h) < ARRIVAL_TOLERANCE_M:
+                if last_leg > 0.0:
+                    # The end of a fly-by arc: split the step there (the turn rate stops).
+                    arc_after = distance_to_arc_end_m(trial, p, tables)
+                    if arc_after <= 0.0:
+                        arc_before = distance_to_arc_end_m(y, p, tables)
+                        if arc_before > ARRIVAL_TOLERANCE_M:
+                            h, located = _locate(y, p, tables, h_rest, arc_before, arc_after,
+                                                 _ARC_END, k1, k2, k3, k4, stage, aux, trial)
+                            steps += located
+                            y[:] = trial
+                            done_s += h
+                            to_go_before = distance_to_go_m(y, p, tables)
+                            continue
+                if y[L.LEG] < last_leg:
+                    switch_after = distance_to_switch_m(trial, p, tables)
+                    if switch_after <= 0.0:
+                        h, located = _locate(y, p, tables, h_rest,
+                                             distance_to_switch_m(y, p, tables), switch_after,
+                                             _SWITCH, k1, k2, k3, k4, stage, aux, trial)
+                        steps += located
+                        y[:] = trial
+                        y[L.LEG] += 1.0
+                        done_s += h
+                        to_go_before = distance_to_go_m(y, p, tables)
+                        continue
+                to_go_after = distance_to_go_m(trial, p, tables)
+                if to_go_after > 0.0:
+                    y[:] = trial
+                    to_go_before = to_go_after
                     break
-                if f_h > 0.0:
-                    lo, f_lo = h, f_h
-                else:
-                    hi, f_hi = h, f_h
-                h = lo + (hi - lo) * f_lo / (f_lo - f_hi)
-            y[:] = trial
-            samples[written, :] = y
-            return written + 1, True, steps, whole_steps * step_s + h
+                # Arrival inside this step: shorten it to land on the event.
+                h, located = _locate(y, p, tables, h_rest, to_go_before, to_go_after,
+                                     _ARRIVAL, k1, k2, k3, k4, stage, aux, trial)
+                steps += located
+                y[:] = trial
+                samples[written, :] = y
+                return written + 1, True, steps, whole_steps * step_s + done_s + h
         samples[written, :] = y
     return sample_count, False, steps, 0.0
 
@@ -145,33 +205,91 @@ def _rhs(t, y, params, tables):
     return dydt
 
 
+def _leg_rhs(t, y, params, tables, leg):
+    # y without the leg index (constant within a leg): solve_ivp integrates the rest.
+    full = np.empty(L.STATE_SIZE)
+    full[:L.LEG] = y
+    full[L.LEG] = leg
+    dydt = np.empty(L.STATE_SIZE)
+    aux = np.empty(L.AUX_SIZE)
+    evaluate(full, params, tables, dydt, aux)
+    return dydt[:L.LEG]
+
+
+def _with_leg(y, leg):
+    full = np.empty(L.STATE_SIZE)
+    full[:L.LEG] = y
+    full[L.LEG] = leg
+    return full
+
+
 def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_samples,
                        rtol=1e-10, atol=ADAPTIVE_ATOL, progress=None):
-    """Integrate with scipy's DOP853 to the arrival event; resample at the sample interval."""
+    """
+    Integrate with scipy's DOP853 to the arrival event; resample at the sample interval.
+
+    A route is integrated leg by leg, each leg to its switch event (the next leg's turn
+    begins; the last to the arrival), the next leg starting from the state there, and a leg
+    that begins with a fly-by turn first to the arc's end; the leg index is constant within
+    a leg and not part of what DOP853 integrates.
+    """
     # Imported here: scipy.integrate costs a planner process ~23 MB and 0.16 s at start, for
     # an integrator most requests never use (numba itself loads the scipy core).
     from scipy.integrate import solve_ivp
 
-    def arrival(t, y, p, tables):
-        return distance_to_go_m(y, p, tables)
+    last_leg = max(0, int(params[L.P_LEG_COUNT]) - 1)
+
+    def arrival(t, y, p, tables, leg):
+        return distance_to_go_m(_with_leg(y, leg), p, tables)
     arrival.terminal = True
     arrival.direction = -1.0
 
+    def switch(t, y, p, tables, leg):
+        return distance_to_switch_m(_with_leg(y, leg), p, tables)
+    switch.terminal = True
+    switch.direction = -1.0
+
+    def arc_end(t, y, p, tables, leg):
+        return distance_to_arc_end_m(_with_leg(y, leg), p, tables)
+    arc_end.terminal = True
+    arc_end.direction = -1.0
+
     calls = [0]
 
-    def rhs(t, y, p, tables):
+    def rhs(t, y, p, tables, leg):
         calls[0] += 1
-        if progress is not None and calls[0] % 500 == 0 and not progress(t, y):
+        if progress is not None and calls[0] % 500 == 0 and not progress(
+                t, _with_leg(y, leg)):
             raise Canceled()
-        return _rhs(t, y, p, tables)
+        return _leg_rhs(t, y, p, tables, leg)
 
-    solution = solve_ivp(rhs, (0.0, max_time_s), np.asarray(y0, dtype=float), method='DOP853',
-                         rtol=rtol, atol=atol, events=arrival, dense_output=True,
-                         args=(params, tables))
-    if solution.status != 1 or len(solution.t_events[0]) == 0:
-        raise Infeasible('destination', 'not reached within the time limit of '
-                         f'{max_time_s:.0f} s ({solution.message})')
-    arrival_s = float(solution.t_events[0][0])
+    pieces = []
+    y = np.asarray(y0, dtype=float)
+    start_s, leg, steps = 0.0, int(y[L.LEG]), 0
+    on_arc = False
+    while True:
+        final = leg >= last_leg
+        # A leg with a fly-by turn is integrated to the arc's end first (the turn rate stops).
+        event = arc_end if on_arc else arrival if final else switch
+        solution = solve_ivp(rhs, (start_s, max_time_s), y[:L.LEG].copy(), method='DOP853',
+                             rtol=rtol, atol=atol, events=event,
+                             dense_output=True, args=(params, tables, float(leg)))
+        if solution.status != 1 or len(solution.t_events[0]) == 0:
+            raise Infeasible('destination', 'not reached within the time limit of '
+                             f'{max_time_s:.0f} s ({solution.message})')
+        steps += int(solution.t.size - 1)
+        end_s = float(solution.t_events[0][0])
+        pieces.append((end_s, solution.sol, leg))
+        y = _with_leg(solution.y_events[0][0], leg)
+        if on_arc:
+            start_s, on_arc = end_s, False
+            continue
+        if final:
+            break
+        start_s, leg = end_s, leg + 1
+        y[L.LEG] = leg
+        on_arc = distance_to_arc_end_m(y, params, tables) > ARRIVAL_TOLERANCE_M
+    arrival_s = end_s
     count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
     if count + 1 > max_samples:
         raise Infeasible('sample_interval_s', f'the flight needs {count + 1} samples, more'
@@ -181,9 +299,17 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
         times = np.append(times, arrival_s)
     else:
         times[-1] = arrival_s
-    states = solution.sol(times).T.copy()
-    states[-1] = solution.y_events[0][0]
-    return times, states, int(solution.t.size - 1)
+    states = np.empty((times.size, L.STATE_SIZE))
+    first = 0
+    for end_s, dense, leg in pieces:
+        last = times.size if end_s == arrival_s else int(np.searchsorted(times, end_s,
+                                                                         side='right'))
+        if last > first:
+            states[first:last, :L.LEG] = dense(times[first:last]).T
+            states[first:last, L.LEG] = leg
+        first = last
+    states[-1] = y
+    return times, states, steps
 
 
 def _rk4_method(y0, params, tables, sample_interval_s, max_time_s, settings, progress):

@@ -8,11 +8,11 @@ names are the only place where a position in an array gets its meaning. Four arr
 
 - the state ``y`` (``STATE_SIZE``) and its derivative;
 - the parameter vector ``p`` (``PARAMETER_SIZE``), in blocks: Earth model, aircraft, the
-  commanded cruise and the air, the active leg's geometry, guidance constants, open-loop
+  commanded cruise and the air, the first leg's geometry, guidance constants, open-loop
   controls, and the offsets of the tables;
-- ``tables``: one float64 array holding every variable-length table a plan needs (route legs,
-  a weather field, control histories, ...), each found through an offset and sizes in ``p``;
-  a plan without tables passes ``NO_TABLES``;
+- ``tables``: one float64 array holding every variable-length table a plan needs (the route's
+  legs, geodesics, a weather field, control histories, ...), each found through an offset and
+  sizes in ``p``; a kernel call without tables passes ``NO_TABLES``;
 - the auxiliary outputs ``aux`` (``AUX_SIZE``): what the guidance chose and the aircraft gave.
 
 Build ``p`` and ``tables`` with :func:`cruise_planner.physics.planner.kernel_parameters`, never
@@ -33,7 +33,8 @@ MASS = 7             # aircraft mass, kg
 FLAT_EAST = 8        # flat model: east coordinate in the origin's local frame, m
 FLAT_NORTH = 9       # flat model: north coordinate in the origin's local frame, m
 TIME = 10            # time since departure, s (time-dependent tables: weather, controls)
-STATE_SIZE = 11
+LEG = 11             # index of the active leg of the route (the integrators advance it)
+STATE_SIZE = 12
 
 # --- Earth models -------------------------------------------------------------------------
 MODEL_FLAT = 0
@@ -105,8 +106,11 @@ P_MACH = 60               # commanded Mach
 P_ALTITUDE = 61           # commanded altitude, m
 P_WIND_EAST = 62          # m/s, constant wind toward east
 P_WIND_NORTH = 63         # m/s, constant wind toward north
-# Geometry of the active leg (the whole route for a one-leg plan), 80-109.
+# Geometry of the first leg (the whole route for a one-leg plan), 80-109: one leg row (LEG_*
+# below) at P_LEG. A plan's legs are read from the leg table (P_LEG_TABLE_OFFSET); this block
+# is the leg of a hand-made ``p`` without one (P_LEG_COUNT = 0) and the start of every plan.
 # Sphere models (great circle); the ellipsoid's geodesic is a table (P_GEODESIC_*).
+P_LEG = 80                # the leg row
 P_ORIGIN = 80             # 3 components: unit vector of the leg's start, Earth-fixed
 P_NORMAL = 83             # 3 components: unit normal of the great-circle plane (start x end)
 P_TANGENT = 86            # 3 components: normal x start (direction of travel at the start)
@@ -121,6 +125,9 @@ P_TAU_COURSE = 113        # s, course hold time constant
 P_TRACK_LENGTH = 114      # m, cross-track capture length
 P_BANK_LIMIT = 115        # rad
 P_GAMMA_LIMIT = 116       # rad, largest commanded flight-path angle
+P_CLIMB_RATE = 117        # m/s, vertical speed of a climb to a new level (at most)
+P_DESCENT_RATE = 118      # m/s, vertical speed of a descent to a new level (at most)
+P_THRUST_RESERVE = 119    # fraction of the thrust available a level or speed change leaves
 # Open-loop controls (tests, replay), 130-139.
 P_CONTROLS = 130          # CONTROLS_*
 P_FIXED_TANGENTIAL = 131  # m/s^2, (T - D)/m when CONTROLS_FIXED
@@ -134,7 +141,38 @@ P_GEODESIC_SPACING = 142  # m, length of each segment (all equal)
 P_HISTORY_OFFSET = 143    # start of the control history: HISTORY_* columns of P_HISTORY_COUNT
 P_HISTORY_COUNT = 144     # number of samples of the control history
 P_HISTORY_INTERVAL = 145  # s, interval of its samples (the last one may be closer)
+P_LEG_TABLE_OFFSET = 160  # start of the leg table: P_LEG_COUNT rows of LEG_ROW (LEG_*)
+P_LEG_COUNT = 161         # legs of the route; 0: no leg table, the leg row at P_LEG is all
+P_ROUTE_TOTAL_M = 162     # m, the route's length along its legs (sum of LEG_LENGTH)
 PARAMETER_SIZE = 170
+
+# --- columns of a leg row (the leg table; the same layout at P_LEG) --------------------------
+# A leg runs from one point of the route to the next, on the model's own path: a great circle
+# (sphere models), a straight line in the origin's azimuthal equidistant plane (flat), a
+# WGS-84 geodesic of its own table (rotating_ellipsoid). A fly-by turn at its start is an arc
+# of LEG_TURN_RADIUS tangent to the previous leg and to this one, flown from where the
+# previous leg's along-track reaches its LEG_SWITCH_ALONG until this leg's along-track
+# reaches LEG_TURN_ANTICIPATION.
+LEG_ORIGIN = 0            # 3: unit vector of the leg's start (sphere models)
+LEG_NORMAL = 3            # 3: unit normal of the leg's great-circle plane (start x end)
+LEG_TANGENT = 6           # 3: normal x start
+LEG_ANGLE = 9             # central angle of the leg, rad (sphere models)
+LEG_LENGTH = 10           # m, length of the leg in the model's geometry
+LEG_COURSE = 11           # rad, course at the leg's start (flat: the plane course)
+LEG_FLAT_EAST = 12        # m, flat: east of the leg's start in the origin's plane
+LEG_FLAT_NORTH = 13       # m, flat: north of the leg's start
+LEG_GEODESIC_OFFSET = 14  # rotating_ellipsoid: start of the leg's geodesic table (GEODESIC_*)
+LEG_GEODESIC_SEGMENTS = 15
+LEG_GEODESIC_SPACING = 16  # m
+LEG_START_M = 17          # m, route length before this leg (sum of the earlier LEG_LENGTH)
+LEG_REMAINING_M = 18      # m, route length after this leg (sum of the later LEG_LENGTH)
+LEG_TURN_DIRECTION = 19   # +1 right, -1 left, 0 no turn at the leg's start
+LEG_TURN_RADIUS = 20      # m, radius of the fly-by arc
+LEG_TURN_ANTICIPATION = 21  # m, along-track of the arc's end on this leg
+LEG_SWITCH_ALONG = 22     # m, along-track where the next leg (its turn) begins; the last: length
+LEG_ALTITUDE = 23         # m, commanded altitude on the leg
+LEG_MACH = 24             # commanded Mach on the leg
+LEG_ROW = 25
 
 # --- rows of the geodesic table (one per segment between two nodes of the geodesic) -------
 GEODESIC_NODE = 0         # 3: n-vector (unit ellipsoid normal) of the segment's start node

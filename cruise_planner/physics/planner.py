@@ -26,11 +26,10 @@ from cruise_planner.physics.earth import WGS84_EARTH_RATE_RADPS
 from cruise_planner.physics.earth import WGS84_FLATTENING
 from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
-from cruise_planner.physics.geodesic_path import course_at_height_rad
-from cruise_planner.physics.geodesic_path import geodesic_table
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.integrate import INTEGRATORS
+from cruise_planner.physics.navlog import navigation_log
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.request import MAX_ROUTE_LATITUDE_DEG
 from cruise_planner.physics.request import RouteRequest
@@ -42,6 +41,11 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.route import leg_levels
+from cruise_planner.physics.route import model_legs
+from cruise_planner.physics.route import pack_legs
+from cruise_planner.physics.route import route_points
+from cruise_planner.physics.route import true_airspeed_mps
 from numba import njit
 import numpy as np
 
@@ -51,14 +55,20 @@ class PlannerSettings:
     """
     Numerical and guidance settings of a plan.
 
-    The first three are planner parameters (config/planner.yaml): build them with
-    :meth:`from_parameters`. The rest are the guidance's design constants.
+    The first four are planner parameters (config/planner.yaml): build them with
+    :meth:`from_parameters`. The rest are the guidance's design constants: among them the
+    bank margin of the fly-by turns (they are laid out for the bank limit less it, so that
+    the loops keep some bank to correct with) and the thrust a climb or a speed increase
+    leaves in reserve for the loops' transients (``physics.guidance``).
     """
 
     max_samples: int
     rk4_max_step_s: float
     bank_limit_deg: float
+    level_change_vertical_speed_mps: float
     adaptive_rtol: float = 1e-10
+    turn_bank_margin_deg: float = 2.5
+    thrust_reserve_fraction: float = 0.03
     # Soft on purpose: the feed-forward of the hold laws holds the references exactly, the
     # feedback only removes integration error; soft loops leave less of it for RK4 to chase
     # (Zagreb-London at 30 s steps: 11 mm from DOP853 at rtol 1e-12, bank within 2e-7 rad).
@@ -74,17 +84,30 @@ class PlannerSettings:
         """Return the settings of planner parameters (a mapping of config/planner.yaml keys)."""
         return cls(max_samples=int(parameters['max_samples']),
                    rk4_max_step_s=float(parameters['rk4_max_step_s']),
-                   bank_limit_deg=float(parameters['bank_limit_deg']))
+                   bank_limit_deg=float(parameters['bank_limit_deg']),
+                   level_change_vertical_speed_mps=float(
+                       parameters['level_change_vertical_speed_mps']))
 
 
-def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
-                      gravity_model=None, centripetal=False, radius_m=None,
-                      flattening=WGS84_FLATTENING, j2=0.0):
+def kernel_parameters(request, aircraft, model, settings, **world):
     """
     Pack a request, an aircraft and an Earth model into the kernel's arrays: (params, tables).
 
-    ``tables`` is ``layout.NO_TABLES`` for a plan that needs no table (the ellipsoid's is its
-    geodesic). The keywords change the model's constants (tests): ``earth_rate_radps``
+    The arrays of :func:`kernel_arrays` (``world``: its keywords), without the legs.
+    """
+    params, tables, _ = kernel_arrays(request, aircraft, model, settings, **world)
+    return params, tables
+
+
+def kernel_arrays(request, aircraft, model, settings, earth_rate_radps=None,
+                  gravity_model=None, centripetal=False, radius_m=None,
+                  flattening=WGS84_FLATTENING, j2=0.0):
+    """
+    Pack a request, an aircraft and an Earth model: (params, tables, legs).
+
+    ``tables`` holds the route's leg table (``route.pack_legs``: every plan has one, a direct
+    plan one leg) and, for the ellipsoid, each leg's geodesic; ``legs`` are the route's
+    ``route.ModelLeg`` in the model's geometry. The keywords change the model's constants (tests): ``earth_rate_radps``
     (default IERS for the rotating sphere, WGS-84 for the ellipsoid), ``gravity_model``
     (``layout.GRAVITY_*``; default the model's normal gravity), ``centripetal``, ``radius_m``
     (the sphere's radius, the ellipsoid's semi-major axis), ``flattening`` and ``j2``
@@ -93,10 +116,7 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
     ellipsoid = model_index == L.MODEL_ROTATING_ELLIPSOID
-    lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
-        request.origin_longitude_deg)
-    lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
-        request.destination_longitude_deg)
+    lat1 = math.radians(request.origin_latitude_deg)
     p[L.P_MODEL] = model_index
     if earth_rate_radps is None:
         earth_rate_radps = WGS84_EARTH_RATE_RADPS if ellipsoid else EARTH_RATE_RADPS
@@ -120,17 +140,6 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
     p[L.P_ALTITUDE] = request.cruise_altitude_m
     p[L.P_WIND_EAST] = request.wind_east_mps
     p[L.P_WIND_NORTH] = request.wind_north_mps
-    origin = geodesy.unit_vector(lat1, lon1)
-    destination = geodesy.unit_vector(lat2, lon2)
-    normal = geodesy.cross3(origin, destination)
-    normal /= np.linalg.norm(normal)
-    p[L.P_ORIGIN:L.P_ORIGIN + 3] = origin
-    p[L.P_NORMAL:L.P_NORMAL + 3] = normal
-    p[L.P_TANGENT:L.P_TANGENT + 3] = geodesy.cross3(normal, origin)
-    angle = float(geodesy.central_angle_rad(lat1, lon1, lat2, lon2))
-    p[L.P_ROUTE_ANGLE] = angle
-    p[L.P_ROUTE_LENGTH] = radius_m * angle
-    p[L.P_INITIAL_COURSE] = float(geodesy.initial_course_rad(lat1, lon1, lat2, lon2))
     p[L.P_TAU_SPEED] = settings.tau_speed_s
     p[L.P_TAU_GAMMA] = settings.tau_gamma_s
     p[L.P_TAU_ALTITUDE] = settings.tau_altitude_s
@@ -138,19 +147,11 @@ def kernel_parameters(request, aircraft, model, settings, earth_rate_radps=None,
     p[L.P_TRACK_LENGTH] = settings.track_capture_length_m
     p[L.P_BANK_LIMIT] = math.radians(settings.bank_limit_deg)
     p[L.P_GAMMA_LIMIT] = math.radians(settings.gamma_limit_deg)
-    if not ellipsoid:
-        return p, L.NO_TABLES
-    table, spacing_m, length_m, azimuth_rad = geodesic_table(
-        request.origin_latitude_deg, request.origin_longitude_deg,
-        request.destination_latitude_deg, request.destination_longitude_deg, radius_m,
-        flattening)
-    p[L.P_ROUTE_LENGTH] = length_m
-    p[L.P_INITIAL_COURSE] = course_at_height_rad(azimuth_rad, lat1, request.cruise_altitude_m,
-                                                 radius_m, flattening)
-    p[L.P_GEODESIC_OFFSET] = 0.0
-    p[L.P_GEODESIC_SEGMENTS] = table.size // L.GEODESIC_ROW
-    p[L.P_GEODESIC_SPACING] = spacing_m
-    return p, table
+    p[L.P_CLIMB_RATE] = settings.level_change_vertical_speed_mps
+    p[L.P_DESCENT_RATE] = settings.level_change_vertical_speed_mps
+    p[L.P_THRUST_RESERVE] = settings.thrust_reserve_fraction
+    legs = model_legs(request, model, settings, radius_m, flattening if ellipsoid else 0.0)
+    return p, pack_legs(p, legs), legs
 
 
 def initial_state(request, params):
@@ -174,10 +175,10 @@ def initial_state(request, params):
 
 def time_limit_s(request, params):
     """Generous bound on the flight time (s): 1.5 x length / slowest ground speed + 10 min."""
-    _, _, _, sound_speed = isa_state(request.cruise_altitude_m)
     wind = math.hypot(request.wind_east_mps, request.wind_north_mps)
-    slowest = request.mach * sound_speed - wind
-    return 1.5 * params[L.P_ROUTE_LENGTH] / slowest + 600.0
+    slowest = min(true_airspeed_mps(altitude_m, mach) for altitude_m, mach in leg_levels(
+        request)) - wind
+    return 1.5 * params[L.P_ROUTE_TOTAL_M] / slowest + 600.0
 
 
 @njit(cache=True, nogil=True, error_model='numpy')
@@ -207,16 +208,22 @@ def integrate_model(request, aircraft, model, settings, progress=None, arrays=No
     return times, states, arrays, steps
 
 
-def build_trajectory(request, times, states, arrays):
+def build_trajectory(request, times, states, arrays, truth_arrays=None, aux=None):
     """
     Turn a state history into the published time series (geographic truth for all).
 
-    Cross-track and distance to go are measured against the great circle on the sphere, and
-    for ``rotating_ellipsoid`` against the WGS-84 geodesic (the kernel's geodesic table; the
-    distance to go is then the hypotenuse of the along-track distance left and the
-    cross-track, the geodesic distance to the destination to second order in the offset).
+    Direct route: cross-track and distance to go are measured against the great circle on
+    the sphere, and for ``rotating_ellipsoid`` against the WGS-84 geodesic (the kernel's
+    geodesic table; the distance to go is then the hypotenuse of the along-track distance
+    left and the cross-track, the geodesic distance to the destination to second order in the
+    offset). A route through waypoints: cross-track against the route's path (legs and
+    fly-by arcs) and distance to go as the distance to the active leg's end plus the later
+    legs, on the sphere (the sphere models; for the flat model ``truth_arrays``, the sphere's
+    kernel arrays of the same route, give the path) or the ellipsoid. ``aux`` are the states'
+    auxiliary outputs when already evaluated.
     """
-    aux = evaluate_states(states, *arrays)
+    if aux is None:
+        aux = evaluate_states(states, *arrays)
     lat = states[:, L.LATITUDE]
     lon = states[:, L.LONGITUDE]
     lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
@@ -224,7 +231,24 @@ def build_trajectory(request, times, states, arrays):
     lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
         request.destination_longitude_deg)
     east, north = geodesy.azimuthal_equidistant_m(lat, lon, lat1, lon1)
-    if int(arrays[0][L.P_MODEL]) == L.MODEL_ROTATING_ELLIPSOID:
+    ellipsoid = int(arrays[0][L.P_MODEL]) == L.MODEL_ROTATING_ELLIPSOID
+    legs = int(arrays[0][L.P_LEG_COUNT])
+    if legs > 1:
+        params, tables = truth_arrays or arrays
+        path = aux if truth_arrays is None else evaluate_states(states, params, tables)
+        cross = path[:, L.AUX_CROSS_TRACK].copy()
+        rows = tables[:legs * L.LEG_ROW].reshape(legs, L.LEG_ROW)
+        active = states[:, L.LEG].astype(int)
+        remaining = rows[active, L.LEG_REMAINING_M]
+        if ellipsoid:
+            to_go = np.hypot(rows[active, L.LEG_LENGTH] - path[:, L.AUX_ALONG_TRACK],
+                             cross) + remaining
+        else:
+            ends = np.radians([(p.latitude_deg, p.longitude_deg)
+                               for p in route_points(request)[1:]])[active]
+            to_go = EARTH_RADIUS_M * geodesy.central_angle_rad(
+                lat, lon, ends[:, 0], ends[:, 1]) + remaining
+    elif ellipsoid:
         cross = aux[:, L.AUX_CROSS_TRACK].copy()
         to_go = np.hypot(aux[:, L.AUX_TO_GO], cross)
     else:
@@ -258,11 +282,14 @@ def _time_mean_weights(times):
 
 
 def route_distances_m(request):
-    """Great-circle length on the sphere and WGS-84 geodesic length of the route (m)."""
-    ends = (request.origin_latitude_deg, request.origin_longitude_deg,
-            request.destination_latitude_deg, request.destination_longitude_deg)
-    return (float(geodesy.great_circle_distance_m(*ends)),
-            geodesy.wgs84_geodesic_distance_m(*ends))
+    """Great-circle length on the sphere and WGS-84 geodesic length of the route's legs (m)."""
+    points = route_points(request)
+    great_circle_m = geodesic_m = 0.0
+    for start, end in zip(points[:-1], points[1:]):
+        ends = (start.latitude_deg, start.longitude_deg, end.latitude_deg, end.longitude_deg)
+        great_circle_m += float(geodesy.great_circle_distance_m(*ends))
+        geodesic_m += geodesy.wgs84_geodesic_distance_m(*ends)
+    return great_circle_m, geodesic_m
 
 
 def summarize(request, model, trajectory, steps, compute_time_s, distances_m=None):
@@ -385,7 +412,7 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     rotating-ellipsoid world (RoutePlan.replays, in request order).
     Raises InvalidRequest or Infeasible naming the field at fault.
     """
-    validate_request(request, aircraft, settings.max_samples)
+    validate_request(request, aircraft, settings.max_samples, settings)
     distances_m = route_distances_m(request)
     checked = [name for name in TRAJECTORY_FIELDS if name not in aircraft.unavailable_series]
     results = []
@@ -393,10 +420,16 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         started = time.perf_counter()
         callback = None
         if progress is not None:
-            callback = _model_progress(progress, model, request, aircraft, settings)
+            callback = _model_progress(progress, model, distances_m[0])
+        params, tables, legs = kernel_arrays(request, aircraft, model, settings)
         times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
-                                                       progress=callback)
-        trajectory = build_trajectory(request, times, states, arrays)
+                                                       progress=callback,
+                                                       arrays=(params, tables))
+        aux = evaluate_states(states, *arrays)
+        truth = None
+        if model == 'flat' and len(legs) > 1:
+            truth = kernel_parameters(request, aircraft, 'sphere', settings)
+        trajectory = build_trajectory(request, times, states, arrays, truth, aux)
         if not np.isfinite(np.concatenate([getattr(trajectory, name) for name in checked])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '
                              'state space')
@@ -409,9 +442,12 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         summary = summarize(request, model, trajectory, steps, time.perf_counter() - started,
                             distances_m)
         if summary.max_thrust_fraction > 1.0 + 1e-9:
-            raise Infeasible('cruise_altitude_m, mach, mass_kg', f'{model}: thrust required '
-                             f'reaches {summary.max_thrust_fraction:.3f} x thrust available')
-        results.append(ModelResult(model, trajectory, summary))
+            raise _thrust_infeasible(model, legs, states, trajectory, summary)
+        if len(legs) > 1:
+            _check_levels_reached(model, legs, states)
+        nav_log = tuple(navigation_log(model, legs, times, states, aux, arrays,
+                                       request.sample_interval_s))
+        results.append(ModelResult(model, trajectory, summary, nav_log))
     # Every pair, in request order (reference first): with flat, sphere and rotating_sphere
     # that is the seed's comparison of the model without Coriolis with the one with it too.
     comparisons = [compare(reference, other) for index, reference in enumerate(results)
@@ -425,14 +461,45 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
                      unavailable_series=tuple(aircraft.unavailable_series))
 
 
-def _model_progress(progress, model, request, aircraft, settings):
-    route_length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(
-        *map(math.radians, (request.origin_latitude_deg, request.origin_longitude_deg,
-                            request.destination_latitude_deg,
-                            request.destination_longitude_deg))))
-
+def _model_progress(progress, model, route_length_m):
     def callback(sim_time_s, state):
         flown = min(1.0, max(0.0, state[L.DISTANCE] / route_length_m))
         to_go = max(0.0, route_length_m - state[L.DISTANCE])
         return progress(model, flown, float(sim_time_s), to_go)
     return callback
+
+
+#: How close (m) a level change must come to its new level, and stay.
+LEVEL_TOLERANCE_M = 50.0
+
+
+def _thrust_infeasible(model, legs, states, trajectory, summary):
+    """The Infeasible of a thrust required above the thrust available, naming where."""
+    worst = int(np.argmax(trajectory.thrust_n / trajectory.thrust_available_n))
+    leg = legs[int(states[worst, L.LEG])]
+    reason = (f'{model}: thrust required reaches {summary.max_thrust_fraction:.3f} x thrust '
+              'available')
+    if leg.start.field == 'origin':
+        return Infeasible('cruise_altitude_m, mach, mass_kg', reason)
+    return Infeasible(leg.start.field, f'{reason} on the leg from {leg.start.name} at '
+                      f'{leg.altitude_m:g} m, Mach {leg.mach:g}')
+
+
+def _check_levels_reached(model, legs, states):
+    """Raise Infeasible naming the waypoint of a level change that does not reach its level."""
+    active = states[:, L.LEG].astype(int)
+    for index in range(1, len(legs)):
+        leg = legs[index]
+        if abs(leg.altitude_m - legs[index - 1].altitude_m) <= LEVEL_TOLERANCE_M:
+            continue
+        until = next((k for k in range(index + 1, len(legs))
+                      if legs[k].altitude_m != leg.altitude_m), len(legs))
+        flown = states[(active >= index) & (active < until), L.ALTITUDE]
+        if flown.size and np.min(np.abs(flown - leg.altitude_m)) <= LEVEL_TOLERANCE_M:
+            continue
+        ending = legs[until].start.name if until < len(legs) else legs[-1].end.name
+        best = float(flown[np.argmin(np.abs(flown - leg.altitude_m))]) if flown.size else (
+            legs[index - 1].altitude_m)
+        raise Infeasible(f'{leg.start.field}.altitude_m', f'{model}: the level change to '
+                         f'{leg.altitude_m:g} m at {leg.start.name} reaches only {best:.0f} m '
+                         f'before {ending} (the thrust available limits the climb)')

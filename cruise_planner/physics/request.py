@@ -10,7 +10,7 @@ ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the
 
 from dataclasses import dataclass
 import math
-from typing import Tuple
+from typing import Optional, Tuple
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
@@ -18,6 +18,8 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.atmosphere import MIN_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.earth import WGS84_FLATTENING
+from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.gravity import normal_gravity_mps2
@@ -27,6 +29,7 @@ from cruise_planner.physics.layout import PARAMETER_SIZE
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.performance import thrust_available_at
+from cruise_planner.physics.route import model_legs
 import numpy as np
 
 MAX_ROUTE_ID_LENGTH = 256
@@ -40,11 +43,28 @@ MAX_MACH = 1.0
 
 
 @dataclass(frozen=True)
+class Waypoint:
+    """
+    A point the route passes between origin and destination (degrees), flown in order.
+
+    ``altitude_m`` / ``mach``: the level from this waypoint on (a step climb or descent, a
+    speed change); None keeps the level of the leg before.
+    """
+
+    name: str
+    latitude_deg: float
+    longitude_deg: float
+    altitude_m: Optional[float] = None
+    mach: Optional[float] = None
+
+
+@dataclass(frozen=True)
 class RouteRequest:
     """
     One planning request, fully specified: ``cruise_planner.resolver`` fills the defaults.
 
-    Only what is absent by nature has a value here: no wind, and the generic route id.
+    Only what is absent by nature has a value here: no wind, no waypoints (a direct route),
+    the generic route id and the generic names of the ends.
     """
 
     origin_latitude_deg: float
@@ -61,6 +81,9 @@ class RouteRequest:
     wind_east_mps: float = 0.0
     wind_north_mps: float = 0.0
     route_id: str = 'route'
+    waypoints: Tuple[Waypoint, ...] = ()
+    origin_name: str = 'origin'
+    destination_name: str = 'destination'
 
 
 def _finite(name, value):
@@ -80,12 +103,68 @@ def _shorten(text, limit=40):
     return text if len(text) <= limit else text[:limit] + f'... ({len(text)} characters)'
 
 
-def validate_request(request, aircraft, max_samples):
+#: Waypoints a request may give.
+MAX_WAYPOINTS = 100
+
+
+def _checked_waypoints(waypoints):
+    """Check each waypoint's fields (via[i]...); return them as Waypoint objects."""
+    waypoints = [w if isinstance(w, Waypoint) else Waypoint(**w) for w in waypoints]
+    if len(waypoints) > MAX_WAYPOINTS:
+        raise InvalidRequest('via', f'at most {MAX_WAYPOINTS} waypoints, got {len(waypoints)}')
+    for index, waypoint in enumerate(waypoints):
+        field = f'via[{index}]'
+        if not isinstance(waypoint.name, str) or len(waypoint.name) > MAX_ROUTE_ID_LENGTH or (
+                not waypoint.name.isprintable()):
+            raise InvalidRequest(field, f'its name must be printable, at most '
+                                 f'{MAX_ROUTE_ID_LENGTH} characters')
+        _within(f'{field}.latitude', _finite(f'{field}.latitude', waypoint.latitude_deg),
+                -90.0, 90.0, 'deg')
+        _within(f'{field}.longitude', _finite(f'{field}.longitude', waypoint.longitude_deg),
+                -180.0, 180.0, 'deg')
+        if waypoint.altitude_m is not None:
+            _within(f'{field}.altitude_m', _finite(f'{field}.altitude_m', waypoint.altitude_m),
+                    MIN_ALTITUDE_M, MAX_ALTITUDE_M, 'm (ISA range)')
+        if waypoint.mach is not None:
+            value = _finite(f'{field}.mach', waypoint.mach)
+            if not 0.0 < value <= MAX_MACH:
+                raise InvalidRequest(f'{field}.mach', f'must be within (0, {MAX_MACH:g}] '
+                                     f'(subsonic cruise), got {value:g}')
+    return waypoints
+
+
+def _checked_leg_m(lat_a, lon_a, lat_b, lon_b, field, start_field):
+    """Check one leg's ends (field names it); return its great-circle length (m)."""
+    phi_a, lam_a, phi_b, lam_b = map(math.radians, (lat_a, lon_a, lat_b, lon_b))
+    length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(phi_a, lam_a, phi_b, lam_b))
+    if length_m < MIN_ROUTE_LENGTH_M:
+        if field == 'destination':
+            raise InvalidRequest('destination', f'must be at least {MIN_ROUTE_LENGTH_M:g} m from '
+                                 f'the origin, got {length_m:.1f} m')
+        other = 'destination' if field == start_field else start_field
+        raise InvalidRequest(field, f'is {length_m:.1f} m from the {other} next to it: the same '
+                             f'point twice; consecutive points must be at least '
+                             f'{MIN_ROUTE_LENGTH_M:g} m apart')
+    if math.pi * EARTH_RADIUS_M - length_m < MIN_ANTIPODE_CLEARANCE_M:
+        raise InvalidRequest(field, f'must not be (nearly) antipodal to the {start_field}: no '
+                             'unique great circle; keep it more than '
+                             f'{MIN_ANTIPODE_CLEARANCE_M / 1000:g} km from the antipode')
+    top_deg = math.degrees(geodesy.highest_latitude_rad(phi_a, lam_a, phi_b, lam_b))
+    if top_deg > MAX_ROUTE_LATITUDE_DEG:
+        raise InvalidRequest(field, f'the great circle reaches latitude {top_deg:.2f} deg;'
+                             f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
+                             'geocentric longitude/latitude are regular')
+    return length_m
+
+
+def validate_request(request, aircraft, max_samples, settings=None):
     """
     Check every field of a RouteRequest; raise InvalidRequest or Infeasible naming the culprit.
 
     ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
-    unknown name); ``max_samples`` the cap on samples per trajectory.
+    unknown name); ``max_samples`` the cap on samples per trajectory. With the planner's
+    ``settings`` the fly-by turns are checked too, in every requested model's geometry
+    (course changes, legs long enough for their turns: ``route.model_legs``).
     """
     if not isinstance(request.route_id, str) or len(request.route_id) > MAX_ROUTE_ID_LENGTH:
         raise InvalidRequest('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
@@ -132,29 +211,33 @@ def validate_request(request, aircraft, max_samples):
             f'kg (operating empty to maximum take-off mass of {aircraft.name})')
     _within('sample_interval_s', interval_s, MIN_SAMPLE_INTERVAL_S, MAX_SAMPLE_INTERVAL_S, 's')
 
-    phi1, lam1, phi2, lam2 = map(math.radians, (lat1, lon1, lat2, lon2))
-    length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(phi1, lam1, phi2, lam2))
-    if length_m < MIN_ROUTE_LENGTH_M:
-        raise InvalidRequest('destination', f'must be at least {MIN_ROUTE_LENGTH_M:g} m from the '
-                             f'origin, got {length_m:.1f} m')
-    if math.pi * EARTH_RADIUS_M - length_m < MIN_ANTIPODE_CLEARANCE_M:
-        raise InvalidRequest('destination', 'must not be (nearly) antipodal to the origin: no '
-                             'unique great circle; keep it more than '
-                             f'{MIN_ANTIPODE_CLEARANCE_M / 1000:g} km from the antipode')
-    top_deg = math.degrees(geodesy.highest_latitude_rad(phi1, lam1, phi2, lam2))
-    if top_deg > MAX_ROUTE_LATITUDE_DEG:
-        raise InvalidRequest('destination', f'the great circle reaches latitude {top_deg:.2f} deg;'
-                             f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
-                             'geocentric longitude/latitude are regular')
+    waypoints = _checked_waypoints(request.waypoints)
+    points = [(lat1, lon1, 'origin')] + [
+        (w.latitude_deg, w.longitude_deg, f'via[{i}]') for i, w in enumerate(waypoints)] + [
+        (lat2, lon2, 'destination')]
+    phi1, lam1 = math.radians(lat1), math.radians(lon1)
+    length_m = 0.0
+    for (la, lo, field_a), (lb, lob, field_b) in zip(points[:-1], points[1:]):
+        # A leg is named by its waypoint: the one it ends at, or the last one.
+        field = field_a if field_b == 'destination' and waypoints else field_b
+        length_m += _checked_leg_m(la, lo, lb, lob, field, field_a)
+    levels = [(altitude_m, mach)]
+    for w in waypoints:
+        levels.append((levels[-1][0] if w.altitude_m is None else w.altitude_m,
+                       levels[-1][1] if w.mach is None else w.mach))
 
     if 'flat' in models:
-        # The flat plan flown on the sphere is a rhumb line at the initial course; its
-        # latitude grows linearly with distance, phi = phi1 + s cos(psi0) / r, and it must
-        # not reach the pole region where dead reckoning in longitude is singular.
-        course = float(geodesy.initial_course_rad(phi1, lam1, phi2, lam2))
-        rise_rad = length_m * math.cos(course) / (EARTH_RADIUS_M + altitude_m)
-        end_deg = lat1 + math.degrees(rise_rad)
-        if abs(end_deg) > MAX_ROUTE_LATITUDE_DEG:
+        # The flat plan flown on the sphere is dead reckoning of its plane path: latitude
+        # phi = phi1 + north / r, with north the plane coordinate (for one leg the rhumb line
+        # at the initial course, phi1 + s cos(psi0) / r). It must not reach the pole region
+        # where dead reckoning in longitude is singular. The legs are straight in the plane,
+        # so the extremes are at the points.
+        lowest_m = min(level[0] for level in levels)
+        _, north = geodesy.azimuthal_equidistant_m(
+            np.radians([p[0] for p in points]), np.radians([p[1] for p in points]), phi1, lam1)
+        end_deg = max(abs(lat1 + math.degrees(n / (EARTH_RADIUS_M + lowest_m))) for n in north)
+        if end_deg > MAX_ROUTE_LATITUDE_DEG:
+            course = float(geodesy.initial_course_rad(phi1, lam1, *np.radians(points[1][:2])))
             raise Infeasible(
                 'earth_models', 'flat: its plan (a rhumb line at a constant course of '
                 f'{math.degrees(course):.1f} deg) flown on the sphere would reach latitude '
@@ -164,13 +247,17 @@ def validate_request(request, aircraft, max_samples):
     _, pressure, density, sound_speed = isa_state(altitude_m)
     airspeed = mach * sound_speed
     wind = math.hypot(wind_e, wind_n)
-    if wind >= airspeed:
-        raise InvalidRequest('wind_mps', f'wind speed must be below the airspeed '
-                             f'{airspeed:.1f} m/s (Mach {mach:g} at {altitude_m:g} m), '
-                             f'got {wind:.1f} m/s')
-    expected_samples = int(length_m / (airspeed - wind) * 1.05 / interval_s) + 2
+    slowest = airspeed
+    for index, (level_altitude_m, level_mach) in enumerate(levels):
+        level_airspeed = level_mach * isa_state(level_altitude_m)[3]
+        slowest = min(slowest, level_airspeed)
+        if wind >= level_airspeed:
+            raise InvalidRequest('wind_mps', f'wind speed must be below the airspeed '
+                                 f'{level_airspeed:.1f} m/s (Mach {level_mach:g} at '
+                                 f'{level_altitude_m:g} m), got {wind:.1f} m/s')
+    expected_samples = int(length_m / (slowest - wind) * 1.05 / interval_s) + 2
     if expected_samples > max_samples:
-        shortest = length_m / (airspeed - wind) * 1.05 / (max_samples - 2)
+        shortest = length_m / (slowest - wind) * 1.05 / (max_samples - 2)
         raise InvalidRequest('sample_interval_s', f'gives about {expected_samples} samples, more '
                              f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
                              'for this route')
@@ -183,6 +270,23 @@ def validate_request(request, aircraft, max_samples):
         raise Infeasible('mach', f'{mach:g} is above the maximum operating Mach of '
                          f'{aircraft.name}; must be within (0, '
                          f'{aircraft.maximum_operating_mach:g}]')
+    for index, waypoint in enumerate(waypoints):
+        field = f'via[{index}]'
+        if waypoint.altitude_m is not None and waypoint.altitude_m > aircraft.ceiling_m:
+            raise Infeasible(f'{field}.altitude_m', f'the climb to {waypoint.altitude_m:g} m at '
+                             f'{waypoint.name} is above the ceiling of {aircraft.name}, '
+                             f'{aircraft.ceiling_m:g} m; must be within '
+                             f'[0, {aircraft.ceiling_m:g}] m')
+        if waypoint.mach is not None and waypoint.mach > aircraft.maximum_operating_mach:
+            raise Infeasible(f'{field}.mach', f'{waypoint.mach:g} at {waypoint.name} is above '
+                             f'the maximum operating Mach of {aircraft.name}; must be within '
+                             f'(0, {aircraft.maximum_operating_mach:g}]')
+    if settings is not None and waypoints:
+        for model in models:
+            ellipsoid = model == 'rotating_ellipsoid'
+            model_legs(request, model, settings,
+                       WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M,
+                       WGS84_FLATTENING if ellipsoid else 0.0)
 
     # Level-flight thrust required at the start against thrust available, both from the
     # aircraft's own performance model (the kernels the integration uses).

@@ -64,7 +64,12 @@ class Trajectory:
 
 @dataclass
 class Summary:
-    """Summary figures of one model's trajectory (SI units, angles in rad)."""
+    """
+    Summary figures of one model's trajectory (SI units, angles in rad).
+
+    ``great_circle_distance_m`` and ``geodesic_distance_m`` are the route's, along its legs
+    (for a direct route, origin to destination).
+    """
 
     earth_model: str
     aircraft: str
@@ -107,11 +112,12 @@ class Summary:
 
 @dataclass
 class ModelResult:
-    """One Earth model's trajectory and summary."""
+    """One Earth model's trajectory, summary and navigation log (``navlog.NavLogEntry``)."""
 
     earth_model: str
     trajectory: Trajectory
     summary: Summary
+    nav_log: tuple = ()
 
 
 @dataclass
