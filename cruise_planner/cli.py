@@ -9,7 +9,11 @@ aircraft types, ``demo`` runs the main job.
 ``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
 given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere); ``--aircraft``
 takes any id of ``cruise-planner aircraft`` in any case (``b747``, the seed's, or an OpenAP
-type such as ``a320``). Bad input exits with code 2 and one line on stderr naming the field.
+type such as ``a320``). ``--origin``, ``--destination`` and ``--via`` take airport codes,
+``LAT,LON`` or field-15 coordinates (:mod:`cruise_planner.points`); with waypoints the text
+output adds a navigation log per model. ``--geojson FILE`` writes the tracks and the
+waypoints (:mod:`cruise_planner.conversion.geojson`). Bad input exits with code 2 and one
+line on stderr naming the field.
 """
 
 import argparse
@@ -21,6 +25,8 @@ from typing import List, Optional
 from cruise_planner import fleet
 from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
+from cruise_planner.conversion.geojson import write_geojson
+from cruise_planner.conversion.nav_log_table import format_nav_log
 from cruise_planner.conversion.plan_json import plan_to_dict
 from cruise_planner.demo import run as demo
 from cruise_planner.physics import MODEL_NAMES
@@ -30,9 +36,10 @@ from cruise_planner.physics import PlanningError
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import RequestInputs
 from cruise_planner.resolver import resolve_request
+from cruise_planner.resolver import WaypointInput
 
 PROGRAM = 'cruise-planner'
-_POSITION_OPTIONS = ('--origin', '--destination')
+_POSITION_OPTIONS = ('--origin', '--destination', '--via')
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -42,17 +49,6 @@ class _OneLineParser(argparse.ArgumentParser):
         """Print one line and exit 2."""
         print(f'{self.prog}: error: {message}', file=sys.stderr)
         sys.exit(2)
-
-
-def _position(text):
-    parts = text.split(',')
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f'expected LAT,LON in decimal degrees, got {text!r}')
-    try:
-        return float(parts[0]), float(parts[1])
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f'expected LAT,LON in decimal degrees, got {text!r}') from None
 
 
 def _models(text):
@@ -82,8 +78,12 @@ def build_parser():
     parser = _OneLineParser(prog=PROGRAM, description=__doc__.split('\n')[0])
     commands = parser.add_subparsers(dest='command', required=True, parser_class=_OneLineParser)
     plan_parser = commands.add_parser('plan', help='plan a route and print the results')
-    plan_parser.add_argument('--origin', type=_position, help='LAT,LON in decimal degrees')
-    plan_parser.add_argument('--destination', type=_position, help='LAT,LON in decimal degrees')
+    point = 'an airport code (LDZA, LHR), LAT,LON in decimal degrees or 46N010E / 4630N01030E'
+    plan_parser.add_argument('--origin', help=point)
+    plan_parser.add_argument('--destination', help=point)
+    plan_parser.add_argument('--via', action='append', default=[], metavar='POINT',
+                             help=f'a waypoint, flown in order (repeatable): {point}; '
+                             'POINT:ALTITUDE_M or POINT:ALTITUDE_M:MACH changes the level there')
     plan_parser.add_argument('--altitude-m', type=float, help='cruise altitude, m')
     plan_parser.add_argument('--mach', type=float, help='cruise Mach number')
     plan_parser.add_argument('--mass-kg', type=float, help='initial mass, kg')
@@ -98,6 +98,8 @@ def build_parser():
     plan_parser.add_argument('--sample-interval-s', type=float, help='output sample interval, s')
     plan_parser.add_argument('--route-id', default=None, help='name of the route in the output')
     plan_parser.add_argument('--json', action='store_true', help='print one JSON object')
+    plan_parser.add_argument('--geojson', metavar='FILE',
+                             help='also write the tracks and waypoints as a GeoJSON file')
     plot_parser = commands.add_parser('plot', help='draw the figures of a bag or a plan JSON')
     plot_parser.add_argument('source', help='a recorded bag directory or a `plan --json` file')
     plot_parser.add_argument('--out', required=True, help='directory for the PNG figures')
@@ -111,8 +113,10 @@ def build_parser():
 def inputs_from_arguments(arguments) -> RequestInputs:
     """Return the RequestInputs of parsed ``plan`` arguments (an option not given is None)."""
     return RequestInputs(
-        route_id=arguments.route_id, origin_deg=arguments.origin,
-        destination_deg=arguments.destination, cruise_altitude_m=arguments.altitude_m,
+        route_id=arguments.route_id, origin_point=arguments.origin,
+        destination_point=arguments.destination,
+        via=tuple(WaypointInput(text=text) for text in arguments.via),
+        cruise_altitude_m=arguments.altitude_m,
         mach=arguments.mach, mass_kg=arguments.mass_kg, aircraft=arguments.aircraft,
         earth_models=arguments.models, wind_east_mps=arguments.wind_east_mps,
         wind_north_mps=arguments.wind_north_mps, sample_interval_s=arguments.sample_interval_s,
@@ -174,11 +178,17 @@ def _run_plan(arguments):
     request, aircraft = resolve_request(inputs_from_arguments(arguments), defaults,
                                         fleet.aircraft_named)
     route_plan = plan(request, aircraft, PlannerSettings.from_parameters(parameters))
+    if arguments.geojson:
+        write_geojson(route_plan, arguments.geojson)
     if arguments.json:
         json.dump(plan_to_dict(route_plan), sys.stdout, allow_nan=False)
         sys.stdout.write('\n')
     else:
         print(format_table(route_plan))
+        if request.waypoints:
+            for result in route_plan.models:
+                print(f'\nnavigation log, {result.earth_model}:')
+                print(format_nav_log(result.nav_log))
     return 0
 
 

@@ -31,6 +31,7 @@ LIST_AIRCRAFT_SERVICE = 'list_aircraft'
 TRAJECTORY_TOPIC = 'trajectory'
 HEADING_TOPIC = 'heading'
 SUMMARY_TOPIC = 'summary'
+NAV_LOG_TOPIC = 'nav_log'
 PATH_TOPIC_PREFIX = 'path'
 
 #: The plan topics the logger can record: short name -> message type (package/msg/Name).
@@ -38,11 +39,12 @@ RECORDABLE_TOPICS = {
     TRAJECTORY_TOPIC: f'{MSG_PACKAGE}/msg/Trajectory',
     HEADING_TOPIC: f'{MSG_PACKAGE}/msg/HeadingProfile',
     SUMMARY_TOPIC: f'{MSG_PACKAGE}/msg/RouteSummary',
+    NAV_LOG_TOPIC: f'{MSG_PACKAGE}/msg/NavLog',
 }
 
 #: Message definitions of MSG_PACKAGE a recording embeds, dependencies first.
 RECORDED_MESSAGE_NAMES = ('GeoPoint', 'Trajectory', 'HeadingProfile', 'RouteSummary',
-                          'ModelComparison')
+                          'ModelComparison', 'NavLogLeg', 'NavLog')
 
 
 def private_name(relative):
@@ -67,6 +69,7 @@ LIST_AIRCRAFT_SERVICE_NAME = planner_endpoint(LIST_AIRCRAFT_SERVICE)
 TRAJECTORY_TOPIC_NAME = planner_endpoint(TRAJECTORY_TOPIC)
 HEADING_TOPIC_NAME = planner_endpoint(HEADING_TOPIC)
 SUMMARY_TOPIC_NAME = planner_endpoint(SUMMARY_TOPIC)
+NAV_LOG_TOPIC_NAME = planner_endpoint(NAV_LOG_TOPIC)
 
 
 #: Separator of the aircraft's notes in a successful PlanRoute response's message.

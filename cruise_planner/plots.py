@@ -20,7 +20,7 @@ physics geodesy helpers, independently of the planner's guidance. No map tiles, 
 import math
 import os
 
-from cruise_planner.conversion.plot_data import load_source, replay_tracks
+from cruise_planner.conversion.plot_data import load_source, MODEL_COLORS, replay_tracks
 from cruise_planner.conversion.plot_data import route_from_request, route_from_trajectories
 from cruise_planner.conversion.plot_data import split_models, with_place_names
 from cruise_planner.physics import geodesy
@@ -38,11 +38,12 @@ REPLAY_FIGURE_NAME = 'replay.png'
 # The rotating sphere is dashed: drawn after the sphere, it lets that line show through where
 # the two coincide (ground track, course, cross-track).
 _STYLE = {
-    'flat': {'color': '#d95f02', 'label': 'flat Earth', 'linestyle': '-'},
-    'sphere': {'color': '#1b9e77', 'label': 'sphere', 'linestyle': '-'},
-    'rotating_sphere': {'color': '#1f4e9a', 'label': 'rotating sphere', 'linestyle': '--'},
-    'rotating_ellipsoid': {'color': '#7b3294', 'label': 'rotating ellipsoid (WGS-84)',
-                           'linestyle': '-'},
+    'flat': {'color': MODEL_COLORS['flat'], 'label': 'flat Earth', 'linestyle': '-'},
+    'sphere': {'color': MODEL_COLORS['sphere'], 'label': 'sphere', 'linestyle': '-'},
+    'rotating_sphere': {'color': MODEL_COLORS['rotating_sphere'], 'label': 'rotating sphere',
+                        'linestyle': '--'},
+    'rotating_ellipsoid': {'color': MODEL_COLORS['rotating_ellipsoid'],
+                           'label': 'rotating ellipsoid (WGS-84)', 'linestyle': '-'},
 }
 _FALLBACK_COLORS = ('#7570b3', '#e7298a', '#66a61e', '#a6761d')
 _GREAT_CIRCLE_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}

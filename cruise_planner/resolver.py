@@ -7,16 +7,24 @@ The command line, the planner node (service and action) and a batch row each tur
 into :class:`RequestInputs`, in which ``None`` means "not given". :func:`resolve_request` fills
 every gap from :class:`RequestDefaults` (the planner parameters of ``config/planner.yaml``, or
 the node's current values of them) and looks the aircraft up, giving a fully specified
-:class:`~cruise_planner.physics.request.RouteRequest`. Nothing is range-checked here: values
-are passed through unchanged, so that ``physics.validate_request``, the one place for range
-checks, names the field.
+:class:`~cruise_planner.physics.request.RouteRequest`. Airport codes and point texts of the
+route's ends and waypoints are resolved here, once (:mod:`cruise_planner.points`,
+:mod:`cruise_planner.airports`), into plain named coordinates. Nothing is range-checked here:
+values are passed through unchanged, so that ``physics.validate_request``, the one place for
+range checks, names the field.
 """
 
 from dataclasses import dataclass
 from typing import Callable, Mapping, Optional, Tuple
 
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.request import RouteRequest
+from cruise_planner.physics.request import Waypoint
+from cruise_planner.points import NamedPoint
+from cruise_planner.points import parse_via
+from cruise_planner.points import position_name
+from cruise_planner.points import resolve_point
 
 #: route_id of a request that names its own ends but no id.
 CUSTOM_ROUTE_ID = 'route'
@@ -25,12 +33,39 @@ Position = Tuple[float, float]
 
 
 @dataclass(frozen=True)
+class WaypointInput:
+    """
+    A waypoint as a caller gave it: the command line's text or a message's fields.
+
+    ``text``: ``POINT[:ALTITUDE_M[:MACH]]`` (``--via``); else ``point`` (an airport code,
+    ``LAT,LON`` or field-15 coordinates: ``points``) or ``position_deg`` with an optional
+    ``name``; ``altitude_m`` / ``mach`` None keep the level.
+    """
+
+    text: Optional[str] = None
+    point: Optional[str] = None
+    position_deg: Optional[Position] = None
+    name: Optional[str] = None
+    altitude_m: Optional[float] = None
+    mach: Optional[float] = None
+
+
+@dataclass(frozen=True)
 class RequestInputs:
-    """What a caller asked for, in SI units and degrees; None for what it leaves to defaults."""
+    """
+    What a caller asked for, in SI units and degrees; None for what it leaves to defaults.
+
+    An end is ``origin_point`` / ``destination_point`` (an airport code, ``LAT,LON`` or
+    field-15 text, resolved here) or else ``origin_deg`` / ``destination_deg``; ``via`` the
+    waypoints in order.
+    """
 
     route_id: Optional[str] = None
     origin_deg: Optional[Position] = None
     destination_deg: Optional[Position] = None
+    origin_point: Optional[str] = None
+    destination_point: Optional[str] = None
+    via: Tuple[WaypointInput, ...] = ()
     cruise_altitude_m: Optional[float] = None
     mach: Optional[float] = None
     mass_kg: Optional[float] = None
@@ -55,6 +90,8 @@ class RequestDefaults:
     route_id: str
     origin_deg: Position
     destination_deg: Position
+    origin_name: str = 'origin'
+    destination_name: str = 'destination'
 
     @classmethod
     def from_parameters(cls, parameters: Mapping, routes: Mapping) -> 'RequestDefaults':
@@ -74,7 +111,8 @@ class RequestDefaults:
                    sample_interval_s=float(parameters['default_sample_interval_s']),
                    route_id=str(parameters['default_route']),
                    origin_deg=tuple(route.origin.position_deg),
-                   destination_deg=tuple(route.destination.position_deg))
+                   destination_deg=tuple(route.destination.position_deg),
+                   origin_name=route.origin.name, destination_name=route.destination.name)
 
 
 def _given(value, default):
@@ -99,13 +137,19 @@ def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
         altitude_m, mach = defaults.cruise_altitude_m, defaults.mach
     else:
         altitude_m, mach = aircraft.typical_cruise_altitude_m, aircraft.typical_cruise_mach
-    origin = _given(inputs.origin_deg, defaults.origin_deg)
-    destination = _given(inputs.destination_deg, defaults.destination_deg)
-    own_route = inputs.origin_deg is not None or inputs.destination_deg is not None
+    origin = _end('origin', inputs.origin_point, inputs.origin_deg, defaults.origin_deg,
+                  defaults.origin_name)
+    destination = _end('destination', inputs.destination_point, inputs.destination_deg,
+                       defaults.destination_deg, defaults.destination_name)
+    waypoints = tuple(resolve_waypoint(index, item) for index, item in enumerate(inputs.via))
+    own_route = any(value is not None for value in (
+        inputs.origin_deg, inputs.destination_deg, inputs.origin_point,
+        inputs.destination_point)) or bool(waypoints)
     route_id = _given(inputs.route_id, CUSTOM_ROUTE_ID if own_route else defaults.route_id)
     request = RouteRequest(
-        origin_latitude_deg=origin[0], origin_longitude_deg=origin[1],
-        destination_latitude_deg=destination[0], destination_longitude_deg=destination[1],
+        origin_latitude_deg=origin.latitude_deg, origin_longitude_deg=origin.longitude_deg,
+        destination_latitude_deg=destination.latitude_deg,
+        destination_longitude_deg=destination.longitude_deg,
         cruise_altitude_m=_given(inputs.cruise_altitude_m, altitude_m),
         mach=_given(inputs.mach, mach),
         mass_kg=_given(inputs.mass_kg, aircraft.reference_mass_kg),
@@ -114,5 +158,41 @@ def resolve_request(inputs: RequestInputs, defaults: RequestDefaults,
         sample_interval_s=_given(inputs.sample_interval_s, defaults.sample_interval_s),
         integrator=_given(inputs.integrator, defaults.integrator),
         wind_east_mps=inputs.wind_east_mps, wind_north_mps=inputs.wind_north_mps,
-        route_id=route_id)
+        route_id=route_id, waypoints=waypoints, origin_name=origin.name,
+        destination_name=destination.name)
     return request, aircraft
+
+
+def _end(field, point, position_deg, default_deg, default_name):
+    # An end of the route: a point's text, else its coordinates, else the default route's.
+    if point is not None:
+        return resolve_point(point, field)
+    if position_deg is not None:
+        return NamedPoint(position_name(*position_deg), *position_deg)
+    return NamedPoint(default_name, *default_deg)
+
+
+def resolve_waypoint(index: int, item: WaypointInput) -> Waypoint:
+    """
+    Return the physics Waypoint of one input waypoint (``via[index]``).
+
+    Codes and coordinates are resolved (:mod:`cruise_planner.points`); InvalidRequest names
+    ``via[index]`` (or its altitude or Mach) for what cannot be read. Values are not range
+    checked here (``physics.validate_request`` does).
+    """
+    field = f'via[{index}]'
+    altitude_m, mach = item.altitude_m, item.mach
+    if item.text is not None:
+        parsed = parse_via(item.text, field)
+        found = resolve_point(parsed.point, field)
+        altitude_m, mach = parsed.altitude_m, parsed.mach
+    elif item.point is not None:
+        found = resolve_point(item.point, field)
+        if item.name:
+            found = NamedPoint(item.name, found.latitude_deg, found.longitude_deg)
+    elif item.position_deg is not None:
+        found = NamedPoint(item.name or position_name(*item.position_deg), *item.position_deg)
+    else:
+        raise InvalidRequest(field, 'needs a point: an id (airport code or coordinates) or a '
+                             'position')
+    return Waypoint(found.name, found.latitude_deg, found.longitude_deg, altitude_m, mach)

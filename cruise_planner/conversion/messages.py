@@ -7,7 +7,7 @@ No node and no I/O here. A PlanRoute request (service request or action goal: th
 fields) becomes :class:`~cruise_planner.resolver.RequestInputs` (zero or empty means "not
 given"); a :class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary /
 ModelComparison messages and one nav_msgs/Path per model; an Aircraft an AircraftType
-(ListAircraft).
+(ListAircraft); a model's navigation log a NavLog.
 
 Two fast paths, each tested equal to the readable form: float64[] fields are filled from
 ``ndarray.tobytes()`` through ``array.array('d', ...)``, and nav_msgs/Path is written as CDR
@@ -23,8 +23,10 @@ from cruise_planner.interface import ErrorCode
 from cruise_planner.interface import NOTES_SEPARATOR
 from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.resolver import RequestInputs
+from cruise_planner.resolver import WaypointInput
 from cruise_planner_msgs.msg import (
-    AircraftType, GeoPoint, HeadingProfile, ModelComparison, RouteSummary, Trajectory)
+    AircraftType, GeoPoint, HeadingProfile, ModelComparison, NavLog, NavLogLeg, RouteSummary,
+    Trajectory)
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
@@ -33,6 +35,10 @@ from std_msgs.msg import Header
 #: The float64[] series of HeadingProfile.msg.
 HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
                   'bank_angle_rad')
+
+#: NavLogLeg.msg's float64 fields, copied one-to-one from physics NavLogEntry.
+NAV_LOG_NUMBERS = tuple(name for name, kind in NavLogLeg.get_fields_and_field_types().items()
+                        if kind == 'double')
 
 #: RouteSummary.msg fields not copied one-to-one from physics.Summary.
 _SUMMARY_SPECIAL = ('header', 'route_id', 'arrival')
@@ -53,24 +59,49 @@ def to_inputs(request) -> RequestInputs:
     Return the RequestInputs of a PlanRoute request or goal message (they have the same fields).
 
     The interface's convention: a zero number or an empty string/list is "not given" (None);
-    origin and destination both at (0, 0) are the default route. Anything else, NaN and
-    negative values included, passes unchanged to the validation, which names the field.
+    origin and destination both at (0, 0) are the default route. ``origin_id`` /
+    ``destination_id``, when given, are the ends (codes or coordinates, resolved by the
+    resolver) in place of the GeoPoints (an end without an id and GeoPoints both at (0, 0)
+    is the default route's); the waypoints become WaypointInputs
+    (:func:`waypoint_input`). Anything else, NaN and negative values included, passes
+    unchanged to the validation, which names the field.
     """
     def given(value):
         return None if value == 0.0 or value == '' else value
 
     own_route = not _is_default_route(request)
+    origin_id, destination_id = given(request.origin_id), given(request.destination_id)
     return RequestInputs(
         route_id=given(request.route_id),
         origin_deg=((request.origin.latitude, request.origin.longitude) if own_route else None),
         destination_deg=((request.destination.latitude, request.destination.longitude)
                          if own_route else None),
+        origin_point=origin_id, destination_point=destination_id,
+        via=tuple(waypoint_input(waypoint) for waypoint in request.waypoints),
         cruise_altitude_m=given(request.cruise_altitude_m), mach=given(request.mach),
         mass_kg=given(request.mass_kg), aircraft=given(request.aircraft),
         earth_models=tuple(request.earth_models) if len(request.earth_models) else None,
         wind_east_mps=float(request.wind_mps.x), wind_north_mps=float(request.wind_mps.y),
         sample_interval_s=given(request.sample_interval_s),
         integrator=given(request.integrator))
+
+
+def waypoint_input(waypoint) -> WaypointInput:
+    """
+    Return the WaypointInput of a cruise_planner_msgs/Waypoint.
+
+    A position at (0, 0) means the id is the point (an airport code or coordinates text);
+    any other position is the point and the id its name. altitude_m / mach 0 keep the level.
+    """
+    position = waypoint.position
+    at_zero = position.latitude == 0.0 and position.longitude == 0.0
+    name = waypoint.id or None
+    return WaypointInput(
+        point=name if at_zero else None,
+        position_deg=None if at_zero else (position.latitude, position.longitude),
+        name=None if at_zero else name,
+        altitude_m=None if waypoint.altitude_m == 0.0 else waypoint.altitude_m,
+        mach=None if waypoint.mach == 0.0 else waypoint.mach)
 
 
 def make_header(stamp=None, frame_id=''):
@@ -209,6 +240,23 @@ def path_cdr(trajectory, header, max_poses=0):
     return bytes(buffer)
 
 
+def nav_log_leg_msg(entry):
+    """Return a cruise_planner_msgs/NavLogLeg of a physics NavLogEntry."""
+    return NavLogLeg(
+        from_id=entry.from_name, to_id=entry.to_name,
+        from_position=GeoPoint(latitude=float(entry.from_latitude_deg),
+                               longitude=float(entry.from_longitude_deg)),
+        to_position=GeoPoint(latitude=float(entry.to_latitude_deg),
+                             longitude=float(entry.to_longitude_deg)),
+        **{name: float(getattr(entry, name)) for name in NAV_LOG_NUMBERS})
+
+
+def nav_log_msg(result, route_id, header):
+    """Return the cruise_planner_msgs/NavLog of a physics ModelResult."""
+    return NavLog(header=header, route_id=route_id, earth_model=result.earth_model,
+                  legs=[nav_log_leg_msg(entry) for entry in result.nav_log])
+
+
 def fill_result(result, route_plan, header):
     """Fill a PlanRoute response or action result with a successful plan; returns it."""
     route_id = route_plan.request.route_id
@@ -219,6 +267,7 @@ def fill_result(result, route_plan, header):
                            for m in route_plan.models]
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
     result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
+    result.nav_logs = [nav_log_msg(m, route_id, header) for m in route_plan.models]
     return result
 
 
@@ -253,4 +302,5 @@ def fill_error(result, code, message):
     result.trajectories = []
     result.summaries = []
     result.comparisons = []
+    result.nav_logs = []
     return result

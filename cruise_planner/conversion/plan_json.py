@@ -3,9 +3,11 @@
 """
 The JSON form of a plan (``cruise-planner plan --json``) and its reading back.
 
-Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "trajectory":
-{"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}}, "notes": [...],
-"unavailable_series": [...]}``. A series the aircraft's model cannot give (the elevator of an
+Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "nav_log": [{...}],
+"trajectory": {"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}},
+"notes": [...], "unavailable_series": [...]}``; ``route.waypoints`` lists every point of the
+route (:func:`route_to_dict`), ``nav_log`` one entry per leg (``physics.navlog``: ``from``,
+``to``, ``distance_m``, ``initial_course_deg``, ...). A series the aircraft's model cannot give (the elevator of an
 OpenAP type: NaN in the plan) is a list of nulls, since JSON has no NaN; ``notes`` say why.
 When the plan has replays in the rotating-ellipsoid world (``rotating_ellipsoid`` was requested
 with other models), ``comparison`` also holds ``"replay": {"<model>": {"miss_m",
@@ -15,14 +17,26 @@ with other models), ``comparison`` also holds ``"replay": {"<model>": {"miss_m",
 
 from dataclasses import asdict
 
+from cruise_planner.physics.navlog import NavLogEntry
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
+from cruise_planner.physics.route import route_points
 
 
 def route_to_dict(request):
-    """Return the request as a JSON-ready mapping."""
+    """
+    Return the request as a JSON-ready mapping.
+
+    ``waypoints`` is every point of the route in order, origin and destination included, each
+    ``{"name", "latitude_deg", "longitude_deg"}``; ``via`` the request's waypoints with their
+    level changes (``altitude_m``, ``mach``: null keeps the level).
+    """
     data = asdict(request)
     data['earth_models'] = list(request.earth_models)
+    data['via'] = data.pop('waypoints')
+    data['waypoints'] = [{'name': point.name, 'latitude_deg': point.latitude_deg,
+                          'longitude_deg': point.longitude_deg}
+                         for point in route_points(request)]
     return data
 
 
@@ -48,6 +62,7 @@ def plan_to_dict(route_plan):
         'route': route_to_dict(route_plan.request),
         'models': {result.earth_model: {
             'summary': result.summary.as_dict(),
+            'nav_log': [entry.as_dict() for entry in result.nav_log],
             'trajectory': _trajectory_dict(result.trajectory, route_plan.unavailable_series)}
             for result in route_plan.models},
         'comparison': comparison,
@@ -60,3 +75,17 @@ def models_from_dict(data):
     """Return {model: (Trajectory, Summary)} from a mapping made by plan_to_dict (null: NaN)."""
     return {name: (Trajectory.from_dict(entry['trajectory']), Summary.from_dict(entry['summary']))
             for name, entry in data['models'].items()}
+
+
+def nav_logs_from_dict(data):
+    """Return {model: [NavLogEntry]} from a mapping made by plan_to_dict (positions from route)."""
+    points = [(p['latitude_deg'], p['longitude_deg'])
+              for p in data.get('route', {}).get('waypoints', [])]
+    logs = {}
+    for name, entry in data['models'].items():
+        legs = entry.get('nav_log', [])
+        ends = (list(zip(points[:-1], points[1:])) if len(points) == len(legs) + 1
+                else [None] * len(legs))
+        logs[name] = [NavLogEntry.from_dict(leg, positions)
+                      for leg, positions in zip(legs, ends)]
+    return logs

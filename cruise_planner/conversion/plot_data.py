@@ -25,6 +25,10 @@ import numpy as np
 TRAJECTORY_TYPE = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
 SUMMARY_TYPE = interface.RECORDABLE_TOPICS[interface.SUMMARY_TOPIC]
 
+#: The colour of each Earth model in the figures and the GeoJSON.
+MODEL_COLORS = {'flat': '#d95f02', 'sphere': '#1b9e77', 'rotating_sphere': '#1f4e9a',
+                'rotating_ellipsoid': '#7b3294'}
+
 
 @dataclass(frozen=True)
 class RouteEnds:

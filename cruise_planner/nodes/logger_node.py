@@ -3,14 +3,15 @@
 """
 The logger node ``cruise_logger``: records the planner's plan topics into one bag and CSVs.
 
-Subscribes to the ``trajectory``, ``heading`` and ``summary`` topics of the planner node named
-by the ``planner_node`` parameter (names from :mod:`cruise_planner.interface`) with the
+Subscribes to the ``trajectory``, ``heading``, ``summary`` and ``nav_log`` topics of the
+planner node named by the ``planner_node`` parameter (names from :mod:`cruise_planner.interface`) with the
 plan-topic QoS (reliable, transient local: plans published before the logger started are
 received too), as serialized subscriptions: the CDR bytes are recorded exactly as received.
 
 ``output_dir`` (default ``out/bags/<UTC timestamp>``) is one rosbag2 bag
 (:mod:`cruise_planner.recording.bag_writer`: metadata.yaml and MCAP splits with the message
-definitions embedded), plus ``csv/<route_id>_<earth_model>.csv`` per received trajectory
+definitions embedded), plus ``csv/<route_id>_<earth_model>.csv`` per received trajectory and
+``csv/<route_id>_<earth_model>_nav_log.csv`` per navigation log
 (:mod:`cruise_planner.recording.csv_export`). A logger restarted on the same output_dir
 continues its bag: new splits after the earlier ones, which are never rewritten.
 
@@ -43,9 +44,9 @@ from cruise_planner import interface
 from cruise_planner.interface import plan_topic_qos
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.recording.bag_writer import bag_qos, BagWriteError, BagWriter
-from cruise_planner.recording.csv_export import TrajectoryCsvExport
+from cruise_planner.recording.csv_export import NavLogCsvExport, TrajectoryCsvExport
 from cruise_planner.recording.typestore import build_typestore
-from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.exceptions import InvalidTopicNameException, ParameterException
 from rclpy.node import Node
@@ -55,7 +56,8 @@ NODE_NAME = interface.LOGGER_NODE
 #: Short topic name -> (rclpy message class, rosbag2 message type).
 TOPIC_TYPES = {
     short: ({interface.TRAJECTORY_TOPIC: Trajectory, interface.HEADING_TOPIC: HeadingProfile,
-             interface.SUMMARY_TOPIC: RouteSummary}[short], msgtype)
+             interface.SUMMARY_TOPIC: RouteSummary, interface.NAV_LOG_TOPIC: NavLog}[short],
+            msgtype)
     for short, msgtype in interface.RECORDABLE_TOPICS.items()}
 SUBSCRIPTION_DEPTH = interface.PLAN_SUBSCRIPTION_DEPTH
 # Time the writer waits after the first queued message, so one plan lands in one split [s].
@@ -182,11 +184,13 @@ class CruiseLogger(Node):
                             'e.g. /fleet/cruise_planner).'))
             self.declare_parameter('topics', list(TOPIC_TYPES), ParameterDescriptor(
                 type=ParameterType.PARAMETER_STRING_ARRAY,
-                description='Topics to record: any of trajectory, heading, summary (or their '
-                            'full names /<planner_node>/...), no duplicates, at least one.'))
+                description='Topics to record: any of trajectory, heading, summary, nav_log '
+                            '(or their full names /<planner_node>/...), no duplicates, at '
+                            'least one.'))
             self.declare_parameter('write_csv', True, ParameterDescriptor(
                 type=ParameterType.PARAMETER_BOOL,
-                description='Also write csv/<route_id>_<earth_model>.csv per trajectory.'))
+                description='Also write csv/<route_id>_<earth_model>.csv per trajectory '
+                            'and csv/<route_id>_<earth_model>_nav_log.csv per nav log.'))
         except ParameterException as error:
             raise ValueError(f'{NODE_NAME}: invalid parameter: {error}') from None
         output_dir = self.get_parameter('output_dir').value or default_output_dir()
@@ -196,6 +200,7 @@ class CruiseLogger(Node):
         self._typestore = build_typestore()
         self._offered_qos = [bag_qos(plan_topic_qos())]
         self._csv = TrajectoryCsvExport(self._typestore)
+        self._nav_log_csv = NavLogCsvExport(self._typestore)
         self._apply_topics(normalize_topics(self.get_parameter('topics').value,
                                             self._planner_node))
         self.add_post_set_parameters_callback(self._apply_parameters)
@@ -377,9 +382,12 @@ class CruiseLogger(Node):
         self.recorded += len(batch)
         if self._write_csv:
             trajectory_type = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
+            nav_log_type = interface.RECORDABLE_TOPICS[interface.NAV_LOG_TOPIC]
             for _, msgtype, _, data, *_ in batch:
                 if msgtype == trajectory_type:
                     self._write_trajectory_csv(output_dir, data)
+                elif msgtype == nav_log_type:
+                    self._write_trajectory_csv(output_dir, data, self._nav_log_csv)
         return True
 
     def _log_notes(self, bag):
@@ -387,9 +395,9 @@ class CruiseLogger(Node):
             self.get_logger().warning(note)
         bag.notes.clear()
 
-    def _write_trajectory_csv(self, output_dir, data):
+    def _write_trajectory_csv(self, output_dir, data, export=None):
         try:
-            self._csv.write(output_dir, data)
+            (export or self._csv).write(output_dir, data)
         except OSError as error:
             self.get_logger().error(f'cannot write CSV in {output_dir}: '
                                     f'{describe_os_error(error)} (the trajectory is in the bag)')

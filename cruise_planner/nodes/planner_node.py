@@ -12,8 +12,8 @@ Interfaces (``~`` is ``/cruise_planner``):
 - action ``~/plan_route_action`` (cruise_planner_msgs/action/PlanRoute): feedback with the
   model being planned and the fraction of the whole goal, from the physics progress callback;
   cancelling stops the integration at the next chunk of samples;
-- topics ``~/trajectory``, ``~/heading``, ``~/summary`` (one message per requested model per
-  plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
+- topics ``~/trajectory``, ``~/heading``, ``~/summary``, ``~/nav_log`` (one message per
+  requested model per plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
   (``interface.plan_topic_qos``) so that late subscribers get the latest plans.
 
 Concurrency: the service and the action share one reentrant callback group, so under the
@@ -51,7 +51,7 @@ from cruise_planner.physics.request import (
     INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S)
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_request
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
-from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import PlanRoute
 from nav_msgs.msg import Path
@@ -118,6 +118,9 @@ PARAMETERS = (
     ('rk4_max_step_s', _float('Largest RK4 step [s] (the step divides the sample '
                               'interval)', 0.01, 600.0)),
     ('bank_limit_deg', _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
+    ('level_change_vertical_speed_mps', _float(
+        'Vertical speed of a climb or descent to a waypoint\'s new level, at most (thrust '
+        'permitting) [m/s]', 0.5, 30.0)),
     ('history_depth', _int(
         'Plans kept per topic for late subscribers (transient local keep-last depth)',
         1, 1000, read_only=True)),
@@ -185,6 +188,7 @@ class PlannerNode(Node):
         self._path_pubs = {
             model: self.create_publisher(Path, own(interface.path_topic(model)), qos)
             for model in MODEL_NAMES}
+        self._nav_log_pub = self.create_publisher(NavLog, own(interface.NAV_LOG_TOPIC), qos)
         group = ReentrantCallbackGroup()
         service_qos = interface.service_qos()
         self._service = self.create_service(
@@ -339,6 +343,8 @@ class PlannerNode(Node):
                     model.trajectory, trajectory.route_id, model.earth_model, header))
                 self._summary_pub.publish(summary)
                 self._path_pubs[model.earth_model].publish(path)
+            for nav_log in result.nav_logs:
+                self._nav_log_pub.publish(nav_log)
 
     # --- callbacks ------------------------------------------------------------------------
 

@@ -1,12 +1,18 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-One CSV per recorded trajectory: ``<recording>/csv/<route_id>_<earth_model>.csv``.
+One CSV per recorded trajectory and per navigation log, in ``<recording>/csv/``.
 
-A header row of the Trajectory message's float64[] field names (their names carry the units),
-then one row per sample, each value in Python's shortest round-trip repr (it reads back
-exactly). The same route and model again get ``_2``, ``_3`` ... Each file is written to a
-temporary name and renamed, so a CSV is complete or absent.
+- ``<route_id>_<earth_model>.csv`` (:class:`TrajectoryCsvExport`): a header row of the
+  Trajectory message's float64[] field names (their names carry the units), then one row per
+  sample;
+- ``<route_id>_<earth_model>_nav_log.csv`` (:class:`NavLogCsvExport`): a header row of the
+  NavLogLeg fields (``from_id``, ``to_id``, the positions as ``from_latitude_deg`` ...,
+  then the numbers), one row per leg.
+
+Numbers are in Python's shortest round-trip repr (they read back exactly). The same route and
+model again get ``_2``, ``_3`` ... Each file is written to a temporary name and renamed, so a
+CSV is complete or absent.
 """
 
 import csv
@@ -20,6 +26,7 @@ from rosbags.interfaces import Nodetype
 from rosbags.typesys.store import Typestore
 
 TRAJECTORY_TYPE = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
+NAV_LOG_TYPE = interface.RECORDABLE_TOPICS[interface.NAV_LOG_TOPIC]
 CSV_FOLDER = 'csv'
 #: Longest file-name stem taken from a route id or model name [characters].
 MAX_NAME_CHARS = 80
@@ -52,14 +59,45 @@ def trajectory_csv_text(message, columns) -> str:
     return out.getvalue()
 
 
+def float_fields(typestore: Typestore, msgtype: str) -> list:
+    """Return the names of a message type's float64 fields, in .msg order."""
+    _, fields = typestore.fielddefs[msgtype]
+    return [name for name, (node, detail) in fields
+            if node == Nodetype.BASE and detail == ('float64', 0)]
+
+
+def nav_log_csv_text(message, numbers) -> str:
+    """Return the CSV text of a decoded NavLog: a header row, one row per leg."""
+    positions = ('from_latitude_deg', 'from_longitude_deg', 'to_latitude_deg',
+                 'to_longitude_deg')
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator='\n')
+    writer.writerow(['from_id', 'to_id', *positions, *numbers])
+    for leg in message.legs:
+        writer.writerow([leg.from_id, leg.to_id,
+                         *(repr(float(value)) for value in (
+                             leg.from_position.latitude, leg.from_position.longitude,
+                             leg.to_position.latitude, leg.to_position.longitude)),
+                         *(repr(float(getattr(leg, name))) for name in numbers)])
+    return out.getvalue()
+
+
 class TrajectoryCsvExport:
     """Writes the CSV of each serialized Trajectory (CDR bytes) it is given; one per run."""
+
+    #: The message type it decodes and the suffix of its file names.
+    MESSAGE_TYPE = TRAJECTORY_TYPE
+    SUFFIX = ''
 
     def __init__(self, typestore: Typestore):
         """Keep the typestore that decodes the messages; no name is taken yet."""
         self._typestore = typestore
         self._columns = float_sequence_fields(typestore)
         self._taken = set()
+
+    def text(self, message) -> str:
+        """Return the CSV text of a decoded message."""
+        return trajectory_csv_text(message, self._columns)
 
     def write(self, recording_dir, data: bytes) -> Path:
         """
@@ -68,8 +106,9 @@ class TrajectoryCsvExport:
         Raises OSError (the path in it) or ValueError (arrays of different lengths); a name
         tried once is not used again in this run.
         """
-        message = self._typestore.deserialize_cdr(data, TRAJECTORY_TYPE)
-        stem = f'{safe_file_stem(message.route_id)}_{safe_file_stem(message.earth_model)}'
+        message = self._typestore.deserialize_cdr(data, self.MESSAGE_TYPE)
+        stem = (f'{safe_file_stem(message.route_id)}_{safe_file_stem(message.earth_model)}'
+                f'{self.SUFFIX}')
         folder = Path(recording_dir) / CSV_FOLDER
         folder.mkdir(parents=True, exist_ok=True)
         path = folder / f'{stem}.csv'
@@ -78,8 +117,24 @@ class TrajectoryCsvExport:
             number += 1
             path = folder / f'{stem}_{number}.csv'
         self._taken.add(path)
-        text = trajectory_csv_text(message, self._columns)
+        text = self.text(message)
         tmp = folder / f'.{path.name}.tmp'
         tmp.write_text(text, encoding='utf-8')
         os.replace(tmp, path)
         return path
+
+
+class NavLogCsvExport(TrajectoryCsvExport):
+    """Writes the CSV of each serialized NavLog (CDR bytes) it is given; one per run."""
+
+    MESSAGE_TYPE = NAV_LOG_TYPE
+    SUFFIX = '_nav_log'
+
+    def __init__(self, typestore: Typestore):
+        """Keep the typestore and the NavLogLeg number fields; no name is taken yet."""
+        super().__init__(typestore)
+        self._numbers = float_fields(typestore, f'{interface.MSG_PACKAGE}/msg/NavLogLeg')
+
+    def text(self, message) -> str:
+        """Return the CSV text of a decoded NavLog."""
+        return nav_log_csv_text(message, self._numbers)

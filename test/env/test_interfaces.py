@@ -9,8 +9,11 @@ from cruise_planner_msgs.msg import AircraftType
 from cruise_planner_msgs.msg import GeoPoint
 from cruise_planner_msgs.msg import HeadingProfile
 from cruise_planner_msgs.msg import ModelComparison
+from cruise_planner_msgs.msg import NavLog
+from cruise_planner_msgs.msg import NavLogLeg
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.msg import Trajectory
+from cruise_planner_msgs.msg import Waypoint
 from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import PlanRoute
 import numpy as np
@@ -56,13 +59,27 @@ PLAN_REQUEST = {
     'cruise_altitude_m': 'double', 'mach': 'double', 'mass_kg': 'double',
     'aircraft': 'string', 'earth_models': 'sequence<string>',
     'wind_mps': 'geometry_msgs/Vector3', 'sample_interval_s': 'double', 'integrator': 'string',
+    'origin_id': 'string', 'destination_id': 'string',
+    'waypoints': 'sequence<cruise_planner_msgs/Waypoint>',
 }
 PLAN_RESPONSE = {
     'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
     'trajectories': 'sequence<cruise_planner_msgs/Trajectory>',
     'summaries': 'sequence<cruise_planner_msgs/RouteSummary>',
     'comparisons': 'sequence<cruise_planner_msgs/ModelComparison>',
+    'nav_logs': 'sequence<cruise_planner_msgs/NavLog>',
 }
+WAYPOINT = {'id': 'string', 'position': 'cruise_planner_msgs/GeoPoint', 'altitude_m': 'double',
+            'mach': 'double'}
+NAV_LOG_LEG = {
+    'from_id': 'string', 'to_id': 'string', 'from_position': 'cruise_planner_msgs/GeoPoint',
+    'to_position': 'cruise_planner_msgs/GeoPoint', 'distance_m': 'double',
+    'initial_course_rad': 'double', 'altitude_m': 'double', 'mach': 'double',
+    'time_s': 'double', 'elapsed_s': 'double', 'fuel_kg': 'double', 'fuel_total_kg': 'double',
+    'mass_end_kg': 'double', 'mean_ground_speed_mps': 'double',
+    'mean_wind_component_mps': 'double', 'passed_within_m': 'double',
+}
+NAV_LOG = {**HEADER_FIELDS, 'legs': 'sequence<cruise_planner_msgs/NavLogLeg>'}
 PLAN_FEEDBACK = {
     'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
     'distance_to_go_m': 'double',
@@ -100,6 +117,9 @@ def fields(msg_type):
     (AircraftType, AIRCRAFT_TYPE),
     (ListAircraft.Request, {}),
     (ListAircraft.Response, LIST_AIRCRAFT_RESPONSE),
+    (Waypoint, WAYPOINT),
+    (NavLogLeg, NAV_LOG_LEG),
+    (NavLog, NAV_LOG),
 ], ids=lambda v: getattr(v, '__qualname__', None))
 def test_fields_are_the_contract(msg_type, expected):
     assert fields(msg_type) == list(expected.items())

@@ -27,7 +27,9 @@ ROOT = Path(__file__).resolve().parents[2]
 VENV_BIN = Path(sys.executable).parent
 PYTHON = VENV_BIN / 'python'
 TOPICS = (interface.TRAJECTORY_TOPIC_NAME, interface.HEADING_TOPIC_NAME,
-          interface.SUMMARY_TOPIC_NAME)
+          interface.SUMMARY_TOPIC_NAME, interface.NAV_LOG_TOPIC_NAME)
+#: Messages the logger records of one default plan: two models, one message per topic each.
+PER_PLAN = 2 * len(TOPICS)
 
 # Run by `python -I` (no PYTHONPATH, no working directory on sys.path): reads a recording as
 # one bag with rosbags' AnyReader, and each split listed in its metadata.yaml with the `mcap`
@@ -194,18 +196,20 @@ class PlanClient:
     def __init__(self, domain_id, planner_node=interface.PLANNER_NODE):
         """Start the harness's client on domain_id, subscribed to planner_node's plan topics."""
         from cruise_planner.testing.client import PlanRouteClient
-        from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+        from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
         from cruise_planner_msgs.srv import PlanRoute
         self.PlanRoute = PlanRoute
         self.ros = PlanRouteClient(domain_id, 'logger_test_client', planner_node=planner_node,
                                    action=False)
         self.node, self.client = self.ros.node, self.ros.service
         self.topics = tuple(interface.planner_endpoint(short, planner_node) for short in (
-            interface.TRAJECTORY_TOPIC, interface.HEADING_TOPIC, interface.SUMMARY_TOPIC))
+            interface.TRAJECTORY_TOPIC, interface.HEADING_TOPIC, interface.SUMMARY_TOPIC,
+            interface.NAV_LOG_TOPIC))
         self.received = {topic: [] for topic in self.topics}
         self._lock = threading.Lock()
         with self.ros.holding_lock():
-            for topic, kind in zip(self.topics, (Trajectory, HeadingProfile, RouteSummary)):
+            for topic, kind in zip(self.topics, (Trajectory, HeadingProfile, RouteSummary,
+                                                 NavLog)):
                 self.node.create_subscription(kind, topic, lambda m, t=topic: self._on(t, m),
                                               interface.plan_topic_qos())
 

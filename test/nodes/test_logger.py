@@ -19,7 +19,7 @@ from cruise_planner.testing.modules import import_beside
 import pytest
 
 lf = import_beside(__file__, 'logger_fixtures')
-TRAJECTORY, HEADING, SUMMARY = lf.TOPICS
+TRAJECTORY, HEADING, SUMMARY, NAV_LOG = lf.TOPICS
 
 # The fixtures of the logger tests (the test module namespace is where pytest finds them).
 procs = lf.procs
@@ -55,11 +55,11 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
     logger = procs.logger(output_dir)
     _wait_logger_ready(logger)
     # The late-joining logger records the earlier plan (transient local).
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
                 message='the plan published before the logger started, on disk')
     for plans in range(2, 5):
         client.plan()
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6 * plans, 20.0,
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN * plans, 20.0,
                     message=f'plan {plans} on disk')
     assert logger.stop(signal.SIGTERM) == 0, logger.output()
     assert 'Traceback' not in logger.output()
@@ -73,9 +73,9 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
     assert all(len(stamps) == 1 for stamps in stamps_of_split.values()), stamps_of_split
     assert [p.name for p in output_dir.rglob('metadata.yaml')] == ['metadata.yaml']
     assert bag['metadata']['ros_distro'] == 'jazzy'
-    assert bag['metadata']['message_count'] == len(bag['messages']) == 24
+    assert bag['metadata']['message_count'] == len(bag['messages']) == 4 * lf.PER_PLAN
     assert [f['path'] for f in bag['metadata']['files']] == bag['splits']
-    assert [f['message_count'] for f in bag['metadata']['files']] == [6, 6, 6, 6]
+    assert [f['message_count'] for f in bag['metadata']['files']] == [lf.PER_PLAN] * 4
     for topic, msgtype, fmt, digest in bag['storage']:
         assert fmt == 'MSG' and digest.startswith('RIHS01_'), (topic, fmt, digest)
     for topic in lf.TOPICS:
@@ -102,7 +102,20 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
         assert len(rows) - 1 == len(msg['time_s'])
         for column, name_ in enumerate(arrays):
             assert [float(r[column]) for r in rows[1:]] == msg[name_], name_
-    assert len(list((output_dir / 'csv').glob('*.csv'))) == len(trajectories)
+    assert len(list((output_dir / 'csv').glob('*.csv'))) == 2 * len(trajectories)
+    # And one nav-log CSV per nav log: a header row, one row per leg, the message's numbers.
+    seen = {}
+    for msg in client.plain(NAV_LOG):
+        stem = f'{msg["route_id"]}_{msg["earth_model"]}_nav_log'
+        seen[stem] = seen.get(stem, 0) + 1
+        name = f'{stem}.csv' if seen[stem] == 1 else f'{stem}_{seen[stem]}.csv'
+        rows = _csv_rows(output_dir / 'csv' / name)
+        assert rows[0][:2] == ['from_id', 'to_id'] and len(rows) - 1 == len(msg['legs'])
+        for row, leg in zip(rows[1:], msg['legs']):
+            assert row[:2] == [leg['from_id'], leg['to_id']]
+            assert float(row[rows[0].index('fuel_total_kg')]) == leg['fuel_total_kg']
+            assert float(row[rows[0].index('from_latitude_deg')]) == (
+                leg['from_position']['latitude'])
 
 
 @pytest.mark.timeout(60)
@@ -111,7 +124,7 @@ def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, t
     import yaml
     output_dir = tmp_path / 'rec'
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan on disk')
     share = lf.ROOT / '.venv' / 'share' / 'cruise_planner_msgs' / 'msg'
     info = yaml.safe_load((output_dir / 'metadata.yaml').read_text())
     info = info['rosbag2_bagfile_information']
@@ -150,11 +163,11 @@ def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, clien
     good_dir = tmp_path / 'good'
     result = _set_parameter(client, 'output_dir', str(good_dir))
     assert result.successful, result.reason
-    lf.wait_for(lambda: lf.recorded_count(good_dir) >= 6, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(good_dir) >= lf.PER_PLAN, 20.0,
                 message='the kept messages written to the new output_dir')
     lf.wait_for(lambda: 'works again' in logger.output(), 10.0, message='the recovery log line')
     assert logger.stop(signal.SIGTERM) == 0
-    assert lf.recorded_count(good_dir) == 6
+    assert lf.recorded_count(good_dir) == lf.PER_PLAN
 
 
 @pytest.mark.timeout(60)
@@ -164,11 +177,12 @@ def test_csv_error_does_not_stop_the_bag(procs, client, tmp_path):
     output_dir.mkdir()
     (output_dir / 'csv').write_text('a file where the csv folder would go')
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan on disk')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan on disk')
     lf.wait_for(lambda: 'cannot write CSV' in logger.output(), 10.0, message='the CSV error')
     assert 'EEXIST' in logger.output() or 'ENOTDIR' in logger.output(), logger.output()
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 12, 20.0, message='the next plan')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2 * lf.PER_PLAN, 20.0,
+                message='the next plan')
     assert logger.alive()
     assert logger.stop(signal.SIGTERM) == 0
 
@@ -207,7 +221,7 @@ def test_a_planner_under_another_node_name_is_recorded(procs, ros_domain, tmp_pa
     fleet = lf.PlanClient(ros_domain, planner_node='fleet_planner')
     try:
         fleet.plan()
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the plan')
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan')
         for value, words in (('a b', 'not a valid node name'), ('', 'node name')):
             result = _set_parameter(fleet, 'planner_node', value)
             assert not result.successful and words in result.reason, result.reason
@@ -276,14 +290,14 @@ def test_burst_of_plans_loses_nothing(procs, client, tmp_path):
     """40 plans, 4 at a time (the planner's default cap): every message is in the bag."""
     output_dir = tmp_path / 'rec'
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6, 20.0, message='the first plan')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the first plan')
     plans = 1
     for _ in range(10):
         futures = [client.client.call_async(client.PlanRoute.Request()) for _ in range(4)]
         lf.wait_for(lambda: all(f.done() for f in futures), 60.0, message='4 responses')
         plans += sum(f.result().success for f in futures)
     assert plans >= 30
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 6 * plans, 30.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN * plans, 30.0,
                 message=f'{6 * plans} messages on disk')
     assert logger.stop(signal.SIGTERM) == 0
     bag = lf.read_bag_isolated(output_dir)
@@ -308,11 +322,14 @@ def _cdr(typestore, msgtype, values, samples=0):
                 value = given[field]
             elif node == 2:                                  # a nested message
                 value = build(detail, {})
+            elif node == 4 and detail[0][0] == 2:            # a sequence of messages
+                value = [build(detail[0][1], {}) for _ in range(samples)]
             elif node == 4:                                  # a sequence (float64[] here)
                 value = np.zeros(samples)
             else:
                 value = '' if detail[0] == 'string' else 0
-            fields[field] = np.asarray(value, dtype=float) if node == 4 else value
+            fields[field] = (np.asarray(value, dtype=float) if node == 4 and not isinstance(
+                value, list) else value)
         return typestore.types[name](**fields)
     return bytes(typestore.serialize_cdr(build(msgtype, values), msgtype))
 
@@ -348,10 +365,10 @@ def test_close_writes_every_queued_message(ros_domain, tmp_path):
             node.destroy_node()
     finally:
         context.try_shutdown()
-    assert lf.recorded_count(output_dir) == 15
+    assert lf.recorded_count(output_dir) == 5 * len(lf.TOPICS)
     bag = lf.read_bag_isolated(output_dir)
     assert [m['header']['stamp']['sec'] for t, _, m in bag['messages'] if t == TRAJECTORY] == \
         list(range(1000, 1005))
     assert bag['splits'] == bag['mcap_files']
-    assert len(list((output_dir / 'csv').glob('r_flat*.csv'))) == 5
+    assert len(list((output_dir / 'csv').glob('r_flat*.csv'))) == 10   # and 5 nav logs
     assert not list(output_dir.glob('.incomplete-*'))

@@ -64,7 +64,8 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     first = _start_logger(procs, output_dir, 'logger1')
     client.plan()
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 12, 20.0, message='two plans on disk')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2 * lf.PER_PLAN, 20.0,
+                message='two plans on disk')
     first.kill()
     assert first.popen.returncode == -signal.SIGKILL
 
@@ -79,10 +80,11 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     # Restart into the same directory: transient local delivers the kept plans again.
     second = _start_logger(procs, output_dir, 'logger2')
     latest = plans[max(plans)]
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 24, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 4 * lf.PER_PLAN, 20.0,
                 message='the restarted logger recording the kept plans')
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 30, 20.0, message='the third plan')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 5 * lf.PER_PLAN, 20.0,
+                message='the third plan')
     time.sleep(0.3)
     assert second.stop(signal.SIGTERM) == 0, second.output()
 
@@ -93,7 +95,7 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     assert after['splits'][:len(before['splits'])] == before['splits']
     assert len(after['splits']) > len(before['splits'])
     assert after['splits'] == after['mcap_files']
-    assert after['metadata']['message_count'] == len(after['messages']) == 30
+    assert after['metadata']['message_count'] == len(after['messages']) == 5 * lf.PER_PLAN
     recorded = _recorded(after)
     for fingerprint in latest:
         assert recorded.count(fingerprint) == 2, 'latest plan not recorded again on restart'
@@ -118,7 +120,8 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
             time.sleep(0.1)        # a gap between plans (longer than GROUP_LINGER_S)
         # Under load the writer may lag behind a plan every 0.1 s (that is a burst, whose bound
         # is weaker: module docstring); the claim here is about plans recorded before the kill.
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept + 6 * 3, 20.0,
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept + lf.PER_PLAN * 3,
+                    20.0,
                     message='the three plans recorded before the kill')
         client.plan()              # ... and the kill while this plan is being received
         logger.kill()

@@ -1,0 +1,99 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+A plan as GeoJSON (RFC 7946): each model's ground track and the route's points.
+
+:func:`plan_feature_collection` returns a FeatureCollection of
+
+- one ``LineString`` per Earth model, its ground track as [longitude, latitude] in degrees
+  (WGS-84, as RFC 7946 asks; at most ``MAX_TRACK_POINTS`` positions, evenly thinned, both ends
+  kept; a track across the antimeridian is a ``MultiLineString`` cut there), with properties
+  ``model``, ``route_id``, ``aircraft``, ``flight_time_s``, ``fuel_burned_kg`` and
+  ``ground_distance_m``;
+- one ``Point`` per point of the route (origin, waypoints, destination) with ``name``,
+  ``role`` (origin, waypoint, destination), ``index`` and, at a waypoint that changes the
+  level, ``altitude_m`` / ``mach``.
+
+Styles ride along as properties that the viewers read and others ignore: simplestyle's
+``stroke`` / ``stroke-width`` / ``marker-color`` (geojson.io, QGIS's import keeps them as
+attributes) and Foxglove's ``style`` (``color``, ``weight``) for its Map panel. Nothing else
+is needed to open the file in geojson.io, QGIS or Foxglove.
+"""
+
+import json
+import os
+
+from cruise_planner.conversion.plot_data import MODEL_COLORS
+from cruise_planner.physics.route import route_points
+import numpy as np
+
+#: Most positions of one model's track.
+MAX_TRACK_POINTS = 5000
+#: Decimal places of the coordinates (1e-7 deg is about 1 cm).
+COORDINATE_DECIMALS = 7
+_POINT_COLOR = '#000000'
+
+
+def _thinned(count):
+    if count <= MAX_TRACK_POINTS:
+        return np.arange(count)
+    return np.unique(np.linspace(0, count - 1, MAX_TRACK_POINTS).round().astype(int))
+
+
+def _track_geometry(latitude_deg, longitude_deg):
+    keep = _thinned(len(latitude_deg))
+    lon = np.round(np.asarray(longitude_deg)[keep], COORDINATE_DECIMALS)
+    lat = np.round(np.asarray(latitude_deg)[keep], COORDINATE_DECIMALS)
+    positions = np.column_stack([lon, lat]).tolist()
+    cuts = np.flatnonzero(np.abs(np.diff(lon)) > 180.0) + 1
+    if not cuts.size:
+        return {'type': 'LineString', 'coordinates': positions}
+    parts = [part for part in np.split(np.arange(len(positions)), cuts) if len(part) >= 2]
+    return {'type': 'MultiLineString',
+            'coordinates': [[positions[i] for i in part] for part in parts]}
+
+
+def plan_feature_collection(route_plan) -> dict:
+    """Return a RoutePlan as a GeoJSON FeatureCollection (a JSON-ready mapping)."""
+    request = route_plan.request
+    features = []
+    for result in route_plan.models:
+        summary, trajectory = result.summary, result.trajectory
+        color = MODEL_COLORS.get(result.earth_model, '#555555')
+        features.append({'type': 'Feature', 'geometry': _track_geometry(
+            trajectory.latitude_deg, trajectory.longitude_deg), 'properties': {
+            'model': result.earth_model, 'route_id': request.route_id,
+            'aircraft': summary.aircraft, 'flight_time_s': summary.flight_time_s,
+            'fuel_burned_kg': summary.fuel_burned_kg,
+            'ground_distance_m': summary.ground_distance_m,
+            'stroke': color, 'stroke-width': 3, 'style': {'color': color, 'weight': 3}}})
+    points = route_points(request)
+    levels = {f'via[{i}]': w for i, w in enumerate(request.waypoints)}
+    for index, point in enumerate(points):
+        role = ('origin' if index == 0 else 'destination' if index == len(points) - 1
+                else 'waypoint')
+        properties = {'name': point.name, 'role': role, 'index': index,
+                      'marker-color': _POINT_COLOR, 'style': {'color': _POINT_COLOR}}
+        waypoint = levels.get(point.field)
+        if waypoint is not None and waypoint.altitude_m is not None:
+            properties['altitude_m'] = waypoint.altitude_m
+        if waypoint is not None and waypoint.mach is not None:
+            properties['mach'] = waypoint.mach
+        features.append({'type': 'Feature', 'geometry': {
+            'type': 'Point', 'coordinates': [round(point.longitude_deg, COORDINATE_DECIMALS),
+                                             round(point.latitude_deg, COORDINATE_DECIMALS)]},
+            'properties': properties})
+    return {'type': 'FeatureCollection', 'features': features}
+
+
+def write_geojson(route_plan, path) -> str:
+    """Write :func:`plan_feature_collection` to path (temporary file, then renamed)."""
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    temporary = os.path.join(folder, f'.{os.path.basename(path)}.tmp')
+    with open(temporary, 'w', encoding='utf-8') as stream:
+        json.dump(plan_feature_collection(route_plan), stream, allow_nan=False)
+        stream.write('\n')
+    os.replace(temporary, path)
+    return path
