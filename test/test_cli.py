@@ -91,7 +91,7 @@ def test_readable_table_without_json():
     (('--aircraft', 'a380'), "aircraft: unknown aircraft 'a380'; known: b747, a20n"),
     (('--aircraft', 'A320', '--mach', '0.9'), 'mach: 0.9 is above the maximum operating Mach'),
     (('--sample-interval-s', '0.000001'), 'sample_interval_s'),
-    (('--origin', 'north'), '--origin'),
+    (('--origin', 'north'), 'origin: '),
 ])
 def test_bad_input_exits_2_with_one_line(arguments, field):
     code, out, err = run_cli('plan', *arguments)
