@@ -32,7 +32,11 @@ MODEL_COLORS = {'flat': '#d95f02', 'sphere': '#1b9e77', 'rotating_sphere': '#1f4
 
 @dataclass(frozen=True)
 class RouteEnds:
-    """Origin and destination of a route (degrees); optional names of the route and ends."""
+    """
+    Origin and destination of a route (degrees); optional names of the route and ends.
+
+    ``waypoints``: the points between them, in order, as (name, latitude_deg, longitude_deg).
+    """
 
     origin_latitude_deg: float
     origin_longitude_deg: float
@@ -41,6 +45,14 @@ class RouteEnds:
     name: str = ''
     origin_name: str = ''
     destination_name: str = ''
+    waypoints: tuple = ()
+
+    def points(self) -> list:
+        """Return every point of the route in order: (name, latitude_deg, longitude_deg)."""
+        return ([(self.origin_name, self.origin_latitude_deg, self.origin_longitude_deg)]
+                + list(self.waypoints)
+                + [(self.destination_name, self.destination_latitude_deg,
+                    self.destination_longitude_deg)])
 
 
 @dataclass
@@ -154,12 +166,30 @@ def summary_from_message(message) -> Summary:
 # --- the route's ends -------------------------------------------------------------------------
 
 def route_from_request(request, name='') -> RouteEnds:
-    """Return the ends of a RouteRequest or of its JSON mapping (plan_json.route_to_dict)."""
-    get = request.get if isinstance(request, dict) else (lambda key: getattr(request, key))
+    """
+    Return the route of a RouteRequest or of its JSON mapping (plan_json.route_to_dict).
+
+    The ends' names are the request's unless they are the generic ``origin`` /
+    ``destination``; the waypoints are the request's (the JSON's ``waypoints`` less its ends).
+    """
+    if isinstance(request, dict):
+        get = request.get
+        points = [(str(p['name']), float(p['latitude_deg']), float(p['longitude_deg']))
+                  for p in request.get('waypoints') or []][1:-1]
+    else:
+        def get(key):
+            return getattr(request, key, '')
+        points = [(w.name, float(w.latitude_deg), float(w.longitude_deg))
+                  for w in request.waypoints]
+    origin_name, destination_name = str(get('origin_name') or ''), str(
+        get('destination_name') or '')
     return RouteEnds(float(get('origin_latitude_deg')), float(get('origin_longitude_deg')),
                      float(get('destination_latitude_deg')),
                      float(get('destination_longitude_deg')),
-                     name or str(get('route_id') or ''))
+                     name or str(get('route_id') or ''),
+                     '' if origin_name == 'origin' else origin_name,
+                     '' if destination_name == 'destination' else destination_name,
+                     tuple(points))
 
 
 def route_from_trajectories(models, name='') -> RouteEnds:
@@ -291,3 +321,24 @@ def load_source(path) -> list:
     if os.path.isfile(path) and not str(path).endswith('.mcap'):
         return load_plan_json(path)
     return load_bag(path)
+
+
+def nav_log_from_message(message) -> list:
+    """Convert a cruise_planner_msgs/NavLog (rclpy or from a bag) to physics NavLogEntry."""
+    from cruise_planner.physics.navlog import NAV_LOG_NUMBERS, NavLogEntry
+    return [NavLogEntry(from_name=str(leg.from_id), to_name=str(leg.to_id),
+                        from_latitude_deg=float(leg.from_position.latitude),
+                        from_longitude_deg=float(leg.from_position.longitude),
+                        to_latitude_deg=float(leg.to_position.latitude),
+                        to_longitude_deg=float(leg.to_position.longitude),
+                        **{name: float(getattr(leg, name)) for name in NAV_LOG_NUMBERS})
+            for leg in message.legs]
+
+
+def route_from_nav_log(entries, name='') -> RouteEnds:
+    """Return the route of a navigation log (NavLogEntry list): its points and their names."""
+    first, last = entries[0], entries[-1]
+    return RouteEnds(first.from_latitude_deg, first.from_longitude_deg, last.to_latitude_deg,
+                     last.to_longitude_deg, name, first.from_name, last.to_name,
+                     tuple((e.to_name, e.to_latitude_deg, e.to_longitude_deg)
+                           for e in entries[:-1]))

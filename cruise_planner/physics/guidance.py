@@ -87,7 +87,13 @@ def leg_row(y, p, tables):
     """
     if p[L.P_LEG_COUNT] == 0.0:
         return p, L.P_LEG
-    return tables, int(p[L.P_LEG_TABLE_OFFSET]) + int(y[L.LEG]) * L.LEG_ROW
+    return tables, int(p[L.P_LEG_TABLE_OFFSET]) + int(math.floor(y[L.LEG])) * L.LEG_ROW
+
+
+@njit(cache=True, error_model='numpy')
+def on_arc(y):
+    """Whether the aircraft flies the fly-by arc at the start of its leg (y[LEG] phase)."""
+    return y[L.LEG] - math.floor(y[L.LEG]) > 0.25 * L.ARC_PHASE
 
 
 @njit(cache=True, error_model='numpy')
@@ -147,10 +153,11 @@ def path_geometry(y, p, tables):
 
     Cross-track is positive right of the path; the course rate is the feed-forward turn rate
     of the path itself (zero for the flat model's straight line). Along-track is the active
-    leg's, from its start. Where the leg begins with a fly-by turn and the along-track is
-    short of the turn's anticipation distance, the path is the turn's arc: a circle of the
-    turn radius whose centre lies that far along the leg and the radius to the side of the
-    turn, in the leg's own (along, cross) coordinates (on the sphere and the ellipsoid these
+    leg's, from its start. While the aircraft flies the fly-by turn at the leg's start (the
+    arc phase of y[LEG], set at the leg switch and cleared at the arc's end, so that every
+    stage of an integration step sees the same path) the path is the turn's arc: a circle of
+    the turn radius whose centre lies the turn's anticipation distance along the leg and the
+    radius to the side of the turn, in the leg's own (along, cross) coordinates (on the sphere and the ellipsoid these
     are distances along and normal to the leg: over an arc of tens of km their metric differs
     from the plane's by parts in 1e6, so the circle is tangent to both legs to a fraction of
     a metre).
@@ -158,9 +165,9 @@ def path_geometry(y, p, tables):
     data, base = leg_row(y, p, tables)
     cross, along, path_course, rate = _line_geometry(y, p, tables, data, base)
     direction = data[base + L.LEG_TURN_DIRECTION]
-    anticipation = data[base + L.LEG_TURN_ANTICIPATION]
-    if direction == 0.0 or along >= anticipation:
+    if direction == 0.0 or not on_arc(y):
         return cross, along, path_course, rate
+    anticipation = data[base + L.LEG_TURN_ANTICIPATION]
     radius = data[base + L.LEG_TURN_RADIUS]
     offset_along = along - anticipation
     offset_cross = cross - direction * radius
@@ -203,11 +210,11 @@ def distance_to_arc_end_m(y, p, tables):
     Along-track left (m) to the end of the active leg's fly-by arc; negative past it.
 
     The arc end event: the path's turn rate stops there, so the integrators split a step at
-    it. Legs without a turn at their start give -1.
+    it and leave the arc phase. Off the arc it is -1.
     """
-    data, base = leg_row(y, p, tables)
-    if data[base + L.LEG_TURN_DIRECTION] == 0.0:
+    if not on_arc(y):
         return -1.0
+    data, base = leg_row(y, p, tables)
     return data[base + L.LEG_TURN_ANTICIPATION] - path_geometry(y, p, tables)[1]
 
 
@@ -216,6 +223,14 @@ def distance_to_switch_m(y, p, tables):
     """Along-track left (m) before the next leg begins: the leg switch event function."""
     data, base = leg_row(y, p, tables)
     return data[base + L.LEG_SWITCH_ALONG] - path_geometry(y, p, tables)[1]
+
+
+@njit(cache=True, error_model='numpy')
+def next_leg_phase(y, p, tables):
+    """Return y[LEG] of the next leg: its index, + ARC_PHASE when it begins with a turn."""
+    leg = math.floor(y[L.LEG]) + 1.0
+    row = int(p[L.P_LEG_TABLE_OFFSET]) + int(leg) * L.LEG_ROW
+    return leg + (L.ARC_PHASE if tables[row + L.LEG_TURN_DIRECTION] != 0.0 else 0.0)
 
 
 @njit(cache=True, error_model='numpy')

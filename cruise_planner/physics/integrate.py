@@ -20,6 +20,8 @@ Both advance the route's leg index (``layout.LEG``) where the next leg's fly-by 
 (the leg switch event, located like the arrival); a one-leg plan never switches.
 """
 
+import math
+
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import Infeasible
@@ -27,6 +29,7 @@ from cruise_planner.physics.guidance import distance_to_arc_end_m
 from cruise_planner.physics.guidance import distance_to_go_m
 from cruise_planner.physics.guidance import distance_to_switch_m
 from cruise_planner.physics.guidance import evaluate
+from cruise_planner.physics.guidance import next_leg_phase
 from numba import njit
 import numpy as np
 
@@ -119,15 +122,16 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                     arc_after = distance_to_arc_end_m(trial, p, tables)
                     if arc_after <= 0.0:
                         arc_before = distance_to_arc_end_m(y, p, tables)
-                        if arc_before > ARRIVAL_TOLERANCE_M:
+                        if arc_before > -1.0:
                             h, located = _locate(y, p, tables, h_rest, arc_before, arc_after,
                                                  _ARC_END, k1, k2, k3, k4, stage, aux, trial)
                             steps += located
                             y[:] = trial
+                            y[L.LEG] = math.floor(y[L.LEG])
                             done_s += h
                             to_go_before = distance_to_go_m(y, p, tables)
                             continue
-                if y[L.LEG] < last_leg:
+                if math.floor(y[L.LEG]) < last_leg:
                     switch_after = distance_to_switch_m(trial, p, tables)
                     if switch_after <= 0.0:
                         h, located = _locate(y, p, tables, h_rest,
@@ -135,7 +139,7 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                                              _SWITCH, k1, k2, k3, k4, stage, aux, trial)
                         steps += located
                         y[:] = trial
-                        y[L.LEG] += 1.0
+                        y[L.LEG] = next_leg_phase(y, p, tables)
                         done_s += h
                         to_go_before = distance_to_go_m(y, p, tables)
                         continue
@@ -265,30 +269,30 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
 
     pieces = []
     y = np.asarray(y0, dtype=float)
-    start_s, leg, steps = 0.0, int(y[L.LEG]), 0
-    on_arc = False
+    start_s, steps = 0.0, 0
     while True:
-        final = leg >= last_leg
+        phase = float(y[L.LEG])
+        on_arc = phase != math.floor(phase)
+        final = math.floor(phase) >= last_leg
         # A leg with a fly-by turn is integrated to the arc's end first (the turn rate stops).
         event = arc_end if on_arc else arrival if final else switch
         solution = solve_ivp(rhs, (start_s, max_time_s), y[:L.LEG].copy(), method='DOP853',
                              rtol=rtol, atol=atol, events=event,
-                             dense_output=True, args=(params, tables, float(leg)))
+                             dense_output=True, args=(params, tables, phase))
         if solution.status != 1 or len(solution.t_events[0]) == 0:
             raise Infeasible('destination', 'not reached within the time limit of '
                              f'{max_time_s:.0f} s ({solution.message})')
         steps += int(solution.t.size - 1)
         end_s = float(solution.t_events[0][0])
-        pieces.append((end_s, solution.sol, leg))
-        y = _with_leg(solution.y_events[0][0], leg)
+        pieces.append((end_s, solution.sol, phase))
+        y = _with_leg(solution.y_events[0][0], phase)
+        start_s = end_s
         if on_arc:
-            start_s, on_arc = end_s, False
-            continue
-        if final:
+            y[L.LEG] = math.floor(phase)
+        elif final:
             break
-        start_s, leg = end_s, leg + 1
-        y[L.LEG] = leg
-        on_arc = distance_to_arc_end_m(y, params, tables) > ARRIVAL_TOLERANCE_M
+        else:
+            y[L.LEG] = next_leg_phase(y, params, tables)
     arrival_s = end_s
     count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
     if count + 1 > max_samples:

@@ -16,6 +16,7 @@ flight time and the last ``fuel_total_kg`` the fuel burned, exactly.
 """
 
 from dataclasses import dataclass
+from dataclasses import fields
 import math
 from typing import List
 
@@ -82,6 +83,10 @@ class NavLogEntry:
                    initial_course_rad=math.radians(data['initial_course_deg']), **values)
 
 
+#: The numeric fields of a NavLogEntry after the names and positions, in order.
+NAV_LOG_NUMBERS = tuple(field.name for field in fields(NavLogEntry))[6:]
+
+
 class _Distance:
     """Distance (m) of states from a point, in one model's own geometry."""
 
@@ -131,7 +136,7 @@ def _fine_states(start_state, arrays, duration_s, step_s):
 
 def _closest_approach(states, times, distance, legs_flown, arrays, sample_interval_s):
     """Return (state at the closest approach, distance there) among samples of legs_flown."""
-    candidates = np.flatnonzero(np.isin(states[:, L.LEG], legs_flown))
+    candidates = np.flatnonzero(np.isin(np.floor(states[:, L.LEG]), legs_flown))
     nearest = candidates[np.argmin(distance(states[candidates]))]
     first = max(0, nearest - 1)
     last = min(len(times) - 1, nearest + 1)
