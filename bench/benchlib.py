@@ -216,6 +216,7 @@ TARGETS = {
     '7': ('peak RSS of planner_node, 15 000 km at 1 s', '<=', 250.0, 'MB'),
     '8': ('plan time rotating_ellipsoid / rotating_sphere (worst route)', '<=', 1.5, 'x'),
     '9': ('plan with an OpenAP type / the B747, same run (worst type)', '<=', 1.3, 'x'),
+    '11': ('plan through 10 waypoints / the direct plan of the same length', '<=', 1.5, 'x'),
 }
 
 

@@ -20,7 +20,7 @@ import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
-           'bench_earth_models', 'bench_aircraft')
+           'bench_earth_models', 'bench_aircraft', 'bench_routes')
 
 
 def machine():
@@ -172,6 +172,12 @@ def table_rows(r):
         for name, ratio in f['ratio_to_b747'].items():
             figure('9', f'  {name}, {label}', f['plan_ms'][name], 'ms')
             single('9', f'    {name} / b747, same run', ratio, 'x')
+    w = r['bench_routes']
+    for case in ('route', 'direct'):
+        figure('11', f'{case} {w["route_length_km"]:,.0f} km' + (
+            f', {w["waypoints"]} waypoints' if case == 'route' else ''),
+            w['plan_ms'][case], 'ms')
+    single('11', '  route / direct', w['ratio'], 'x')
     return rows
 
 
@@ -188,6 +194,7 @@ def target_values(r):
         '7': r['bench_memory']['peak_rss_mb']['median'],
         '8': r['bench_earth_models']['worst_ratio'],
         '9': r['bench_aircraft']['worst_ratio'],
+        '11': r['bench_routes']['ratio'],
     }
 
 
@@ -214,7 +221,8 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '3a': [('bench_seed', 'profile_planner'), ('bench_seed', 'profile_seed')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
             '6': [('bench_batch', 'profile')],
-            '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')]}
+            '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
+            '11': [('bench_routes', 'profile')]}
 
 
 def main():

@@ -91,6 +91,13 @@ def leg_row(y, p, tables):
 
 
 @njit(cache=True, error_model='numpy')
+def leg_value(y, p, tables, column):
+    """Return one column (layout.LEG_*) of the active leg's row."""
+    data, base = leg_row(y, p, tables)
+    return data[base + column]
+
+
+@njit(cache=True, error_model='numpy')
 def on_arc(y):
     """Whether the aircraft flies the fly-by arc at the start of its leg (y[LEG] phase)."""
     return y[L.LEG] - math.floor(y[L.LEG]) > 0.25 * L.ARC_PHASE
@@ -223,6 +230,49 @@ def distance_to_switch_m(y, p, tables):
     """Along-track left (m) before the next leg begins: the leg switch event function."""
     data, base = leg_row(y, p, tables)
     return data[base + L.LEG_SWITCH_ALONG] - path_geometry(y, p, tables)[1]
+
+
+@njit(cache=True, error_model='numpy')
+def passage_rate_m(y, p, tables):
+    """
+    The passage event function: r . v / |v| for r the offset from the active leg's start point.
+
+    In the leg's own (along, cross) coordinates (distances along and normal to it, which near
+    its start measure distances from the point to third order) with the velocity at the
+    course offset from the leg: negative approaching the point, zero at the closest approach
+    (for a fly-by turn, the middle of the arc), positive after it.
+    """
+    data, base = leg_row(y, p, tables)
+    cross, along, path_course, _ = _line_geometry(y, p, tables, data, base)
+    offset = y[L.COURSE] - path_course
+    return along * math.cos(offset) + cross * math.sin(offset)
+
+
+@njit(cache=True, error_model='numpy')
+def passage_distance_m(y, p, tables):
+    """Return the distance (m) from the active leg's start point (its own coordinates)."""
+    data, base = leg_row(y, p, tables)
+    cross, along, _, _ = _line_geometry(y, p, tables, data, base)
+    return math.sqrt(along * along + cross * cross)
+
+
+@njit(cache=True, error_model='numpy')
+def record_passage(y, p, tables):
+    """Write the state's time, mass, distance flown and passage distance into its leg row."""
+    data, base = leg_row(y, p, tables)
+    data[base + L.LEG_PASSED_TIME] = y[L.TIME]
+    data[base + L.LEG_PASSED_MASS] = y[L.MASS]
+    data[base + L.LEG_PASSED_DISTANCE] = y[L.DISTANCE]
+    data[base + L.LEG_PASSED_M] = passage_distance_m(y, p, tables)
+
+
+@njit(cache=True, error_model='numpy')
+def passage_pending(y, p, tables):
+    """Whether the active leg's start point is still to be passed (legs after the first)."""
+    if p[L.P_LEG_COUNT] == 0.0 or y[L.LEG] < 1.0:
+        return False
+    data, base = leg_row(y, p, tables)
+    return math.isnan(data[base + L.LEG_PASSED_TIME])
 
 
 @njit(cache=True, error_model='numpy')

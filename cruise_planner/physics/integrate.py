@@ -29,13 +29,22 @@ from cruise_planner.physics.guidance import distance_to_arc_end_m
 from cruise_planner.physics.guidance import distance_to_go_m
 from cruise_planner.physics.guidance import distance_to_switch_m
 from cruise_planner.physics.guidance import evaluate
+from cruise_planner.physics.guidance import leg_value
 from cruise_planner.physics.guidance import next_leg_phase
+from cruise_planner.physics.guidance import on_arc
+from cruise_planner.physics.guidance import passage_pending
+from cruise_planner.physics.guidance import passage_rate_m
+from cruise_planner.physics.guidance import path_geometry
+from cruise_planner.physics.guidance import record_passage
+from cruise_planner.physics.guidance import route_to_go_m
 from numba import njit
 import numpy as np
 
 #: Absolute tolerances of the states DOP853 integrates (all but the leg index).
 ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-6])
 ARRIVAL_TOLERANCE_M = 1e-6
+#: Tolerance of the route's events (leg switch, arc end, passage), m: 1 mm is 4 us of flight.
+EVENT_TOLERANCE_M = 1e-3
 
 
 @njit(cache=True, error_model='numpy')
@@ -54,7 +63,7 @@ def _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, out):
         out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
 
 
-_ARRIVAL, _SWITCH, _ARC_END = 0, 1, 2
+_ARRIVAL, _SWITCH, _ARC_END, _PASSAGE = 0, 1, 2, 3
 
 
 @njit(cache=True, error_model='numpy')
@@ -63,6 +72,8 @@ def _event(kind, y, p, tables):
         return distance_to_switch_m(y, p, tables)
     if kind == _ARC_END:
         return distance_to_arc_end_m(y, p, tables)
+    if kind == _PASSAGE:
+        return -passage_rate_m(y, p, tables)
     return distance_to_go_m(y, p, tables)
 
 
@@ -71,20 +82,31 @@ def _locate(y, p, tables, h_full, f_before, f_after, kind, k1, k2, k3, k4, stage
             trial):
     # Secant (regula falsi) on the step length for the zero of an event (_ARRIVAL, _SWITCH,
     # _ARC_END) within a step of h_full; trial holds the state there.
+    # The route's events use the Illinois variant (an end kept twice has its value halved),
+    # which converges where plain regula falsi crawls on a curved event function (the arc);
+    # the arrival keeps the plain one (a direct plan's figures stay what they were).
+    illinois = kind != _ARRIVAL
     lo, hi = 0.0, h_full
     f_lo, f_hi = f_before, f_after
     h = h_full * f_lo / (f_lo - f_hi)
     steps = 0
+    side = 0
     for _ in range(30):
         _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, trial)
         steps += 1
         f_h = _event(kind, trial, p, tables)
-        if abs(f_h) < ARRIVAL_TOLERANCE_M:
+        if abs(f_h) < (EVENT_TOLERANCE_M if illinois else ARRIVAL_TOLERANCE_M):
             break
         if f_h > 0.0:
             lo, f_lo = h, f_h
+            if illinois and side > 0:
+                f_hi *= 0.5
+            side = 1
         else:
             hi, f_hi = h, f_h
+            if illinois and side < 0:
+                f_lo *= 0.5
+            side = -1
         h = lo + (hi - lo) * f_lo / (f_lo - f_hi)
     return h, steps
 
@@ -117,9 +139,21 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                 h_rest = step_s - done_s
                 _rk4_step(y, p, tables, h_rest, k1, k2, k3, k4, stage, aux, trial)
                 steps += 1
-                if last_leg > 0.0:
+                if last_leg > 0.0 and passage_pending(y, p, tables):
+                    # The closest approach to the leg's start point: recorded, not split at.
+                    passage_after = passage_rate_m(trial, p, tables)
+                    if passage_after >= 0.0:
+                        _, located = _locate(y, p, tables, h_rest, -passage_rate_m(y, p, tables),
+                                             -passage_after, _PASSAGE, k1, k2, k3, k4, stage,
+                                             aux, trial)
+                        steps += located + 1
+                        record_passage(trial, p, tables)
+                        _rk4_step(y, p, tables, h_rest, k1, k2, k3, k4, stage, aux, trial)
+                # The active leg's along-track after the step, for every event below.
+                along_after = path_geometry(trial, p, tables)[1]
+                if last_leg > 0.0 and on_arc(trial):
                     # The end of a fly-by arc: split the step there (the turn rate stops).
-                    arc_after = distance_to_arc_end_m(trial, p, tables)
+                    arc_after = leg_value(trial, p, tables, L.LEG_TURN_ANTICIPATION) - along_after
                     if arc_after <= 0.0:
                         arc_before = distance_to_arc_end_m(y, p, tables)
                         if arc_before > -1.0:
@@ -132,7 +166,7 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                             to_go_before = distance_to_go_m(y, p, tables)
                             continue
                 if math.floor(y[L.LEG]) < last_leg:
-                    switch_after = distance_to_switch_m(trial, p, tables)
+                    switch_after = leg_value(trial, p, tables, L.LEG_SWITCH_ALONG) - along_after
                     if switch_after <= 0.0:
                         h, located = _locate(y, p, tables, h_rest,
                                              distance_to_switch_m(y, p, tables), switch_after,
@@ -140,10 +174,15 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                         steps += located
                         y[:] = trial
                         y[L.LEG] = next_leg_phase(y, p, tables)
+                        if passage_pending(y, p, tables) and passage_rate_m(y, p, tables) >= 0.0:
+                            record_passage(y, p, tables)     # no turn: the switch is the passage
                         done_s += h
                         to_go_before = distance_to_go_m(y, p, tables)
                         continue
-                to_go_after = distance_to_go_m(trial, p, tables)
+                if p[L.P_CONTROLS] == L.CONTROLS_HISTORY:
+                    to_go_after = distance_to_go_m(trial, p, tables)
+                else:
+                    to_go_after = route_to_go_m(trial, p, tables, along_after)
                 if to_go_after > 0.0:
                     y[:] = trial
                     to_go_before = to_go_after
@@ -258,6 +297,10 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
     arc_end.terminal = True
     arc_end.direction = -1.0
 
+    def passage(t, y, p, tables, leg):
+        return passage_rate_m(_with_leg(y, leg), p, tables)
+    passage.direction = 1.0
+
     calls = [0]
 
     def rhs(t, y, p, tables, leg):
@@ -276,12 +319,16 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
         final = math.floor(phase) >= last_leg
         # A leg with a fly-by turn is integrated to the arc's end first (the turn rate stops).
         event = arc_end if on_arc else arrival if final else switch
+        pending = passage_pending(y, params, tables)
         solution = solve_ivp(rhs, (start_s, max_time_s), y[:L.LEG].copy(), method='DOP853',
-                             rtol=rtol, atol=atol, events=event,
+                             rtol=rtol, atol=atol,
+                             events=[event, passage] if pending else event,
                              dense_output=True, args=(params, tables, phase))
         if solution.status != 1 or len(solution.t_events[0]) == 0:
             raise Infeasible('destination', 'not reached within the time limit of '
                              f'{max_time_s:.0f} s ({solution.message})')
+        if pending and len(solution.t_events[1]):
+            record_passage(_with_leg(solution.y_events[1][0], phase), params, tables)
         steps += int(solution.t.size - 1)
         end_s = float(solution.t_events[0][0])
         pieces.append((end_s, solution.sol, phase))
@@ -293,6 +340,8 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
             break
         else:
             y[L.LEG] = next_leg_phase(y, params, tables)
+            if passage_pending(y, params, tables) and passage_rate_m(y, params, tables) >= 0.0:
+                record_passage(y, params, tables)      # no turn: the switch is the passage
     arrival_s = end_s
     count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
     if count + 1 > max_samples:

@@ -175,7 +175,13 @@ LEG_TURN_ANTICIPATION = 21  # m, along-track of the arc's end on this leg
 LEG_SWITCH_ALONG = 22     # m, along-track where the next leg (its turn) begins; the last: length
 LEG_ALTITUDE = 23         # m, commanded altitude on the leg
 LEG_MACH = 24             # commanded Mach on the leg
-LEG_ROW = 25
+# Written by the integrators (NaN until then): the closest approach to the leg's start point
+# (the waypoint; the middle of a fly-by arc), the end of the leg before in the navigation log.
+LEG_PASSED_TIME = 25      # s since departure
+LEG_PASSED_MASS = 26      # kg
+LEG_PASSED_DISTANCE = 27  # m, distance flown
+LEG_PASSED_M = 28         # m, the distance from the point there (model's own geometry)
+LEG_ROW = 29
 
 # --- rows of the geodesic table (one per segment between two nodes of the geodesic) -------
 GEODESIC_NODE = 0         # 3: n-vector (unit ellipsoid normal) of the segment's start node

@@ -28,6 +28,7 @@ from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
+from cruise_planner.physics.guidance import path_geometry
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.navlog import navigation_log
 from cruise_planner.physics.performance import pack_aircraft
@@ -101,7 +102,7 @@ def kernel_parameters(request, aircraft, model, settings, **world):
 
 def kernel_arrays(request, aircraft, model, settings, earth_rate_radps=None,
                   gravity_model=None, centripetal=False, radius_m=None,
-                  flattening=WGS84_FLATTENING, j2=0.0):
+                  flattening=WGS84_FLATTENING, j2=0.0, legs=None):
     """
     Pack a request, an aircraft and an Earth model: (params, tables, legs).
 
@@ -111,7 +112,7 @@ def kernel_arrays(request, aircraft, model, settings, earth_rate_radps=None,
     (default IERS for the rotating sphere, WGS-84 for the ellipsoid), ``gravity_model``
     (``layout.GRAVITY_*``; default the model's normal gravity), ``centripetal``, ``radius_m``
     (the sphere's radius, the ellipsoid's semi-major axis), ``flattening`` and ``j2``
-    (ellipsoid only).
+    (ellipsoid only); ``legs`` the model's legs when already made (``validate_request``).
     """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
@@ -150,7 +151,8 @@ def kernel_arrays(request, aircraft, model, settings, earth_rate_radps=None,
     p[L.P_CLIMB_RATE] = settings.level_change_vertical_speed_mps
     p[L.P_DESCENT_RATE] = settings.level_change_vertical_speed_mps
     p[L.P_THRUST_RESERVE] = settings.thrust_reserve_fraction
-    legs = model_legs(request, model, settings, radius_m, flattening if ellipsoid else 0.0)
+    if legs is None:
+        legs = model_legs(request, model, settings, radius_m, flattening if ellipsoid else 0.0)
     return p, pack_legs(p, legs), legs
 
 
@@ -188,6 +190,17 @@ def evaluate_states(states, params, tables):
     dydt = np.empty(L.STATE_SIZE)
     for row in range(states.shape[0]):
         evaluate(states[row], params, tables, dydt, aux[row])
+    return aux
+
+
+@njit(cache=True, nogil=True, error_model='numpy')
+def evaluate_paths(states, params, tables):
+    """Cross- and along-track (AUX_CROSS_TRACK, AUX_ALONG_TRACK) of each state on a path."""
+    aux = np.zeros((states.shape[0], L.AUX_SIZE))
+    for row in range(states.shape[0]):
+        cross, along, _, _ = path_geometry(states[row], params, tables)
+        aux[row, L.AUX_CROSS_TRACK] = cross
+        aux[row, L.AUX_ALONG_TRACK] = along
     return aux
 
 
@@ -235,7 +248,7 @@ def build_trajectory(request, times, states, arrays, truth_arrays=None, aux=None
     legs = int(arrays[0][L.P_LEG_COUNT])
     if legs > 1:
         params, tables = truth_arrays or arrays
-        path = aux if truth_arrays is None else evaluate_states(states, params, tables)
+        path = aux if truth_arrays is None else evaluate_paths(states, params, tables)
         cross = path[:, L.AUX_CROSS_TRACK].copy()
         rows = tables[:legs * L.LEG_ROW].reshape(legs, L.LEG_ROW)
         active = states[:, L.LEG].astype(int)
@@ -412,7 +425,7 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     rotating-ellipsoid world (RoutePlan.replays, in request order).
     Raises InvalidRequest or Infeasible naming the field at fault.
     """
-    validate_request(request, aircraft, settings.max_samples, settings)
+    checked_legs = validate_request(request, aircraft, settings.max_samples, settings)
     distances_m = route_distances_m(request)
     checked = [name for name in TRAJECTORY_FIELDS if name not in aircraft.unavailable_series]
     results = []
@@ -421,14 +434,18 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
         callback = None
         if progress is not None:
             callback = _model_progress(progress, model, distances_m[0])
-        params, tables, legs = kernel_arrays(request, aircraft, model, settings)
+        params, tables, legs = kernel_arrays(request, aircraft, model, settings,
+                                             legs=checked_legs.get(model))
         times, states, arrays, steps = integrate_model(request, aircraft, model, settings,
                                                        progress=callback,
                                                        arrays=(params, tables))
         aux = evaluate_states(states, *arrays)
         truth = None
         if model == 'flat' and len(legs) > 1:
-            truth = kernel_parameters(request, aircraft, 'sphere', settings)
+            # The route on the sphere (the sphere models' legs are the same).
+            truth = kernel_parameters(request, aircraft, 'sphere', settings, legs=next(
+                (checked_legs[m] for m in ('sphere', 'rotating_sphere') if m in checked_legs),
+                None))
         trajectory = build_trajectory(request, times, states, arrays, truth, aux)
         if not np.isfinite(np.concatenate([getattr(trajectory, name) for name in checked])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '
@@ -445,8 +462,7 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
             raise _thrust_infeasible(model, legs, states, trajectory, summary)
         if len(legs) > 1:
             _check_levels_reached(model, legs, states)
-        nav_log = tuple(navigation_log(model, legs, times, states, aux, arrays,
-                                       request.sample_interval_s))
+        nav_log = tuple(navigation_log(model, legs, times, states, aux, arrays))
         results.append(ModelResult(model, trajectory, summary, nav_log))
     # Every pair, in request order (reference first): with flat, sphere and rotating_sphere
     # that is the seed's comparison of the model without Coriolis with the one with it too.

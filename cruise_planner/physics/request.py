@@ -164,7 +164,9 @@ def validate_request(request, aircraft, max_samples, settings=None):
     ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
     unknown name); ``max_samples`` the cap on samples per trajectory. With the planner's
     ``settings`` the fly-by turns are checked too, in every requested model's geometry
-    (course changes, legs long enough for their turns: ``route.model_legs``).
+    (course changes, legs long enough for their turns: ``route.model_legs``); those legs are
+    returned, ``{model: [ModelLeg]}`` (empty for a direct route or without settings), for the
+    planner to use.
     """
     if not isinstance(request.route_id, str) or len(request.route_id) > MAX_ROUTE_ID_LENGTH:
         raise InvalidRequest('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
@@ -281,12 +283,13 @@ def validate_request(request, aircraft, max_samples, settings=None):
             raise Infeasible(f'{field}.mach', f'{waypoint.mach:g} at {waypoint.name} is above '
                              f'the maximum operating Mach of {aircraft.name}; must be within '
                              f'(0, {aircraft.maximum_operating_mach:g}]')
+    legs = {}
     if settings is not None and waypoints:
         for model in models:
             ellipsoid = model == 'rotating_ellipsoid'
-            model_legs(request, model, settings,
-                       WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M,
-                       WGS84_FLATTENING if ellipsoid else 0.0)
+            legs[model] = model_legs(request, model, settings,
+                                     WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M,
+                                     WGS84_FLATTENING if ellipsoid else 0.0)
 
     # Level-flight thrust required at the start against thrust available, both from the
     # aircraft's own performance model (the kernels the integration uses).
@@ -302,3 +305,4 @@ def validate_request(request, aircraft, max_samples, settings=None):
                          f'available {available_n / 1000:.1f} kN ({aircraft.engine_count} x '
                          f'{aircraft.engine_name or "engine"}) at {altitude_m:g} m, '
                          f'Mach {mach:g}, {mass_kg:g} kg')
+    return legs

@@ -144,25 +144,27 @@ def wrap_rad(angle_rad: float) -> float:
     return math.pi if wrapped == -math.pi else wrapped
 
 
-def _sphere_leg(start, end, radius_m):
-    lat1, lon1 = math.radians(start.latitude_deg), math.radians(start.longitude_deg)
-    lat2, lon2 = math.radians(end.latitude_deg), math.radians(end.longitude_deg)
-    row = np.zeros(L.LEG_ROW)
-    origin = geodesy.unit_vector(lat1, lon1)
-    destination = geodesy.unit_vector(lat2, lon2)
-    normal = geodesy.cross3(origin, destination)
-    normal /= np.linalg.norm(normal)
-    row[L.LEG_ORIGIN:L.LEG_ORIGIN + 3] = origin
-    row[L.LEG_NORMAL:L.LEG_NORMAL + 3] = normal
-    row[L.LEG_TANGENT:L.LEG_TANGENT + 3] = geodesy.cross3(normal, origin)
-    angle = float(geodesy.central_angle_rad(lat1, lon1, lat2, lon2))
-    row[L.LEG_ANGLE] = angle
-    row[L.LEG_LENGTH] = radius_m * angle
-    initial = float(geodesy.initial_course_rad(lat1, lon1, lat2, lon2))
-    final = (float(geodesy.initial_course_rad(lat2, lon2, lat1, lon1)) + math.pi) % (
+def _sphere_legs(points, radius_m):
+    """Return (rows, initial courses, final courses) of the great circles between points."""
+    lat = np.radians([p.latitude_deg for p in points])
+    lon = np.radians([p.longitude_deg for p in points])
+    unit = geodesy.unit_vector(lat, lon)
+    origin, destination = unit[:-1], unit[1:]
+    normal = np.cross(origin, destination)
+    # Row by row: numpy's norm of one vector (BLAS) rounds unlike its norm along an axis.
+    normal /= np.array([[np.linalg.norm(vector)] for vector in normal])
+    rows = np.zeros((len(points) - 1, L.LEG_ROW))
+    rows[:, L.LEG_ORIGIN:L.LEG_ORIGIN + 3] = origin
+    rows[:, L.LEG_NORMAL:L.LEG_NORMAL + 3] = normal
+    rows[:, L.LEG_TANGENT:L.LEG_TANGENT + 3] = np.cross(normal, origin)
+    angle = geodesy.central_angle_rad(lat[:-1], lon[:-1], lat[1:], lon[1:])
+    rows[:, L.LEG_ANGLE] = angle
+    rows[:, L.LEG_LENGTH] = radius_m * angle
+    initial = geodesy.initial_course_rad(lat[:-1], lon[:-1], lat[1:], lon[1:])
+    final = (geodesy.initial_course_rad(lat[1:], lon[1:], lat[:-1], lon[:-1]) + math.pi) % (
         2.0 * math.pi)
-    row[L.LEG_COURSE] = initial
-    return row, initial, final
+    rows[:, L.LEG_COURSE] = initial
+    return rows, initial, final
 
 
 def _model_geometry(points, model, radius_m, flattening, altitude_m):
@@ -175,8 +177,9 @@ def _model_geometry(points, model, radius_m, flattening, altitude_m):
         lon = np.radians([p.longitude_deg for p in points])
         plane = np.column_stack(geodesy.azimuthal_equidistant_m(lat, lon, lat0, lon0, radius_m))
     geodesic = Geodesic(radius_m, flattening) if model == 'rotating_ellipsoid' else None
+    rows, initials, finals = _sphere_legs(points, radius_m)
     for index, (start, end) in enumerate(zip(points[:-1], points[1:])):
-        row, initial, final = _sphere_leg(start, end, radius_m)
+        row, initial, final = rows[index], float(initials[index]), float(finals[index])
         table = None
         if plane is not None and index > 0:
             # The straight line between the points' projections (the first leg is the great
@@ -272,6 +275,7 @@ def pack_legs(p, legs: List[ModelLeg]) -> np.ndarray:
             legs[index + 1].turn.anticipation_m if index + 1 < count else 0.0)
         row[L.LEG_ALTITUDE] = leg.altitude_m
         row[L.LEG_MACH] = leg.mach
+        row[L.LEG_PASSED_TIME:L.LEG_PASSED_M + 1] = math.nan
         if leg.geodesic is not None:
             row[L.LEG_GEODESIC_OFFSET] = offset
             offset += leg.geodesic.size
