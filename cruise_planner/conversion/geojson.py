@@ -79,10 +79,10 @@ def plan_feature_collection(route_plan) -> dict:
             properties['altitude_m'] = waypoint.altitude_m
         if waypoint is not None and waypoint.mach is not None:
             properties['mach'] = waypoint.mach
-        features.append({'type': 'Feature', 'geometry': {
-            'type': 'Point', 'coordinates': [round(point.longitude_deg, COORDINATE_DECIMALS),
-                                             round(point.latitude_deg, COORDINATE_DECIMALS)]},
-            'properties': properties})
+        coordinates = [round(point.longitude_deg, COORDINATE_DECIMALS),
+                       round(point.latitude_deg, COORDINATE_DECIMALS)]
+        features.append({'type': 'Feature', 'properties': properties,
+                         'geometry': {'type': 'Point', 'coordinates': coordinates}})
     return {'type': 'FeatureCollection', 'features': features}
 
 

@@ -7,8 +7,9 @@ Shape: ``{"route": {...}, "models": {"<model>": {"summary": {...}, "nav_log": [{
 "trajectory": {"<series>": [...]}}}, "comparison": {"<other>_vs_<reference>": {...}},
 "notes": [...], "unavailable_series": [...]}``; ``route.waypoints`` lists every point of the
 route (:func:`route_to_dict`), ``nav_log`` one entry per leg (``physics.navlog``: ``from``,
-``to``, ``distance_m``, ``initial_course_deg``, ...). A series the aircraft's model cannot give (the elevator of an
-OpenAP type: NaN in the plan) is a list of nulls, since JSON has no NaN; ``notes`` say why.
+``to``, ``distance_m``, ``initial_course_deg``, ...). A series the aircraft's model cannot
+give (the elevator of an OpenAP type: NaN in the plan) is a list of nulls, since JSON has no
+NaN; ``notes`` say why.
 When the plan has replays in the rotating-ellipsoid world (``rotating_ellipsoid`` was requested
 with other models), ``comparison`` also holds ``"replay": {"<model>": {"miss_m",
 "max_deviation_m", "end_cross_track_m", "end_along_track_to_go_m", "flight_time_s", "track":

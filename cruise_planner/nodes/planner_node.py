@@ -13,8 +13,9 @@ Interfaces (``~`` is ``/cruise_planner``):
   model being planned and the fraction of the whole goal, from the physics progress callback;
   cancelling stops the integration at the next chunk of samples;
 - topics ``~/trajectory``, ``~/heading``, ``~/summary``, ``~/nav_log`` (one message per
-  requested model per plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
-  (``interface.plan_topic_qos``) so that late subscribers get the latest plans.
+  requested model per plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame),
+  reliable and transient local (``interface.plan_topic_qos``) so that late subscribers get
+  the latest plans.
 
 Concurrency: the service and the action share one reentrant callback group, so under the
 MultiThreadedExecutor of spin.run_node a long plan does not block a short one (the compiled
@@ -119,8 +120,8 @@ PARAMETERS = (
                               'interval)', 0.01, 600.0)),
     ('bank_limit_deg', _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
     ('level_change_vertical_speed_mps', _float(
-        'Vertical speed of a climb or descent to a waypoint\'s new level, at most (thrust '
-        'permitting) [m/s]', 0.5, 30.0)),
+        'Vertical speed of a climb or descent to the new level of a waypoint, at most (as the '
+        'thrust permits) [m/s]', 0.5, 30.0)),
     ('history_depth', _int(
         'Plans kept per topic for late subscribers (transient local keep-last depth)',
         1, 1000, read_only=True)),

@@ -160,14 +160,14 @@ def path_geometry(y, p, tables):
 
     Cross-track is positive right of the path; the course rate is the feed-forward turn rate
     of the path itself (zero for the flat model's straight line). Along-track is the active
-    leg's, from its start. While the aircraft flies the fly-by turn at the leg's start (the
-    arc phase of y[LEG], set at the leg switch and cleared at the arc's end, so that every
-    stage of an integration step sees the same path) the path is the turn's arc: a circle of
-    the turn radius whose centre lies the turn's anticipation distance along the leg and the
-    radius to the side of the turn, in the leg's own (along, cross) coordinates (on the sphere and the ellipsoid these
-    are distances along and normal to the leg: over an arc of tens of km their metric differs
-    from the plane's by parts in 1e6, so the circle is tangent to both legs to a fraction of
-    a metre).
+    leg's, from its start. While the aircraft flies the fly-by turn at the leg's start (the arc
+    phase of y[LEG], set at the leg switch and cleared at the arc's end, so that every stage of
+    an integration step sees the same path) the path is the turn's arc: a circle of the turn
+    radius whose centre lies the turn's anticipation distance along the leg and the radius to
+    the side of the turn, in the leg's own (along, cross) coordinates (on the sphere and the
+    ellipsoid these are distances along and normal to the leg: over an arc of tens of km their
+    metric differs from the plane's by parts in 1e6, so the circle is tangent to both legs to a
+    fraction of a metre).
     """
     data, base = leg_row(y, p, tables)
     cross, along, path_course, rate = _line_geometry(y, p, tables, data, base)
@@ -235,7 +235,7 @@ def distance_to_switch_m(y, p, tables):
 @njit(cache=True, error_model='numpy')
 def passage_rate_m(y, p, tables):
     """
-    The passage event function: r . v / |v| for r the offset from the active leg's start point.
+    Return r . v / |v| for r the offset from the active leg's start point: the passage event.
 
     In the leg's own (along, cross) coordinates (distances along and normal to it, which near
     its start measure distances from the point to third order) with the velocity at the

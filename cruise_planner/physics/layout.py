@@ -33,8 +33,9 @@ MASS = 7             # aircraft mass, kg
 FLAT_EAST = 8        # flat model: east coordinate in the origin's local frame, m
 FLAT_NORTH = 9       # flat model: north coordinate in the origin's local frame, m
 TIME = 10            # time since departure, s (time-dependent tables: weather, controls)
-LEG = 11             # active leg of the route, + ARC_PHASE while on its fly-by arc (the
-                     # integrators advance it at the leg switch and the arc's end)
+# The active leg of the route, + ARC_PHASE while on its fly-by arc (the integrators advance
+# it at the leg switch and at the arc's end).
+LEG = 11
 STATE_SIZE = 12
 #: Added to y[LEG] while the aircraft flies the fly-by arc at the start of its leg.
 ARC_PHASE = 0.5

@@ -108,11 +108,12 @@ def kernel_arrays(request, aircraft, model, settings, earth_rate_radps=None,
 
     ``tables`` holds the route's leg table (``route.pack_legs``: every plan has one, a direct
     plan one leg) and, for the ellipsoid, each leg's geodesic; ``legs`` are the route's
-    ``route.ModelLeg`` in the model's geometry. The keywords change the model's constants (tests): ``earth_rate_radps``
-    (default IERS for the rotating sphere, WGS-84 for the ellipsoid), ``gravity_model``
-    (``layout.GRAVITY_*``; default the model's normal gravity), ``centripetal``, ``radius_m``
-    (the sphere's radius, the ellipsoid's semi-major axis), ``flattening`` and ``j2``
-    (ellipsoid only); ``legs`` the model's legs when already made (``validate_request``).
+    ``route.ModelLeg`` in the model's geometry. The keywords change the model's constants
+    (tests): ``earth_rate_radps`` (default IERS for the rotating sphere, WGS-84 for the
+    ellipsoid), ``gravity_model`` (``layout.GRAVITY_*``; default the model's normal gravity),
+    ``centripetal``, ``radius_m`` (the sphere's radius, the ellipsoid's semi-major axis),
+    ``flattening`` and ``j2`` (ellipsoid only); ``legs`` the model's legs when already made
+    (``validate_request``).
     """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
@@ -490,7 +491,7 @@ LEVEL_TOLERANCE_M = 50.0
 
 
 def _thrust_infeasible(model, legs, states, trajectory, summary):
-    """The Infeasible of a thrust required above the thrust available, naming where."""
+    """Return the Infeasible of a thrust required above the thrust available, naming where."""
     worst = int(np.argmax(trajectory.thrust_n / trajectory.thrust_available_n))
     leg = legs[int(states[worst, L.LEG])]
     reason = (f'{model}: thrust required reaches {summary.max_thrust_fraction:.3f} x thrust '

@@ -46,7 +46,8 @@ def main():
                         'logger': node_environment(logger.pid)}
         client = lf.PlanClient(0)
         client.plan()
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan on disk')
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+                    message='the plan on disk')
         codes = {'logger': logger.stop(signal.SIGINT), 'planner': planner.stop(signal.SIGINT)}
         print(json.dumps({'codes': codes, 'environments': environments,
                           'output': {'logger': logger.output(), 'planner': planner.output()},

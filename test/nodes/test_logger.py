@@ -124,7 +124,8 @@ def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, t
     import yaml
     output_dir = tmp_path / 'rec'
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan on disk')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+                message='the plan on disk')
     share = lf.ROOT / '.venv' / 'share' / 'cruise_planner_msgs' / 'msg'
     info = yaml.safe_load((output_dir / 'metadata.yaml').read_text())
     info = info['rosbag2_bagfile_information']
@@ -177,7 +178,8 @@ def test_csv_error_does_not_stop_the_bag(procs, client, tmp_path):
     output_dir.mkdir()
     (output_dir / 'csv').write_text('a file where the csv folder would go')
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan on disk')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+                message='the plan on disk')
     lf.wait_for(lambda: 'cannot write CSV' in logger.output(), 10.0, message='the CSV error')
     assert 'EEXIST' in logger.output() or 'ENOTDIR' in logger.output(), logger.output()
     client.plan()
@@ -290,7 +292,8 @@ def test_burst_of_plans_loses_nothing(procs, client, tmp_path):
     """40 plans, 4 at a time (the planner's default cap): every message is in the bag."""
     output_dir = tmp_path / 'rec'
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the first plan')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+                message='the first plan')
     plans = 1
     for _ in range(10):
         futures = [client.client.call_async(client.PlanRoute.Request()) for _ in range(4)]

@@ -41,7 +41,7 @@ def turn_radius_m(settings, ground_speed_mps):
 
 
 def route(request, points, **changes):
-    """The request flown from points[0] to points[-1] through the points between them."""
+    """Return the request flown from points[0] to points[-1] through the points between."""
     waypoints = tuple(p if isinstance(p, Waypoint) else Waypoint(f'P{i}', *p)
                       for i, p in enumerate(points[1:-1], start=1))
     first = points[0] if not isinstance(points[0], Waypoint) else (
@@ -69,12 +69,17 @@ def course_changes(geodesic, points):
 
 
 def closest_approach_m(track, point):
-    """The track's closest approach to a point: haversine at each sample, then a parabola
-    through the squared distances of the five samples around the nearest one."""
+    """
+    Return the track's closest approach to a point (m).
+
+    The haversine distance at each sample, then a parabola through the squared distances of
+    the five samples around the nearest one.
+    """
     lat, lon = np.radians(track.latitude_deg), np.radians(track.longitude_deg)
     lat0, lon0 = np.radians(point)
     apart = 2 * 6371000.0 * np.arcsin(np.sqrt(
-        np.sin((lat - lat0) / 2) ** 2 + np.cos(lat) * np.cos(lat0) * np.sin((lon - lon0) / 2) ** 2))
+        np.sin((lat - lat0) / 2) ** 2
+        + np.cos(lat) * np.cos(lat0) * np.sin((lon - lon0) / 2) ** 2))
     j = int(np.clip(np.argmin(apart), 2, apart.size - 3))
     t = track.time_s[j - 2:j + 3] - track.time_s[j]
     a, b, c = np.polyfit(t, apart[j - 2:j + 3] ** 2, 2)
@@ -96,7 +101,7 @@ ALL_MODELS = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
 
 @pytest.mark.parametrize('model', ALL_MODELS)
 def test_waypoints_on_the_direct_path_give_the_direct_plan(zagreb_london, b747, settings,
-                                                            model):
+                                                           model):
     direct = dataclasses.replace(zagreb_london, earth_models=(model,))
     geodesic = WGS84 if model == 'rotating_ellipsoid' else SPHERE
     ends = ((direct.origin_latitude_deg, direct.origin_longitude_deg),
@@ -185,8 +190,8 @@ def test_ellipsoid_legs_are_their_geodesics_less_the_fly_by_savings(zagreb_londo
     assert [e.distance_m for e in result.nav_log] == pytest.approx(want, abs=5.0)
 
 
-def test_the_track_passes_within_the_fly_by_bound_of_turns_up_to_45_deg(zagreb_london, b747,
-                                                                       settings):
+def test_the_track_passes_within_the_fly_by_bound_of_turns_up_to_45_deg(
+        zagreb_london, b747, settings):
     turns = (40.0, -45.0, 30.0, -20.0)
     points = zigzag(LDZA, 300.0, turns)
     base = route(zagreb_london, points, earth_models=('sphere', 'rotating_sphere'), mach=0.85)
