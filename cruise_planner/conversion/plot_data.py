@@ -24,6 +24,7 @@ import numpy as np
 
 TRAJECTORY_TYPE = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
 SUMMARY_TYPE = interface.RECORDABLE_TOPICS[interface.SUMMARY_TOPIC]
+NAV_LOG_TYPE = interface.RECORDABLE_TOPICS[interface.NAV_LOG_TOPIC]
 
 #: The colour of each Earth model in the figures and the GeoJSON.
 MODEL_COLORS = {'flat': '#d95f02', 'sphere': '#1b9e77', 'rotating_sphere': '#1f4e9a',
@@ -274,13 +275,19 @@ def load_plan_json(path) -> list:
     return [PlotSet('', models, route, title, replays)]
 
 
-def plan_sets_from_messages(trajectories, summaries=()) -> list:
+def plan_sets_from_messages(trajectories, summaries=(), nav_logs=()) -> list:
     """
-    Group Trajectory and RouteSummary messages into plot sets, one per route_id.
+    Group Trajectory, RouteSummary and NavLog messages into plot sets, one per route_id.
 
     Messages are taken in order; a later plan of the same route_id and model replaces an
-    earlier one. Each set's prefix is '<route_id>_'.
+    earlier one. Each set's prefix is '<route_id>_'. A route's nav log gives its points and
+    their names (else the ends are reconstructed from the trajectories).
     """
+    routes = {}
+    for message in nav_logs:
+        if len(message.legs):
+            routes[str(message.route_id)] = route_from_nav_log(
+                nav_log_from_message(message), str(message.route_id))
     groups = {}
     for message in trajectories:
         groups.setdefault(str(message.route_id), {})[str(message.earth_model)] = [
@@ -297,21 +304,22 @@ def plan_sets_from_messages(trajectories, summaries=()) -> list:
         if summary is not None:
             title += (f', {summary.aircraft.upper()}, {summary.cruise_altitude_m:g} m, '
                       f'Mach {summary.mach:g}')
-        sets.append(PlotSet(f'{route_id}_', models, route_from_trajectories(models, route_id),
-                            title))
+        route = routes.get(route_id) or route_from_trajectories(models, route_id)
+        sets.append(PlotSet(f'{route_id}_', models, route, title))
     return sets
 
 
 def load_bag(path) -> list:
     """Read the plot sets of a bag recorded by the logger node (one set per route_id)."""
     from cruise_planner.recording.bag_reader import read_recorded
-    by_type = {TRAJECTORY_TYPE: [], SUMMARY_TYPE: []}
+    by_type = {TRAJECTORY_TYPE: [], SUMMARY_TYPE: [], NAV_LOG_TYPE: []}
     for _, msgtype, _, message in read_recorded(path):
         if msgtype in by_type:
             by_type[msgtype].append(message)
     if not by_type[TRAJECTORY_TYPE]:
         raise ValueError(f'{path}: the bag holds no Trajectory messages')
-    return plan_sets_from_messages(by_type[TRAJECTORY_TYPE], by_type[SUMMARY_TYPE])
+    return plan_sets_from_messages(by_type[TRAJECTORY_TYPE], by_type[SUMMARY_TYPE],
+                                   by_type[NAV_LOG_TYPE])
 
 
 def load_source(path) -> list:

@@ -221,3 +221,29 @@ def test_path_cdr_deserialises_to_path_msg(zagreb_london_plan, frame_id, max_pos
     assert deserialize_message(raw, Path) == convert.path_msg(trajectory, header, max_poses)
     # The same length as rclpy's own serialisation (CDR padding included).
     assert len(raw) == len(serialize_message(convert.path_msg(trajectory, header, max_poses)))
+
+
+def test_route_fields_become_inputs_and_nav_logs_messages(b747):
+    from cruise_planner.conversion.plot_data import (
+        nav_log_from_message, plan_sets_from_messages, route_from_nav_log)
+    from cruise_planner_msgs.msg import Waypoint
+    request = PlanRoute.Request(origin_id='LDZA', destination_id='lhr', earth_models=['sphere'])
+    request.waypoints = [Waypoint(id='LOWW'), Waypoint(id='FIX', altitude_m=12000.0)]
+    request.waypoints[1].position.latitude, request.waypoints[1].position.longitude = 50.0, 8.5
+    route = resolved(request, b747)
+    assert (route.origin_name, route.destination_name) == ('LDZA', 'LHR')
+    assert [(w.name, w.altitude_m, w.mach) for w in route.waypoints] == [
+        ('LOWW', None, None), ('FIX', 12000.0, None)]
+    assert (route.waypoints[1].latitude_deg, route.waypoints[1].longitude_deg) == (50.0, 8.5)
+    result = plan(route, b747, PlannerSettings.from_parameters(load_planner_defaults()))
+    header = convert.make_header(Time(sec=5), 'enu')
+    response = convert.fill_result(PlanRoute.Response(), result, header)
+    (message,) = response.nav_logs
+    back = deserialize_message(serialize_message(message), type(message))
+    assert nav_log_from_message(back) == list(result.models[0].nav_log)
+    ends = route_from_nav_log(nav_log_from_message(back))
+    assert [name for name, _, _ in ends.points()] == ['LDZA', 'LOWW', 'FIX', 'LHR']
+    (plot_set,) = plan_sets_from_messages(response.trajectories, response.summaries,
+                                          response.nav_logs)
+    assert [name for name, _, _ in plot_set.route.waypoints] == ['LOWW', 'FIX']
+    assert list(convert.fill_error(response, ErrorCode.INVALID_REQUEST, 'x').nav_logs) == []
