@@ -12,7 +12,7 @@ bytes are recorded exactly as received.
 ``output_dir`` (default ``out/bags/<UTC timestamp>``) is one rosbag2 bag
 (:mod:`cruise_planner.recording.bag_writer`: metadata.yaml and MCAP splits with the message
 definitions embedded), plus ``csv/<route_id>_<earth_model>.csv`` per received trajectory and
-``csv/<route_id>_<earth_model>_nav_log.csv`` per navigation log
+``csv/nav_log/<route_id>_<earth_model>.csv`` per navigation log
 (:mod:`cruise_planner.recording.csv_export`). A logger restarted on the same output_dir
 continues its bag: new splits after the earlier ones, which are never rewritten.
 
@@ -191,7 +191,7 @@ class CruiseLogger(Node):
             self.declare_parameter('write_csv', True, ParameterDescriptor(
                 type=ParameterType.PARAMETER_BOOL,
                 description='Also write csv/<route_id>_<earth_model>.csv per trajectory '
-                            'and csv/<route_id>_<earth_model>_nav_log.csv per nav log.'))
+                            'and csv/nav_log/<route_id>_<earth_model>.csv per nav log.'))
         except ParameterException as error:
             raise ValueError(f'{NODE_NAME}: invalid parameter: {error}') from None
         output_dir = self.get_parameter('output_dir').value or default_output_dir()

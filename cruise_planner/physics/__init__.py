@@ -18,6 +18,7 @@ from cruise_planner.physics.planner import plan
 from cruise_planner.physics.planner import PlannerSettings
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
+from cruise_planner.physics.request import Waypoint
 from cruise_planner.physics.results import Comparison
 from cruise_planner.physics.results import ModelResult
 from cruise_planner.physics.results import RoutePlan
@@ -28,5 +29,5 @@ from cruise_planner.physics.results import TRAJECTORY_FIELDS
 __all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',
            'ModelResult', 'PlannerSettings', 'PlanningError', 'RoutePlan', 'RouteRequest',
            'Summary',
-           'TRAJECTORY_FIELDS', 'Trajectory', 'aircraft_from_mapping', 'plan',
+           'TRAJECTORY_FIELDS', 'Trajectory', 'Waypoint', 'aircraft_from_mapping', 'plan',
            'validate_request']

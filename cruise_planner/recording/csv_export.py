@@ -6,7 +6,7 @@ One CSV per recorded trajectory and per navigation log, in ``<recording>/csv/``.
 - ``<route_id>_<earth_model>.csv`` (:class:`TrajectoryCsvExport`): a header row of the
   Trajectory message's float64[] field names (their names carry the units), then one row per
   sample;
-- ``<route_id>_<earth_model>_nav_log.csv`` (:class:`NavLogCsvExport`): a header row of the
+- ``nav_log/<route_id>_<earth_model>.csv`` (:class:`NavLogCsvExport`): a header row of the
   NavLogLeg fields (``from_id``, ``to_id``, the positions as ``from_latitude_deg`` ...,
   then the numbers), one row per leg.
 
@@ -28,6 +28,8 @@ from rosbags.typesys.store import Typestore
 TRAJECTORY_TYPE = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
 NAV_LOG_TYPE = interface.RECORDABLE_TOPICS[interface.NAV_LOG_TOPIC]
 CSV_FOLDER = 'csv'
+#: Sub-folder of CSV_FOLDER for the navigation logs.
+NAV_LOG_FOLDER = 'nav_log'
 #: Longest file-name stem taken from a route id or model name [characters].
 MAX_NAME_CHARS = 80
 
@@ -87,7 +89,7 @@ class TrajectoryCsvExport:
 
     #: The message type it decodes and the suffix of its file names.
     MESSAGE_TYPE = TRAJECTORY_TYPE
-    SUFFIX = ''
+    FOLDER = CSV_FOLDER
 
     def __init__(self, typestore: Typestore):
         """Keep the typestore that decodes the messages; no name is taken yet."""
@@ -101,15 +103,14 @@ class TrajectoryCsvExport:
 
     def write(self, recording_dir, data: bytes) -> Path:
         """
-        Write ``recording_dir/csv/<route_id>_<earth_model>[_n].csv``; return its path.
+        Write ``recording_dir/<FOLDER>/<route_id>_<earth_model>[_n].csv``; return its path.
 
         Raises OSError (the path in it) or ValueError (arrays of different lengths); a name
         tried once is not used again in this run.
         """
         message = self._typestore.deserialize_cdr(data, self.MESSAGE_TYPE)
-        stem = (f'{safe_file_stem(message.route_id)}_{safe_file_stem(message.earth_model)}'
-                f'{self.SUFFIX}')
-        folder = Path(recording_dir) / CSV_FOLDER
+        stem = f'{safe_file_stem(message.route_id)}_{safe_file_stem(message.earth_model)}'
+        folder = Path(recording_dir) / self.FOLDER
         folder.mkdir(parents=True, exist_ok=True)
         path = folder / f'{stem}.csv'
         number = 1
@@ -128,7 +129,7 @@ class NavLogCsvExport(TrajectoryCsvExport):
     """Writes the CSV of each serialized NavLog (CDR bytes) it is given; one per run."""
 
     MESSAGE_TYPE = NAV_LOG_TYPE
-    SUFFIX = '_nav_log'
+    FOLDER = f'{CSV_FOLDER}/{NAV_LOG_FOLDER}'
 
     def __init__(self, typestore: Typestore):
         """Keep the typestore and the NavLogLeg number fields; no name is taken yet."""

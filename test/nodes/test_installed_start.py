@@ -52,7 +52,8 @@ def test_nodes_started_without_an_environment_record_a_plan(tmp_path):
         assert len(recorded) == len(sent) == 2, topic
         for i, (expected, got) in enumerate(zip(sent, recorded)):
             assert not lf.field_differences(expected, got), (topic, i)
-    assert len(list((output_dir / 'csv').glob('*.csv'))) == 4      # 2 trajectories, 2 nav logs
+    assert len(list((output_dir / 'csv').glob('*.csv'))) == 2
+    assert len(list((output_dir / 'csv' / 'nav_log').glob('*.csv'))) == 2
 
 
 def test_an_environment_problem_is_one_line_and_exit_code_2(tmp_path, monkeypatch, capsys):

@@ -102,14 +102,16 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
         assert len(rows) - 1 == len(msg['time_s'])
         for column, name_ in enumerate(arrays):
             assert [float(r[column]) for r in rows[1:]] == msg[name_], name_
-    assert len(list((output_dir / 'csv').glob('*.csv'))) == 2 * len(trajectories)
+    assert len(list((output_dir / 'csv').glob('*.csv'))) == len(trajectories)
     # And one nav-log CSV per nav log: a header row, one row per leg, the message's numbers.
     seen = {}
-    for msg in client.plain(NAV_LOG):
-        stem = f'{msg["route_id"]}_{msg["earth_model"]}_nav_log'
+    nav_logs = client.plain(NAV_LOG)
+    assert len(list((output_dir / 'csv' / 'nav_log').glob('*.csv'))) == len(nav_logs)
+    for msg in nav_logs:
+        stem = f'{msg["route_id"]}_{msg["earth_model"]}'
         seen[stem] = seen.get(stem, 0) + 1
         name = f'{stem}.csv' if seen[stem] == 1 else f'{stem}_{seen[stem]}.csv'
-        rows = _csv_rows(output_dir / 'csv' / name)
+        rows = _csv_rows(output_dir / 'csv' / 'nav_log' / name)
         assert rows[0][:2] == ['from_id', 'to_id'] and len(rows) - 1 == len(msg['legs'])
         for row, leg in zip(rows[1:], msg['legs']):
             assert row[:2] == [leg['from_id'], leg['to_id']]
@@ -373,5 +375,6 @@ def test_close_writes_every_queued_message(ros_domain, tmp_path):
     assert [m['header']['stamp']['sec'] for t, _, m in bag['messages'] if t == TRAJECTORY] == \
         list(range(1000, 1005))
     assert bag['splits'] == bag['mcap_files']
-    assert len(list((output_dir / 'csv').glob('r_flat*.csv'))) == 10   # and 5 nav logs
+    assert len(list((output_dir / 'csv').glob('r_flat*.csv'))) == 5
+    assert len(list((output_dir / 'csv' / 'nav_log').glob('r_flat*.csv'))) == 5
     assert not list(output_dir.glob('.incomplete-*'))
