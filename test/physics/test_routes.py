@@ -323,3 +323,65 @@ def test_a_climb_the_thrust_cannot_fly_is_infeasible_naming_the_waypoint(zagreb_
     with pytest.raises(Infeasible) as caught:
         plan(request, a320, settings)
     assert caught.value.field.startswith('via[0]')
+
+
+def test_rk4_on_a_route_equals_dop853(zagreb_london, b747, settings):
+    request = route(zagreb_london, [LDZA, LOWW, Waypoint('EDDF', *EDDF, 12000.0), EGLL],
+                    earth_models=ALL_MODELS, mach=0.85, wind_east_mps=20.0)
+    fast = plan(request, b747, settings, replays=False)
+    reference = plan(dataclasses.replace(request, integrator='adaptive'), b747,
+                     dataclasses.replace(settings, adaptive_rtol=1e-11), replays=False)
+    for f, r in zip(fast.models, reference.models):
+        assert f.summary.flight_time_s == pytest.approx(r.summary.flight_time_s, abs=0.05)
+        assert f.summary.fuel_burned_kg == pytest.approx(r.summary.fuel_burned_kg, abs=0.2)
+        for a, b in zip(f.nav_log, r.nav_log):
+            assert a.passed_within_m == pytest.approx(b.passed_within_m, abs=5.0)
+            assert a.distance_m == pytest.approx(b.distance_m, abs=5.0)
+            assert a.elapsed_s == pytest.approx(b.elapsed_s, abs=0.05)
+        assert np.max(np.abs(f.trajectory.cross_track_m - r.trajectory.cross_track_m)) < 20.0
+
+
+_INTERPRETED = r"""
+import json, sys
+import numpy as np
+from cruise_planner.config import load_aircraft, load_planner_defaults
+from cruise_planner.physics import RouteRequest, PlannerSettings
+from cruise_planner.physics import layout as L
+from cruise_planner.physics.guidance import evaluate, passage_rate_m
+from cruise_planner.physics.planner import initial_state, kernel_parameters
+request = RouteRequest(**json.loads(sys.argv[1]))
+out = []
+for model in request.earth_models:
+    p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model,
+                                  PlannerSettings.from_parameters(load_planner_defaults()))
+    y = initial_state(request, p)
+    # On the second leg's fly-by arc near LOWW, and on the third leg, climbing.
+    for leg, lat, lon, altitude in ((1.5, 48.05, 16.52, 11000.0), (2.0, 50.2, 7.5, 11400.0)):
+        y[L.LEG], y[L.ALTITUDE] = leg, altitude
+        y[L.LATITUDE], y[L.LONGITUDE] = np.radians([lat, lon])
+        y[L.FLAT_EAST], y[L.FLAT_NORTH] = 30000.0 * leg, 250000.0 * leg
+        y[L.COURSE], y[L.GAMMA] = 5.0, 0.004
+        dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)
+        evaluate(y, p, tables, dydt, aux)
+        out.append(np.concatenate([dydt, aux, [passage_rate_m(y, p, tables)]]).tolist())
+print(json.dumps(out))
+"""
+
+
+def test_the_compiled_route_kernel_equals_interpreted_python(zagreb_london):
+    import json
+    import os
+    import subprocess
+    import sys
+    request = route(zagreb_london, [LDZA, LOWW, Waypoint('EDDF', *EDDF, 12000.0), EGLL],
+                    earth_models=ALL_MODELS, wind_east_mps=20.0)
+    argument = json.dumps(dataclasses.asdict(request))
+    results = []
+    for disable in ('0', '1'):
+        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
+        output = subprocess.run([sys.executable, '-c', _INTERPRETED, argument], env=env,
+                                check=True, capture_output=True, text=True).stdout
+        results.append(np.array(json.loads(output)))
+    compiled, interpreted = results
+    assert np.isfinite(compiled).all()
+    assert compiled == pytest.approx(interpreted, rel=1e-12, abs=1e-15)
