@@ -337,15 +337,15 @@ class PlannerNode(Node):
         max_poses = self.get_parameter('path_max_poses').value
         paths = [convert.path_cdr(m.trajectory, header, max_poses) for m in route_plan.models]
         with self._publish_lock:
-            for trajectory, summary, model, path in zip(
-                    result.trajectories, result.summaries, route_plan.models, paths):
+            for trajectory, summary, nav_log, model, path in zip(
+                    result.trajectories, result.summaries, result.nav_logs, route_plan.models,
+                    paths):
                 self._trajectory_pub.publish(trajectory)
                 self._heading_pub.publish(convert.heading_msg(
                     model.trajectory, trajectory.route_id, model.earth_model, header))
                 self._summary_pub.publish(summary)
-                self._path_pubs[model.earth_model].publish(path)
-            for nav_log in result.nav_logs:
                 self._nav_log_pub.publish(nav_log)
+                self._path_pubs[model.earth_model].publish(path)
 
     # --- callbacks ------------------------------------------------------------------------
 
