@@ -15,7 +15,7 @@ validation. Target: at most 1.5 x the direct plan.
 
 import benchlib
 
-REPEATS = 60
+REPEATS = 100
 WAYPOINTS = 10
 LEG_M = 300000.0
 ZIGZAG_M = 80000.0
@@ -74,6 +74,8 @@ def run(profile=False):
         'waypoints': WAYPOINTS, 'route_length_km': length_m / 1000.0,
         'models': list(route.earth_models), 'repeats': REPEATS, 'plan_ms': plan_ms,
         'ratio': plan_ms['route']['median'] / plan_ms['direct']['median'],
+        # The least disturbed runs of each, for a loaded machine (not the target).
+        'ratio_of_minimums': plan_ms['route']['min'] / plan_ms['direct']['min'],
         'steps_per_model': {name: p.models[0].summary.step_count for name, p in flown.items()},
         'flight_time_s': {name: p.models[-1].summary.flight_time_s
                           for name, p in flown.items()}}

@@ -77,6 +77,14 @@ def wrap_angle_rad(angle_rad):
     return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
 
 
+@njit(cache=True, error_model='numpy', inline='always')
+def leg_base(y, p):
+    """Return the index of the active leg's row in ``tables``; -1: the row at P_LEG of ``p``."""
+    if p[L.P_LEG_COUNT] == 0.0:
+        return -1
+    return int(p[L.P_LEG_TABLE_OFFSET]) + int(math.floor(y[L.LEG])) * L.LEG_ROW
+
+
 @njit(cache=True, error_model='numpy')
 def leg_row(y, p, tables):
     """
@@ -90,26 +98,26 @@ def leg_row(y, p, tables):
     return tables, int(p[L.P_LEG_TABLE_OFFSET]) + int(math.floor(y[L.LEG])) * L.LEG_ROW
 
 
-@njit(cache=True, error_model='numpy')
+@njit(cache=True, error_model='numpy', inline='always')
 def leg_value(y, p, tables, column):
     """Return one column (layout.LEG_*) of the active leg's row."""
-    data, base = leg_row(y, p, tables)
-    return data[base + column]
+    base = leg_base(y, p)
+    return p[L.P_LEG + column] if base < 0 else tables[base + column]
 
 
-@njit(cache=True, error_model='numpy')
+@njit(cache=True, error_model='numpy', inline='always')
 def on_arc(y):
     """Whether the aircraft flies the fly-by arc at the start of its leg (y[LEG] phase)."""
     return y[L.LEG] - math.floor(y[L.LEG]) > 0.25 * L.ARC_PHASE
 
 
-@njit(cache=True, error_model='numpy')
+@njit(cache=True, error_model='numpy', inline='always')
 def leg_references(y, p, tables):
     """Return the commanded (altitude_m, mach) of the active leg."""
-    if p[L.P_LEG_COUNT] == 0.0:
+    base = leg_base(y, p)
+    if base < 0:
         return p[L.P_ALTITUDE], p[L.P_MACH]
-    data, base = leg_row(y, p, tables)
-    return data[base + L.LEG_ALTITUDE], data[base + L.LEG_MACH]
+    return tables[base + L.LEG_ALTITUDE], tables[base + L.LEG_MACH]
 
 
 @njit(cache=True, error_model='numpy')
@@ -169,7 +177,15 @@ def path_geometry(y, p, tables):
     metric differs from the plane's by parts in 1e6, so the circle is tangent to both legs to a
     fraction of a metre).
     """
-    data, base = leg_row(y, p, tables)
+    base = leg_base(y, p)
+    if base < 0:
+        return _path(y, p, tables, p, L.P_LEG)
+    return _path(y, p, tables, tables, base)
+
+
+@njit(cache=True, error_model='numpy')
+def _path(y, p, tables, data, base):
+    # path_geometry of the leg row at data[base:].
     cross, along, path_course, rate = _line_geometry(y, p, tables, data, base)
     direction = data[base + L.LEG_TURN_DIRECTION]
     if direction == 0.0 or not on_arc(y):
@@ -202,13 +218,13 @@ def distance_to_go_m(y, p, tables):
     return route_to_go_m(y, p, tables, path_geometry(y, p, tables)[1])
 
 
-@njit(cache=True, error_model='numpy')
+@njit(cache=True, error_model='numpy', inline='always')
 def route_to_go_m(y, p, tables, along_m):
     """Route length left along the legs (m) at the active leg's along-track ``along_m``."""
-    if p[L.P_LEG_COUNT] == 0.0:
+    base = leg_base(y, p)
+    if base < 0:
         return p[L.P_ROUTE_LENGTH] - along_m
-    data, base = leg_row(y, p, tables)
-    return data[base + L.LEG_LENGTH] - along_m + data[base + L.LEG_REMAINING_M]
+    return tables[base + L.LEG_LENGTH] - along_m + tables[base + L.LEG_REMAINING_M]
 
 
 @njit(cache=True, error_model='numpy')
@@ -271,8 +287,7 @@ def passage_pending(y, p, tables):
     """Whether the active leg's start point is still to be passed (legs after the first)."""
     if p[L.P_LEG_COUNT] == 0.0 or y[L.LEG] < 1.0:
         return False
-    data, base = leg_row(y, p, tables)
-    return math.isnan(data[base + L.LEG_PASSED_TIME])
+    return math.isnan(tables[leg_base(y, p) + L.LEG_PASSED_TIME])
 
 
 @njit(cache=True, error_model='numpy')

@@ -144,19 +144,27 @@ def wrap_rad(angle_rad: float) -> float:
     return math.pi if wrapped == -math.pi else wrapped
 
 
+def _cross(a, b):
+    # Row-wise cross products, written as geodesy.cross3 writes them (numpy's cross costs
+    # 20 us of axis handling per call).
+    return np.column_stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+                            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]])
+
+
 def _sphere_legs(points, radius_m):
     """Return (rows, initial courses, final courses) of the great circles between points."""
     lat = np.radians([p.latitude_deg for p in points])
     lon = np.radians([p.longitude_deg for p in points])
     unit = geodesy.unit_vector(lat, lon)
     origin, destination = unit[:-1], unit[1:]
-    normal = np.cross(origin, destination)
+    normal = _cross(origin, destination)
     # Row by row: numpy's norm of one vector (BLAS) rounds unlike its norm along an axis.
     normal /= np.array([[np.linalg.norm(vector)] for vector in normal])
     rows = np.zeros((len(points) - 1, L.LEG_ROW))
     rows[:, L.LEG_ORIGIN:L.LEG_ORIGIN + 3] = origin
     rows[:, L.LEG_NORMAL:L.LEG_NORMAL + 3] = normal
-    rows[:, L.LEG_TANGENT:L.LEG_TANGENT + 3] = np.cross(normal, origin)
+    rows[:, L.LEG_TANGENT:L.LEG_TANGENT + 3] = _cross(normal, origin)
     angle = geodesy.central_angle_rad(lat[:-1], lon[:-1], lat[1:], lon[1:])
     rows[:, L.LEG_ANGLE] = angle
     rows[:, L.LEG_LENGTH] = radius_m * angle
