@@ -32,6 +32,7 @@ LIST_AIRCRAFT_SERVICE = 'list_aircraft'
 TRAJECTORY_TOPIC = 'trajectory'
 HEADING_TOPIC = 'heading'
 SUMMARY_TOPIC = 'summary'
+NAV_LOG_TOPIC = 'nav_log'
 PATH_TOPIC_PREFIX = 'path'
 LIST_WEATHER_SERVICE = 'list_weather'
 
@@ -40,11 +41,12 @@ RECORDABLE_TOPICS = {
     TRAJECTORY_TOPIC: f'{MSG_PACKAGE}/msg/Trajectory',
     HEADING_TOPIC: f'{MSG_PACKAGE}/msg/HeadingProfile',
     SUMMARY_TOPIC: f'{MSG_PACKAGE}/msg/RouteSummary',
+    NAV_LOG_TOPIC: f'{MSG_PACKAGE}/msg/NavLog',
 }
 
 #: Message definitions of MSG_PACKAGE a recording embeds, dependencies first.
 RECORDED_MESSAGE_NAMES = ('GeoPoint', 'Trajectory', 'HeadingProfile', 'RouteSummary',
-                          'ModelComparison')
+                          'ModelComparison', 'NavLogLeg', 'NavLog')
 
 
 def private_name(relative):
@@ -75,6 +77,7 @@ TRAJECTORY_TOPIC_NAME = planner_endpoint(TRAJECTORY_TOPIC)
 HEADING_TOPIC_NAME = planner_endpoint(HEADING_TOPIC)
 SUMMARY_TOPIC_NAME = planner_endpoint(SUMMARY_TOPIC)
 LIST_WEATHER_SERVICE_NAME = planner_endpoint(LIST_WEATHER_SERVICE)
+NAV_LOG_TOPIC_NAME = planner_endpoint(NAV_LOG_TOPIC)
 
 
 #: Separator of the aircraft's notes in a successful PlanRoute response's message.

@@ -14,9 +14,10 @@ Interfaces (``~`` is ``/cruise_planner``):
 - action ``~/plan_route_action`` (cruise_planner_msgs/action/PlanRoute): feedback with the
   model being planned and the fraction of the whole goal, from the physics progress callback;
   cancelling stops the integration at the next chunk of samples;
-- topics ``~/trajectory``, ``~/heading``, ``~/summary`` (one message per requested model per
-  plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame), reliable and transient local
-  (``interface.plan_topic_qos``) so that late subscribers get the latest plans;
+- topics ``~/trajectory``, ``~/heading``, ``~/summary``, ``~/nav_log`` (one message per
+  requested model per plan) and ``~/path/<model>`` (nav_msgs/Path, local ENU frame),
+  reliable and transient local (``interface.plan_topic_qos``) so that late subscribers get
+  the latest plans;
 - ``/diagnostics`` (diagnostic_msgs/DiagnosticArray, 1 Hz, every lifecycle state): answers
   by outcome and the latency of the last plans (:mod:`cruise_planner.nodes.diagnostics`).
 
@@ -79,7 +80,7 @@ from cruise_planner.physics.request import (
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_inputs
 from cruise_planner.weather.cache import WeatherCache
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
-from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
+from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import ListWeather
 from cruise_planner_msgs.srv import PlanRoute
@@ -151,6 +152,9 @@ PARAMETERS = (
     ('rk4_max_step_s', _float('Largest RK4 step [s] (the step divides the sample '
                               'interval)', 0.01, 600.0)),
     ('bank_limit_deg', _float('Bank angle limit of the guidance [deg]', 1.0, 60.0)),
+    ('level_change_vertical_speed_mps', _float(
+        'Vertical speed of a climb or descent to the new level of a waypoint, at most (as the '
+        'thrust permits) [m/s]', 0.5, 30.0)),
     ('history_depth', _int(
         'Plans kept per topic for late subscribers (transient local keep-last depth)',
         1, 1000, read_only=True)),
@@ -280,6 +284,7 @@ class PlannerNode(LifecycleNodeMixin, Node):
         self._path_pubs = {
             model: self._add_publisher(Path, own(interface.path_topic(model)), qos)
             for model in MODEL_NAMES}
+        self._nav_log_pub = self._add_publisher(NavLog, own(interface.NAV_LOG_TOPIC), qos)
         group = ReentrantCallbackGroup()
         self._add_service(PlanRoute, own(interface.PLAN_ROUTE_SERVICE), self._on_service, group)
         self._add_service(ListAircraft, own(interface.LIST_AIRCRAFT_SERVICE),
@@ -595,12 +600,14 @@ class PlannerNode(LifecycleNodeMixin, Node):
         max_poses = self.get_parameter('path_max_poses').value
         paths = [convert.path_cdr(m.trajectory, header, max_poses) for m in route_plan.models]
         with self._publish_lock:
-            for trajectory, summary, model, path in zip(
-                    result.trajectories, result.summaries, route_plan.models, paths):
+            for trajectory, summary, nav_log, model, path in zip(
+                    result.trajectories, result.summaries, result.nav_logs, route_plan.models,
+                    paths):
                 self._trajectory_pub.publish(trajectory)
                 self._heading_pub.publish(convert.heading_msg(
                     model.trajectory, trajectory.route_id, model.earth_model, header))
                 self._summary_pub.publish(summary)
+                self._nav_log_pub.publish(nav_log)
                 self._path_pubs[model.earth_model].publish(path)
 
     # --- callbacks ------------------------------------------------------------------------

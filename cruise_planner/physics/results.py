@@ -80,6 +80,8 @@ class Summary:
 
     Means are over time. ``mean_wind_component_mps`` is the wind along the ground track
     (positive: a tailwind); ``mean_true_airspeed_mps`` equals ``mean_airspeed_mps``.
+    ``great_circle_distance_m`` and ``geodesic_distance_m`` are the route's, along its legs
+    (for a direct route, origin to destination).
     """
 
     earth_model: str
@@ -125,11 +127,12 @@ class Summary:
 
 @dataclass
 class ModelResult:
-    """One Earth model's trajectory and summary."""
+    """One Earth model's trajectory, summary and navigation log (``navlog.NavLogEntry``)."""
 
     earth_model: str
     trajectory: Trajectory
     summary: Summary
+    nav_log: tuple = ()
 
 
 @dataclass
