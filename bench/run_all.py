@@ -21,7 +21,7 @@ import benchlib
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
-           'bench_optimal')
+           'bench_routes', 'bench_optimal')
 
 
 def machine():
@@ -192,6 +192,12 @@ def table_rows(r):
     figure('L', 'full planner: BUSY service answer', life['busy_answer_ms'], 'ms')
     single('L', 'deactivate while a plan runs (waits for it)',
            life['deactivate_with_a_running_plan_s'], 's')
+    w = r['bench_routes']
+    for case in ('route', 'direct'):
+        figure('11', f'{case} {w["route_length_km"]:,.0f} km' + (
+            f', {w["waypoints"]} waypoints' if case == 'route' else ''),
+            w['plan_ms'][case], 'ms')
+    single('11', '  route / direct', w['ratio'], 'x')
     o = r['bench_optimal']
     for way, d in o['directions'].items():
         figure('12', f'least-time track {o["route_km"]:,.0f} km {way}: search + flown plan',
@@ -219,6 +225,7 @@ def target_values(r):
         '9': r['bench_aircraft']['worst_ratio'],
         '10a': r['bench_weather']['jet_stream']['plan_ratio'],
         '10b': r['bench_weather']['global']['loads'],
+        '11': r['bench_routes']['ratio'],
         '12': r['bench_optimal']['worst_total_ms'],
     }
 
@@ -247,7 +254,8 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
             '6': [('bench_batch', 'profile')],
             '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
-            '10a': [('bench_weather', 'profile')], '12': [('bench_optimal', 'profile')]}
+            '10a': [('bench_weather', 'profile')], '11': [('bench_routes', 'profile')],
+            '12': [('bench_optimal', 'profile')]}
 
 
 def main():

@@ -19,6 +19,7 @@ from cruise_planner.physics.planner import plan
 from cruise_planner.physics.planner import PlannerSettings
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
+from cruise_planner.physics.request import Waypoint
 from cruise_planner.physics.results import Comparison
 from cruise_planner.physics.results import ModelResult
 from cruise_planner.physics.results import RoutePlan
@@ -29,6 +30,5 @@ from cruise_planner.physics.weather import WeatherField
 
 __all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',
            'ModelResult', 'PlannerSettings', 'PlanningError', 'RoutePlan', 'RouteRequest',
-           'Summary',
-           'TRAJECTORY_FIELDS', 'Trajectory', 'WeatherField', 'aircraft_from_mapping', 'plan',
-           'validate_request']
+           'Summary', 'TRAJECTORY_FIELDS', 'Trajectory', 'Waypoint', 'WeatherField',
+           'aircraft_from_mapping', 'plan', 'validate_request']

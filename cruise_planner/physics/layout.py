@@ -8,13 +8,13 @@ names are the only place where a position in an array gets its meaning. Four arr
 
 - the state ``y`` (``STATE_SIZE``) and its derivative;
 - the parameter vector ``p`` (``PARAMETER_SIZE``), in blocks: Earth model, aircraft, the
-  commanded cruise and the air, the active leg's geometry, guidance constants, open-loop
+  commanded cruise and the air, the first leg's geometry, guidance constants, open-loop
   controls, and the offsets of the tables;
 - ``tables``: a pair of float64 arrays, ``tables[PLAN]`` holding every variable-length table
-  of this plan (a geodesic, route legs, control histories, ...) and ``tables[FIELD]`` a large
-  table shared read-only by many plans (a weather field, packed once when it is read); each
-  table is found through an offset and sizes in ``p``. A plan without tables passes
-  ``NO_TABLES``;
+  of this plan (the route's legs, their geodesics, control histories, ...) and
+  ``tables[FIELD]`` a large table shared read-only by many plans (a weather field, packed once
+  when it is read); each table is found through an offset and sizes in ``p``. A plan without
+  tables passes ``NO_TABLES``;
 - the auxiliary outputs ``aux`` (``AUX_SIZE``): what the guidance chose and the aircraft gave.
 
 Build ``p`` and ``tables`` with :func:`cruise_planner.physics.planner.kernel_parameters`, never
@@ -35,7 +35,12 @@ MASS = 7             # aircraft mass, kg
 FLAT_EAST = 8        # flat model: east coordinate in the origin's local frame, m
 FLAT_NORTH = 9       # flat model: north coordinate in the origin's local frame, m
 TIME = 10            # time since departure, s (time-dependent tables: weather, controls)
-STATE_SIZE = 11
+# The active leg of the route, + ARC_PHASE while on its fly-by arc (the integrators advance
+# it at the leg switch and at the arc's end).
+LEG = 11
+STATE_SIZE = 12
+#: Added to y[LEG] while the aircraft flies the fly-by arc at the start of its leg.
+ARC_PHASE = 0.5
 
 # --- Earth models -------------------------------------------------------------------------
 MODEL_FLAT = 0
@@ -108,8 +113,11 @@ P_ALTITUDE = 61           # commanded altitude, m
 P_WIND_EAST = 62          # m/s, constant wind toward east
 P_WIND_NORTH = 63         # m/s, constant wind toward north
 P_ISA_DEVIATION = 64      # K, added to the ISA temperature (where no field gives it)
-# Geometry of the active leg (the whole route for a one-leg plan), 80-109.
+# Geometry of the first leg (the whole route for a one-leg plan), 80-109: one leg row (LEG_*
+# below) at P_LEG. A plan's legs are read from the leg table (P_LEG_TABLE_OFFSET); this block
+# is the leg of a hand-made ``p`` without one (P_LEG_COUNT = 0) and the start of every plan.
 # Sphere models (great circle); the ellipsoid's geodesic is a table (P_GEODESIC_*).
+P_LEG = 80                # the leg row
 P_ORIGIN = 80             # 3 components: unit vector of the leg's start, Earth-fixed
 P_NORMAL = 83             # 3 components: unit normal of the great-circle plane (start x end)
 P_TANGENT = 86            # 3 components: normal x start (direction of travel at the start)
@@ -124,6 +132,9 @@ P_TAU_COURSE = 113        # s, course hold time constant
 P_TRACK_LENGTH = 114      # m, cross-track capture length
 P_BANK_LIMIT = 115        # rad
 P_GAMMA_LIMIT = 116       # rad, largest commanded flight-path angle
+P_CLIMB_RATE = 117        # m/s, vertical speed of a climb to a new level (at most)
+P_DESCENT_RATE = 118      # m/s, vertical speed of a descent to a new level (at most)
+P_THRUST_RESERVE = 119    # fraction of the thrust available a level or speed change leaves
 # Open-loop controls (tests, replay), 130-139.
 P_CONTROLS = 130          # CONTROLS_*
 P_FIXED_TANGENTIAL = 131  # m/s^2, (T - D)/m when CONTROLS_FIXED
@@ -155,7 +166,44 @@ P_WEATHER_TIME_COUNT = 156        # 1: a steady field (valid at any time)
 P_WEATHER_DATA_OFFSET = 157
 P_WEATHER_VARIABLES = 158         # 2 (u, v: temperature from the ISA) or 3 (u, v, t)
 P_WEATHER_TIME_SHIFT = 159        # s, departure time minus the field's first time
+P_LEG_TABLE_OFFSET = 160  # start of the leg table: P_LEG_COUNT rows of LEG_ROW (LEG_*)
+P_LEG_COUNT = 161         # legs of the route; 0: no leg table, the leg row at P_LEG is all
+P_ROUTE_TOTAL_M = 162     # m, the route's length along its legs (sum of LEG_LENGTH)
 PARAMETER_SIZE = 170
+
+# --- columns of a leg row (the leg table; the same layout at P_LEG) --------------------------
+# A leg runs from one point of the route to the next, on the model's own path: a great circle
+# (sphere models), a straight line in the origin's azimuthal equidistant plane (flat), a
+# WGS-84 geodesic of its own table (rotating_ellipsoid). A fly-by turn at its start is an arc
+# of LEG_TURN_RADIUS tangent to the previous leg and to this one, flown from where the
+# previous leg's along-track reaches its LEG_SWITCH_ALONG until this leg's along-track
+# reaches LEG_TURN_ANTICIPATION.
+LEG_ORIGIN = 0            # 3: unit vector of the leg's start (sphere models)
+LEG_NORMAL = 3            # 3: unit normal of the leg's great-circle plane (start x end)
+LEG_TANGENT = 6           # 3: normal x start
+LEG_ANGLE = 9             # central angle of the leg, rad (sphere models)
+LEG_LENGTH = 10           # m, length of the leg in the model's geometry
+LEG_COURSE = 11           # rad, course at the leg's start (flat: the plane course)
+LEG_FLAT_EAST = 12        # m, flat: east of the leg's start in the origin's plane
+LEG_FLAT_NORTH = 13       # m, flat: north of the leg's start
+LEG_GEODESIC_OFFSET = 14  # rotating_ellipsoid: start of the leg's geodesic table (GEODESIC_*)
+LEG_GEODESIC_SEGMENTS = 15
+LEG_GEODESIC_SPACING = 16  # m
+LEG_START_M = 17          # m, route length before this leg (sum of the earlier LEG_LENGTH)
+LEG_REMAINING_M = 18      # m, route length after this leg (sum of the later LEG_LENGTH)
+LEG_TURN_DIRECTION = 19   # +1 right, -1 left, 0 no turn at the leg's start
+LEG_TURN_RADIUS = 20      # m, radius of the fly-by arc
+LEG_TURN_ANTICIPATION = 21  # m, along-track of the arc's end on this leg
+LEG_SWITCH_ALONG = 22     # m, along-track where the next leg (its turn) begins; the last: length
+LEG_ALTITUDE = 23         # m, commanded altitude on the leg
+LEG_MACH = 24             # commanded Mach on the leg
+# Written by the integrators (NaN until then): the closest approach to the leg's start point
+# (the waypoint; the middle of a fly-by arc), the end of the leg before in the navigation log.
+LEG_PASSED_TIME = 25      # s since departure
+LEG_PASSED_MASS = 26      # kg
+LEG_PASSED_DISTANCE = 27  # m, distance flown
+LEG_PASSED_M = 28         # m, the distance from the point there (model's own geometry)
+LEG_ROW = 29
 
 # --- rows of the geodesic table (one per segment between two nodes of the geodesic) -------
 GEODESIC_NODE = 0         # 3: n-vector (unit ellipsoid normal) of the segment's start node

@@ -29,6 +29,10 @@ OK, WARN, ERROR = (int.from_bytes(level, 'little') for level in (
     DiagnosticStatus.OK, DiagnosticStatus.WARN, DiagnosticStatus.ERROR))
 
 
+#: messages_recorded of one and of two plans (every recorded topic, both default models).
+ONE_PLAN, TWO_PLANS = str(lf.PER_PLAN), str(2 * lf.PER_PLAN)
+
+
 @pytest.fixture
 def monitor(client):
     return DiagnosticsMonitor(client.ros)
@@ -54,9 +58,9 @@ def test_figures_are_those_of_the_bag_on_disk(procs, client, monitor, tmp_path):
     logger = start(procs, client, monitor, output_dir)
     client.plan()
     client.plan()
-    status = monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == '12',
+    status = monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == TWO_PLANS,
                               processes=[logger])
-    assert lf.recorded_count(output_dir) == 12
+    assert lf.recorded_count(output_dir) == 2 * lf.PER_PLAN
     assert status.number(Key.BYTES_RECORDED) == raw_bytes(output_dir)
     assert status.values[Key.BAG] == str(output_dir)
     assert status.values[Key.MESSAGES_PENDING] == '0'
@@ -75,7 +79,7 @@ def test_unwritable_output_dir_is_error_within_2_s_and_ok_once_writable(procs, c
     moved = tmp_path / 'rec.moved'
     logger = start(procs, client, monitor, output_dir)
     client.plan()
-    monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == '6'
+    monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == ONE_PLAN
                      and s.level == OK, processes=[logger])
 
     os.rename(output_dir, moved)
@@ -88,18 +92,18 @@ def test_unwritable_output_dir_is_error_within_2_s_and_ok_once_writable(procs, c
     # A plan now cannot be written: kept, the write error reported, still ERROR.
     client.plan()
     failing = monitor.wait_for(NAME, 10.0, lambda s: 'ENOTDIR' in s.values[
-        Key.LAST_WRITE_ERROR] and s.values[Key.MESSAGES_PENDING] == '6', processes=[logger])
-    assert failing.level == ERROR and failing.values[Key.MESSAGES_RECORDED] == '6'
+        Key.LAST_WRITE_ERROR] and s.values[Key.MESSAGES_PENDING] == ONE_PLAN, processes=[logger])
+    assert failing.level == ERROR and failing.values[Key.MESSAGES_RECORDED] == ONE_PLAN
 
     output_dir.unlink()
     os.rename(moved, output_dir)
     since = time.time()
     recovered = monitor.wait_for(
-        NAME, 5.0, lambda s: s.level == OK and s.values[Key.MESSAGES_RECORDED] == '12',
+        NAME, 5.0, lambda s: s.level == OK and s.values[Key.MESSAGES_RECORDED] == TWO_PLANS,
         stamped_after=since, processes=[logger])
     assert recovered.values[Key.MESSAGES_PENDING] == '0'
     assert 'ENOTDIR' in recovered.values[Key.LAST_WRITE_ERROR]     # the last error, kept
-    assert lf.recorded_count(output_dir) == 12
+    assert lf.recorded_count(output_dir) == 2 * lf.PER_PLAN
     assert logger.alive()
 
 
@@ -110,6 +114,7 @@ def test_a_csv_that_cannot_be_written_is_a_warning(procs, client, monitor, tmp_p
     (output_dir / 'csv').write_text('a file where the csv folder would go')
     logger = start(procs, client, monitor, output_dir)
     client.plan()
-    status = monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == '6'
-                              and s.level == WARN, processes=[logger])
+    status = monitor.wait_for(
+        NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == ONE_PLAN
+        and s.level == WARN, processes=[logger])
     assert 'CSV' in status.message and 'csv' in status.values[Key.LAST_WRITE_ERROR]
