@@ -367,11 +367,20 @@ def evaluate(y, p, tables, dydt, aux):
         speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
                                                - wind_cross * wind_cross))
         acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]
+        course_cmd = path_course - math.atan(cross / p[L.P_TRACK_LENGTH])
+        course_rate = path_rate + wrap_angle_rad(course_cmd - course) / p[L.P_TAU_COURSE]
+        root = speed_ref - wind_along
+        if root > 0.0:
+            # Feed-forward of the change of the speed reference as the course turns in a
+            # cross wind (d speed_ref / d course = wind_cross speed_ref / root): turning at
+            # a constant TAS, the ground speed changes by the wind's projection, and without
+            # this the speed law would ask the engines for it (a thrust spike in every fly-by
+            # arc across a jet) instead of the banked lift, which provides it.
+            acc_t += wind_cross * speed_ref / root * course_rate
         if p[L.P_WEATHER] != 0.0:
             # Feed-forward of the change of the speed reference as the air changes along
             # the flight, so that the TAS is held through the field (not lagging by tau).
             airspeed_ref_rate = 0.5 * airspeed_ref * temperature_rate / temperature
-            root = speed_ref - wind_along
             acc_t += wind_e_rate * sc + wind_n_rate * cc
             if root > 0.0:
                 acc_t += (airspeed_ref * airspeed_ref_rate
@@ -399,8 +408,6 @@ def evaluate(y, p, tables, dydt, aux):
         limit = math.sin(p[L.P_GAMMA_LIMIT])
         gamma_cmd = math.asin(min(limit, max(-limit, climb)))
         acc_n = speed * (gamma_cmd - gamma) / p[L.P_TAU_GAMMA]
-        course_cmd = path_course - math.atan(cross / p[L.P_TRACK_LENGTH])
-        course_rate = path_rate + wrap_angle_rad(course_cmd - course) / p[L.P_TAU_COURSE]
         acc_l = speed * cg * course_rate
         # Specific force the aircraft must produce (east, north, up).
         f_t, f_n, f_l = acc_t - grav_t, acc_n - grav_n, acc_l - grav_l

@@ -213,6 +213,29 @@ def test_the_track_passes_within_the_fly_by_bound_of_turns_up_to_45_deg(
                 closest, abs=15.0)
 
 
+def test_a_turn_across_a_strong_wind_is_flown_by_the_lift_not_the_engines(zagreb_london, b747,
+                                                                          settings):
+    # Turning at a constant TAS in a steady wind, the air-relative motion is a steady banked
+    # turn: the ground speed changes by the wind's projection, the lift's horizontal part
+    # provides that, and the thrust stays the drag (written out here: q S CD from the ISA
+    # density, the TAS and the drag coefficient). 60 m/s across 30 deg turns, 1 s samples.
+    points = zigzag(LDZA, 300.0, (30.0, -30.0))
+    request = route(zagreb_london, points, earth_models=('sphere', 'rotating_sphere'),
+                    mach=0.85, sample_interval_s=1.0, wind_north_mps=60.0)
+    # The ISA at 11000 m (10981 m geopotential, just below the tropopause), written out.
+    temperature = 288.15 - 0.0065 * 6356766.0 * 11000.0 / (6356766.0 + 11000.0)
+    density = 101325.0 * (temperature / 288.15) ** (G0 / (0.0065 * ISA_R)) / (
+        ISA_R * temperature)
+    speed = 0.85 * math.sqrt(ISA_GAMMA * ISA_R * temperature)
+    for model in plan(request, b747, settings, replays=False).models:
+        track = model.trajectory
+        assert np.max(np.abs(track.bank_angle_rad)) > math.radians(15.0)      # the arcs
+        drag = (0.5 * density * track.airspeed_mps ** 2 * b747.reference_area_m2
+                * track.drag_coefficient)
+        assert np.max(np.abs(track.thrust_n / drag - 1.0)) < 0.01, model.earth_model
+        np.testing.assert_allclose(track.airspeed_mps, speed, rtol=1e-6)
+
+
 def test_step_climb_matches_a_hand_integration_of_the_climb_law(zagreb_london, b747,
                                                                 settings):
     ends = ((zagreb_london.origin_latitude_deg, zagreb_london.origin_longitude_deg),
