@@ -14,6 +14,12 @@ When the plan has replays in the rotating-ellipsoid world (``rotating_ellipsoid`
 with other models), ``comparison`` also holds ``"replay": {"<model>": {"miss_m",
 "max_deviation_m", "end_cross_track_m", "end_along_track_to_go_m", "flight_time_s", "track":
 {"time_s", "latitude_deg", "longitude_deg", "cross_track_m"}}}``.
+A plan with a route objective has ``route.optimized`` (``OptimizedRoute.as_dict``:
+``objective``, ``earth_model``, the track's ``waypoints``, ``great_circle_time_s`` and
+``great_circle_fuel_kg`` of the great-circle plan through the same field, ``saving_s``,
+``saving_kg``, the search's ``predicted_*`` figures, ``corridor_half_width_m``,
+``search_time_s``); its ``route_objective`` is the objective asked, ``via`` and
+``waypoints`` the track flown.
 """
 
 from dataclasses import asdict
@@ -59,8 +65,12 @@ def plan_to_dict(route_plan):
     if route_plan.replays:
         comparison[REPLAY_KEY] = {replay.model: replay.as_dict()
                                   for replay in route_plan.replays}
+    route = route_to_dict(route_plan.request)
+    if route_plan.optimized is not None:
+        route['route_objective'] = route_plan.optimized.objective
+        route['optimized'] = route_plan.optimized.as_dict()
     return {
-        'route': route_to_dict(route_plan.request),
+        'route': route,
         'models': {result.earth_model: {
             'summary': result.summary.as_dict(),
             'nav_log': [entry.as_dict() for entry in result.nav_log],

@@ -14,6 +14,7 @@ through it (``tables[FIELD]``). Nothing here reads files or knows about ROS.
 """
 
 from dataclasses import dataclass
+from dataclasses import replace
 import math
 import time
 from typing import Callable, Mapping, Optional
@@ -42,8 +43,10 @@ from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.request import MAX_ROUTE_LATITUDE_DEG
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
+from cruise_planner.physics.request import Waypoint
 from cruise_planner.physics.results import Comparison
 from cruise_planner.physics.results import ModelResult
+from cruise_planner.physics.results import OptimizedRoute
 from cruise_planner.physics.results import Replay
 from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
@@ -54,6 +57,9 @@ from cruise_planner.physics.route import model_legs
 from cruise_planner.physics.route import pack_legs
 from cruise_planner.physics.route import route_points
 from cruise_planner.physics.route import true_airspeed_mps
+from cruise_planner.physics.route_search import GREAT_CIRCLE
+from cruise_planner.physics.route_search import optimal_track
+from cruise_planner.physics.route_search import waypoint_name
 from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
@@ -484,8 +490,16 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     fly through (None: the ISA, its deviation and the constant wind of the request); it must
     cover the whole flight (InvalidRequest naming ``weather_id`` and the point where the
     flight leaves it otherwise). Raises InvalidRequest or Infeasible naming the field at fault.
+
+    With a ``route_objective`` of ``time`` or ``fuel`` the track is searched first
+    (``route_search``) and flown as a route through its waypoints; the great circle is flown
+    too, for the comparison (``RoutePlan.optimized``, :func:`search_models`). ``progress``
+    then hears ``SEARCH_STAGE`` during the search and ``COMPARISON_STAGE`` during the
+    great circle's flight besides the models.
     """
     checked_legs = validate_request(request, aircraft, settings.max_samples, settings, weather)
+    if request.route_objective != GREAT_CIRCLE:
+        return _plan_optimized(request, aircraft, settings, weather, progress, replays)
     distances_m = route_distances_m(request)
     checked = [name for name in TRAJECTORY_FIELDS if name not in aircraft.unavailable_series]
     results = []
@@ -536,6 +550,76 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     return RoutePlan(request=request, models=results, comparisons=comparisons, replays=flown,
                      notes=tuple(aircraft.notes),
                      unavailable_series=tuple(aircraft.unavailable_series))
+
+
+#: Progress stages of a plan with a route objective besides its models' integrations: the
+#: search, then (after the models) the great circle flown for the comparison.
+SEARCH_STAGE = 'route_search'
+COMPARISON_STAGE = 'great_circle'
+
+
+def search_models(earth_models) -> tuple:
+    """
+    Return (the model a route search works in, the model whose plans it compares).
+
+    The most faithful model requested: rotating_ellipsoid (WGS-84 geodesic legs), else
+    rotating_sphere, else sphere, for both. A request of the flat model alone is searched on
+    the sphere (the flat model's plane has no weather of its own: it reads the field where
+    its dead reckoning takes it) and compares the flat model's plans.
+    """
+    for model in ('rotating_ellipsoid', 'rotating_sphere', 'sphere'):
+        if model in earth_models:
+            return model, model
+    return 'sphere', earth_models[0]
+
+
+def _plan_optimized(request, aircraft, settings, weather, progress, replays):
+    """Search the request's track, fly it and the great circle; the RoutePlan of the track."""
+    direct = replace(request, route_objective=GREAT_CIRCLE)
+    searched_in, compared = search_models(request.earth_models)
+    if weather is None:
+        # No field to search through: the great circle is the answer, with nothing saved.
+        result = plan(direct, aircraft, settings, None, progress, replays)
+        own = result.model(compared).summary
+        result.optimized = OptimizedRoute(
+            request.route_objective, compared, (), own.flight_time_s, own.fuel_burned_kg,
+            0.0, 0.0)
+        return result
+    started = time.perf_counter()
+    ends = ((request.origin_latitude_deg, request.origin_longitude_deg),
+            (request.destination_latitude_deg, request.destination_longitude_deg))
+    to_go_m = route_distances_m(direct)[0]
+
+    def searching(phase, fraction):
+        # The graph search is the first half of the stage, the refinement the second.
+        done = 0.5 * fraction if phase == 'search' else 0.5 + 0.5 * fraction
+        return True if progress is None else progress(SEARCH_STAGE, done, 0.0, to_go_m)
+
+    params, tables = kernel_parameters(direct, aircraft, searched_in, settings,
+                                       weather=weather)
+    track = optimal_track(params, tables, *ends, request.mass_kg, request.route_objective,
+                          weather=weather, progress=searching)
+    search_s = time.perf_counter() - started
+    waypoints = tuple(Waypoint(waypoint_name(lat, lon), float(lat), float(lon)) for lat, lon in
+                      zip(track.latitude_deg[1:-1], track.longitude_deg[1:-1]))
+    result = plan(replace(direct, waypoints=waypoints), aircraft, settings, weather, progress,
+                  replays)
+    def comparing(model, fraction, sim_time_s, distance_to_go_m):
+        return progress(COMPARISON_STAGE, fraction, sim_time_s, distance_to_go_m)
+    great = plan(replace(direct, earth_models=(compared,)), aircraft, settings, weather,
+                 None if progress is None else comparing, replays=False).models[0].summary
+    own = result.model(compared).summary
+    result.optimized = OptimizedRoute(
+        objective=request.route_objective, earth_model=compared,
+        waypoints=tuple((w.name, w.latitude_deg, w.longitude_deg) for w in waypoints),
+        great_circle_time_s=great.flight_time_s, great_circle_fuel_kg=great.fuel_burned_kg,
+        saving_s=great.flight_time_s - own.flight_time_s,
+        saving_kg=great.fuel_burned_kg - own.fuel_burned_kg,
+        predicted_time_s=track.time_s, predicted_fuel_kg=track.fuel_kg,
+        predicted_great_circle_time_s=track.great_circle_time_s,
+        predicted_great_circle_fuel_kg=track.great_circle_fuel_kg,
+        corridor_half_width_m=track.half_width_m, search_time_s=search_s)
+    return result
 
 
 def _model_progress(progress, model, route_length_m):

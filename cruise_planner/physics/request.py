@@ -32,6 +32,8 @@ from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.route import model_legs
+from cruise_planner.physics.route_search import GREAT_CIRCLE
+from cruise_planner.physics.route_search import OBJECTIVES
 from cruise_planner.physics.weather import format_time_utc
 import numpy as np
 
@@ -71,7 +73,10 @@ class RouteRequest:
 
     Only what is absent by nature has a value here: no wind, no waypoints (a direct route),
     the generic route id and the generic names of the ends, no weather field, no departure
-    time and the ISA itself. ``weather_id`` names the weather field the plan is given (for the
+    time, the ISA itself and no route search (``route_objective`` ``great_circle``: the route
+    flies its great circle or its waypoints; ``time`` / ``fuel``: the planner searches the
+    track of least time or fuel through the weather field and flies it, see
+    ``route_search``). ``weather_id`` names the weather field the plan is given (for the
     record; ``physics.plan`` takes the field itself); ``departure_unix_time_s`` is in seconds
     since the Unix epoch (UTC), None meaning the field's first time; ``isa_deviation_k`` is
     added to the ISA temperature where no field gives the temperature.
@@ -97,6 +102,7 @@ class RouteRequest:
     weather_id: str = ''
     departure_unix_time_s: Optional[float] = None
     isa_deviation_k: float = 0.0
+    route_objective: str = GREAT_CIRCLE
 
 
 def _finite(name, value):
@@ -205,6 +211,14 @@ def validate_request(request, aircraft, max_samples, settings=None, weather=None
             or len(request.weather_id) > MAX_WEATHER_ID_LENGTH):
         raise InvalidRequest('weather_id', f'must be a string of at most '
                              f'{MAX_WEATHER_ID_LENGTH} characters')
+    if request.route_objective not in OBJECTIVES:
+        raise InvalidRequest('route_objective', f'unknown objective '
+                             f'{_shorten(str(request.route_objective))!r}; known: '
+                             f'{", ".join(OBJECTIVES)}')
+    if request.route_objective != GREAT_CIRCLE and request.waypoints:
+        raise InvalidRequest('route_objective', f'{request.route_objective}: the search '
+                             'places the waypoints itself; give no via waypoints with it '
+                             '(or great_circle)')
     _within('origin.latitude', lat1, -90.0, 90.0, 'deg')
     _within('origin.longitude', lon1, -180.0, 180.0, 'deg')
     _within('destination.latitude', lat2, -90.0, 90.0, 'deg')

@@ -186,6 +186,49 @@ class Replay:
         return data
 
 
+@dataclass(frozen=True)
+class OptimizedRoute:
+    """
+    The route a route search made (``route_search``) and what it saves.
+
+    ``objective`` ``time`` or ``fuel``; ``earth_model`` the model the track was searched in
+    (its geometry, its air) and whose flown plans are compared: the plan along the track
+    (``RoutePlan.models``) against ``great_circle_time_s`` / ``great_circle_fuel_kg``, the
+    great-circle plan through the same air, flown by the same equations; ``saving_s`` and
+    ``saving_kg`` are great circle minus track. ``waypoints``: the track's points between
+    the ends, (name, latitude_deg, longitude_deg), none without a weather field (the great
+    circle is then the answer, with saving 0). ``predicted_*``: the search's own figures
+    along the track and the great circle; ``corridor_half_width_m`` the corridor's;
+    ``search_time_s`` the search's wall-clock time.
+    """
+
+    objective: str
+    earth_model: str
+    waypoints: tuple
+    great_circle_time_s: float
+    great_circle_fuel_kg: float
+    saving_s: float
+    saving_kg: float
+    predicted_time_s: float = math.nan
+    predicted_fuel_kg: float = math.nan
+    predicted_great_circle_time_s: float = math.nan
+    predicted_great_circle_fuel_kg: float = math.nan
+    corridor_half_width_m: float = 0.0
+    search_time_s: float = 0.0
+
+    def as_dict(self):
+        """
+        JSON-ready mapping: ``waypoints`` as name / latitude_deg / longitude_deg objects.
+
+        The predicted figures are null when there was no search (no weather field).
+        """
+        data = {name: (None if isinstance(value, float) and math.isnan(value) else value)
+                for name, value in asdict(self).items()}
+        data['waypoints'] = [{'name': name, 'latitude_deg': lat, 'longitude_deg': lon}
+                             for name, lat, lon in self.waypoints]
+        return data
+
+
 @dataclass
 class RoutePlan:
     """
@@ -195,6 +238,8 @@ class RoutePlan:
     model was requested (else empty).
     ``notes`` come from the aircraft's data (what was missing and what is used instead);
     ``unavailable_series`` names the trajectory series its model cannot give (all NaN).
+    ``optimized``: for a request with a route objective, the OptimizedRoute; ``request`` is
+    then the request as flown (the track's waypoints, ``route_objective`` great_circle).
     """
 
     request: object
@@ -203,6 +248,7 @@ class RoutePlan:
     replays: list = field(default_factory=list)
     notes: tuple = ()
     unavailable_series: tuple = ()
+    optimized: object = None
 
     def model(self, name):
         """Return the ModelResult of an Earth model by name."""

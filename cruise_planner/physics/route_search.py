@@ -93,7 +93,8 @@ from numba import njit
 import numpy as np
 
 #: The route objectives: the great circle (no search), least time, least fuel.
-OBJECTIVES = ('great_circle', 'time', 'fuel')
+GREAT_CIRCLE = 'great_circle'
+OBJECTIVES = (GREAT_CIRCLE, 'time', 'fuel')
 _TIME = 0
 _FUEL = 1
 
@@ -785,6 +786,14 @@ def optimal_track(params, tables, origin_deg, destination_deg, mass_kg: float,
                         great_circle_time_s=float(gc_time_s),
                         great_circle_fuel_kg=float(gc_fuel_kg), half_width_m=half_width_m,
                         search_stations=search_stations, iterations=iterations)
+
+
+def waypoint_name(latitude_deg: float, longitude_deg: float) -> str:
+    """Return a position's name in ICAO field-15 degrees and minutes: ``4738N04512W``."""
+    lat_min = round(abs(latitude_deg) * 60.0)
+    lon_min = round(abs(longitude_deg) * 60.0) % (360 * 60)
+    return (f'{lat_min // 60:02d}{lat_min % 60:02d}{"N" if latitude_deg >= 0 else "S"}'
+            f'{lon_min // 60:03d}{lon_min % 60:02d}{"E" if longitude_deg >= 0 else "W"}')
 
 
 def _report(progress, phase, fraction):
