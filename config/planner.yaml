@@ -8,6 +8,7 @@ cruise_planner:
     default_integrator: rk4
     default_sample_interval_s: 30.0
     default_route: zagreb_london
+    default_route_objective: great_circle   # or time / fuel: the least-time / least-fuel track through the weather field
     max_samples: 100000
     max_concurrent_requests: 4
     rk4_max_step_s: 30.0

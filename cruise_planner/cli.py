@@ -14,8 +14,10 @@ type such as ``a320``). ``--origin``, ``--destination`` and ``--via`` take airpo
 output adds a navigation log per model. ``--geojson FILE`` writes the tracks and the
 waypoints (:mod:`cruise_planner.conversion.geojson`). ``--weather FILE`` plans through a GRIB
 or NetCDF weather file (``--departure-time``, UTC, defaults to its first time);
-``--isa-deviation-k`` warms or cools the ISA, with or without a file. Bad input exits with
-code 2 and one line on stderr naming the field.
+``--isa-deviation-k`` warms or cools the ISA, with or without a file. ``--route-objective
+time`` (or ``fuel``) searches the least-time (least-fuel) track through the weather file and
+flies it, and the great circle for the saving (``route.optimized`` in ``--json``). Bad input
+exits with code 2 and one line on stderr naming the field.
 """
 
 import argparse
@@ -37,6 +39,7 @@ from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
+from cruise_planner.physics.route_search import OBJECTIVES
 from cruise_planner.physics.weather import format_time_utc
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import RequestInputs
@@ -120,6 +123,10 @@ def build_parser():
     plan_parser.add_argument('--isa-deviation-k', type=float, default=0.0, metavar='DT',
                              help='ISA temperature deviation, K (where no weather file gives '
                                   'the temperature)')
+    plan_parser.add_argument('--route-objective', metavar='OBJECTIVE',
+                             help=f'the track: {" | ".join(OBJECTIVES)} (least time or fuel '
+                             'through the weather file; default: planner.yaml '
+                             'default_route_objective)')
     plan_parser.add_argument('--models', type=_models,
                              help=f'comma-separated Earth models of {", ".join(MODEL_NAMES)}')
     plan_parser.add_argument('--integrator', help='rk4 (fast, default) or adaptive (DOP853)')
@@ -151,7 +158,8 @@ def inputs_from_arguments(arguments) -> RequestInputs:
         integrator=arguments.integrator,
         weather_id=os.path.basename(arguments.weather) if arguments.weather else None,
         departure_unix_time_s=arguments.departure_time,
-        isa_deviation_k=arguments.isa_deviation_k)
+        isa_deviation_k=arguments.isa_deviation_k,
+        route_objective=arguments.route_objective)
 
 
 def format_table(route_plan):
@@ -189,8 +197,24 @@ def format_table(route_plan):
             lines.append(f'{s.earth_model}: mean wind component {s.mean_wind_component_mps:+.1f}'
                          f' m/s (+ tailwind), mean true airspeed {s.mean_true_airspeed_mps:.1f}'
                          ' m/s')
+    if route_plan.optimized is not None:
+        lines.append(format_optimized(route_plan))
     lines.extend(f'note: {note}' for note in route_plan.notes)
     return '\n'.join(lines)
+
+
+def format_optimized(route_plan):
+    """Format a route search's outcome: the track flown against the great circle."""
+    o = route_plan.optimized
+    own = route_plan.model(o.earth_model).summary
+    if not o.waypoints:
+        return (f'route objective {o.objective}: no weather field to search through, the great '
+                'circle flown (saving 0)')
+    return (f'route objective {o.objective} ({o.earth_model}): a track of {len(o.waypoints)} '
+            f'waypoints, {own.flight_time_s / 60:.2f} min and {own.fuel_burned_kg:.1f} kg '
+            f'against the great circle: {o.great_circle_time_s / 60:.2f} min and '
+            f'{o.great_circle_fuel_kg:.1f} kg: saves {o.saving_s:.1f} s and {o.saving_kg:.1f} kg '
+            f'(search {o.search_time_s * 1000:.0f} ms)')
 
 
 def format_aircraft_table(aircraft_list):
@@ -240,7 +264,7 @@ def _run_plan(arguments):
         sys.stdout.write('\n')
     else:
         print(format_table(route_plan))
-        if resolved.request.waypoints:
+        if route_plan.request.waypoints:
             for result in route_plan.models:
                 print(f'\nnavigation log, {result.earth_model}:')
                 print(format_nav_log(result.nav_log))

@@ -84,6 +84,17 @@ NAV_LOG_TOPIC_NAME = planner_endpoint(NAV_LOG_TOPIC)
 NOTES_SEPARATOR = '; '
 
 
+class FeedbackStage:
+    """``stage`` of the PlanRoute action's feedback: what the goal is doing now."""
+
+    #: The route search of a route_objective time or fuel (before any flight).
+    ROUTE_SEARCH = 'route_search'
+    #: An Earth model's integration (``earth_model`` names it).
+    FLIGHT = 'flight'
+    #: The great circle flown through the same field for the saving (after the models).
+    COMPARISON = 'comparison'
+
+
 class ErrorCode(enum.IntEnum):
     """
     ``error_code`` of the PlanRoute response and action result (the constants of the .srv).

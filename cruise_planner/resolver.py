@@ -23,6 +23,7 @@ from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import Waypoint
+from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.physics.weather import WeatherField
 from cruise_planner.points import NamedPoint
 from cruise_planner.points import parse_via
@@ -81,6 +82,7 @@ class RequestInputs:
     weather_id: Optional[str] = None
     departure_unix_time_s: Optional[float] = None
     isa_deviation_k: float = 0.0
+    route_objective: Optional[str] = None
 
 
 @dataclass(frozen=True)
@@ -98,6 +100,7 @@ class RequestDefaults:
     destination_deg: Position
     origin_name: str = 'origin'
     destination_name: str = 'destination'
+    route_objective: str = GREAT_CIRCLE
 
     @classmethod
     def from_parameters(cls, parameters: Mapping, routes: Mapping) -> 'RequestDefaults':
@@ -118,7 +121,8 @@ class RequestDefaults:
                    route_id=str(parameters['default_route']),
                    origin_deg=tuple(route.origin.position_deg),
                    destination_deg=tuple(route.destination.position_deg),
-                   origin_name=route.origin.name, destination_name=route.destination.name)
+                   origin_name=route.origin.name, destination_name=route.destination.name,
+                   route_objective=str(parameters['default_route_objective']))
 
 
 def _given(value, default):
@@ -188,7 +192,8 @@ def resolve_inputs(inputs: RequestInputs, defaults: RequestDefaults,
         wind_east_mps=inputs.wind_east_mps, wind_north_mps=inputs.wind_north_mps,
         route_id=route_id, waypoints=waypoints, origin_name=origin.name,
         destination_name=destination.name, weather_id=_given(inputs.weather_id, ''),
-        departure_unix_time_s=departure_s, isa_deviation_k=inputs.isa_deviation_k)
+        departure_unix_time_s=departure_s, isa_deviation_k=inputs.isa_deviation_k,
+        route_objective=_given(inputs.route_objective, defaults.route_objective))
     return ResolvedRequest(request, aircraft, weather)
 
 

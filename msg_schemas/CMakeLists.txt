@@ -19,6 +19,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Waypoint.msg"
   "msg/NavLogLeg.msg"
   "msg/NavLog.msg"
+  "msg/OptimizedRoute.msg"
   "srv/PlanRoute.srv"
   "srv/ListAircraft.srv"
   "srv/ListWeather.srv"

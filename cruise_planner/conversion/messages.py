@@ -7,7 +7,8 @@ No node and no I/O here. A PlanRoute request (service request or action goal: th
 fields) becomes :class:`~cruise_planner.resolver.RequestInputs` (zero or empty means "not
 given"); a :class:`RoutePlan` becomes Trajectory / HeadingProfile / RouteSummary /
 ModelComparison messages and one nav_msgs/Path per model; an Aircraft an AircraftType
-(ListAircraft); a model's navigation log a NavLog; a weather directory's
+(ListAircraft); a model's navigation log a NavLog; a route search's outcome an
+OptimizedRoute; a weather directory's
 :class:`~cruise_planner.weather.cache.WeatherInfo` list becomes a ListWeather response.
 
 Two fast paths, each tested equal to the readable form: float64[] fields are filled from
@@ -23,11 +24,12 @@ from builtin_interfaces.msg import Duration, Time
 from cruise_planner.interface import ErrorCode
 from cruise_planner.interface import NOTES_SEPARATOR
 from cruise_planner.physics import TRAJECTORY_FIELDS
+from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.resolver import RequestInputs
 from cruise_planner.resolver import WaypointInput
 from cruise_planner_msgs.msg import (
-    AircraftType, GeoPoint, HeadingProfile, ModelComparison, NavLog, NavLogLeg, RouteSummary,
-    Trajectory, WeatherInfo)
+    AircraftType, GeoPoint, HeadingProfile, ModelComparison, NavLog, NavLogLeg, OptimizedRoute,
+    RouteSummary, Trajectory, Waypoint, WeatherInfo)
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 import numpy as np
@@ -116,7 +118,8 @@ def to_inputs(request) -> RequestInputs:
         sample_interval_s=given(request.sample_interval_s),
         integrator=given(request.integrator), weather_id=given(request.weather_id),
         departure_unix_time_s=time_to_unix_s(request.departure_time),
-        isa_deviation_k=float(request.isa_deviation_k))
+        isa_deviation_k=float(request.isa_deviation_k),
+        route_objective=given(request.route_objective))
 
 
 def duration_msg(seconds):
@@ -302,6 +305,25 @@ def nav_log_msg(result, route_id, header):
                   legs=[nav_log_leg_msg(entry) for entry in result.nav_log])
 
 
+def optimized_msg(optimized):
+    """
+    Return the cruise_planner_msgs/OptimizedRoute of a plan's OptimizedRoute (or None).
+
+    None (no route search asked) is route_objective ``great_circle`` with no waypoints and
+    zero figures; the waypoints' altitude_m and mach are 0 (the cruise level).
+    """
+    if optimized is None:
+        return OptimizedRoute(route_objective=GREAT_CIRCLE)
+    return OptimizedRoute(
+        route_objective=optimized.objective, earth_model=optimized.earth_model,
+        waypoints=[Waypoint(id=name, position=GeoPoint(latitude=float(lat),
+                                                       longitude=float(lon)))
+                   for name, lat, lon in optimized.waypoints],
+        great_circle_time_s=float(optimized.great_circle_time_s),
+        great_circle_fuel_kg=float(optimized.great_circle_fuel_kg),
+        saving_s=float(optimized.saving_s), saving_kg=float(optimized.saving_kg))
+
+
 def fill_result(result, route_plan, header):
     """Fill a PlanRoute response or action result with a successful plan; returns it."""
     route_id = route_plan.request.route_id
@@ -313,6 +335,7 @@ def fill_result(result, route_plan, header):
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
     result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
     result.nav_logs = [nav_log_msg(m, route_id, header) for m in route_plan.models]
+    result.optimized = optimized_msg(route_plan.optimized)
     return result
 
 
@@ -363,4 +386,5 @@ def fill_error(result, code, message):
     result.summaries = []
     result.comparisons = []
     result.nav_logs = []
+    result.optimized = OptimizedRoute()
     return result

@@ -66,7 +66,7 @@ from cruise_planner import config
 from cruise_planner import fleet
 from cruise_planner import interface
 from cruise_planner.conversion import messages as convert
-from cruise_planner.interface import error_code_of, ErrorCode
+from cruise_planner.interface import error_code_of, ErrorCode, FeedbackStage
 from cruise_planner.nodes.diagnostics import diagnostic_array, planner_status, PlannerStatistics
 from cruise_planner.nodes.lifecycle import guard_change_state
 from cruise_planner.nodes.plan_slots import Admission, PlanSlots
@@ -75,8 +75,10 @@ from cruise_planner.physics import (
     MODEL_NAMES, plan, PlannerSettings, PlanningError, TRAJECTORY_FIELDS)
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.physics.planner import COMPARISON_STAGE, search_models, SEARCH_STAGE
 from cruise_planner.physics.request import (
     INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S)
+from cruise_planner.physics.route_search import GREAT_CIRCLE, OBJECTIVES
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_inputs
 from cruise_planner.weather.cache import WeatherCache
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
@@ -140,6 +142,9 @@ PARAMETERS = (
     ('default_sample_interval_s', _float(
         'Output sample interval for requests with sample_interval_s = 0 [s]',
         MIN_SAMPLE_INTERVAL_S, MAX_SAMPLE_INTERVAL_S)),
+    ('default_route_objective', _text(
+        'Track for requests with an empty route_objective: one of '
+        f'{", ".join(OBJECTIVES)}')),
     ('default_route', _text(
         'Route (a name in config/routes.yaml) for requests with origin and destination '
         'both at (0, 0)')),
@@ -470,6 +475,8 @@ class PlannerNode(LifecycleNodeMixin, Node):
                     f'{", ".join(sorted(self._routes))}')
         if name == 'default_integrator' and value not in INTEGRATORS:
             return f'must be one of {", ".join(INTEGRATORS)}, got {_shorten(str(value))!r}'
+        if name == 'default_route_objective' and value not in OBJECTIVES:
+            return f'must be one of {", ".join(OBJECTIVES)}, got {_shorten(str(value))!r}'
         if name == 'default_earth_models':
             models = list(value)
             if not models or any(m not in MODEL_NAMES for m in models) or len(set(models)) != len(
@@ -704,34 +711,51 @@ class PlannerNode(LifecycleNodeMixin, Node):
 
 
 class _FeedbackReporter:
-    """Turns the physics progress callback into action feedback over the whole goal."""
+    """
+    Turns the physics progress callback into action feedback over the whole goal.
+
+    The goal's stages share the fraction equally, in the order they run: the route search
+    (a route objective with a weather field), each Earth model's flight, the great circle
+    flown for the comparison; the fraction never falls.
+    """
 
     def __init__(self, goal_handle, stop_plans):
         self._goal = goal_handle
         self._stop_plans = stop_plans
-        self._models = ()
+        self._stages = ()
+        self._searched_in = ''
         self._last_fraction = 0.0
         self._last_sent = 0.0
 
     def progress_for(self, route):
         """Return the physics progress callback for a resolved RouteRequest."""
-        self._models = tuple(route.earth_models)
+        models = tuple(route.earth_models)
+        self._stages = models
+        if route.route_objective != GREAT_CIRCLE and route.weather_id:
+            self._stages = (SEARCH_STAGE,) + models + (COMPARISON_STAGE,)
+            self._searched_in = search_models(models)[1]
         return self.progress
 
-    def progress(self, model, fraction, sim_time_s, distance_to_go_m):
-        """Send (throttled) feedback; return False to cancel the integration."""
+    def progress(self, stage, fraction, sim_time_s, distance_to_go_m):
+        """Send (throttled) feedback; return False to cancel the search or integration."""
         if self._goal.is_cancel_requested or self._stop_plans.is_set():
             return False
-        overall = (self._models.index(model) + fraction) / len(self._models)
-        self._send(model, overall, sim_time_s, distance_to_go_m, force=self._last_sent == 0.0)
+        index = self._stages.index(stage) if stage in self._stages else 0
+        overall = (index + fraction) / len(self._stages)
+        kind, model = {SEARCH_STAGE: (FeedbackStage.ROUTE_SEARCH, self._searched_in),
+                       COMPARISON_STAGE: (FeedbackStage.COMPARISON, self._searched_in)}.get(
+                           stage, (FeedbackStage.FLIGHT, stage))
+        self._send(kind, model, overall, sim_time_s, distance_to_go_m,
+                   force=self._last_sent == 0.0)
         return True
 
     def finish(self, result):
         """Send the final feedback (fraction 1) from the last model's summary."""
         last = result.summaries[-1]
-        self._send(last.earth_model, 1.0, last.flight_time_s, last.arrival_miss_m, force=True)
+        self._send(FeedbackStage.FLIGHT, last.earth_model, 1.0, last.flight_time_s,
+                   last.arrival_miss_m, force=True)
 
-    def _send(self, model, fraction, sim_time_s, distance_to_go_m, force=False):
+    def _send(self, stage, model, fraction, sim_time_s, distance_to_go_m, force=False):
         now = time.monotonic()
         if not force and now - self._last_sent < FEEDBACK_PERIOD_S:
             return
@@ -739,7 +763,7 @@ class _FeedbackReporter:
         self._last_fraction = fraction
         self._last_sent = now
         feedback = PlanRouteAction.Feedback(
-            earth_model=model, fraction_complete=float(fraction),
+            stage=stage, earth_model=model, fraction_complete=float(fraction),
             sim_time_s=float(sim_time_s), distance_to_go_m=float(distance_to_go_m))
         self._goal.publish_feedback(feedback)
 

@@ -604,6 +604,7 @@ def _plan_optimized(request, aircraft, settings, weather, progress, replays):
                       zip(track.latitude_deg[1:-1], track.longitude_deg[1:-1]))
     result = plan(replace(direct, waypoints=waypoints), aircraft, settings, weather, progress,
                   replays)
+
     def comparing(model, fraction, sim_time_s, distance_to_go_m):
         return progress(COMPARISON_STAGE, fraction, sim_time_s, distance_to_go_m)
     great = plan(replace(direct, earth_models=(compared,)), aircraft, settings, weather,

@@ -11,6 +11,7 @@ from cruise_planner_msgs.msg import HeadingProfile
 from cruise_planner_msgs.msg import ModelComparison
 from cruise_planner_msgs.msg import NavLog
 from cruise_planner_msgs.msg import NavLogLeg
+from cruise_planner_msgs.msg import OptimizedRoute
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.msg import Trajectory
 from cruise_planner_msgs.msg import Waypoint
@@ -68,6 +69,7 @@ PLAN_REQUEST = {
     'isa_deviation_k': 'double',
     'origin_id': 'string', 'destination_id': 'string',
     'waypoints': 'sequence<cruise_planner_msgs/Waypoint>',
+    'route_objective': 'string',
 }
 PLAN_RESPONSE = {
     'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
@@ -76,6 +78,7 @@ PLAN_RESPONSE = {
     'comparisons': 'sequence<cruise_planner_msgs/ModelComparison>',
     'planning_time': 'builtin_interfaces/Duration',
     'nav_logs': 'sequence<cruise_planner_msgs/NavLog>',
+    'optimized': 'cruise_planner_msgs/OptimizedRoute',
 }
 WAYPOINT = {'id': 'string', 'position': 'cruise_planner_msgs/GeoPoint', 'altitude_m': 'double',
             'mach': 'double'}
@@ -88,8 +91,14 @@ NAV_LOG_LEG = {
     'mean_wind_component_mps': 'double', 'passed_within_m': 'double',
 }
 NAV_LOG = {**HEADER_FIELDS, 'legs': 'sequence<cruise_planner_msgs/NavLogLeg>'}
+OPTIMIZED_ROUTE = {
+    'route_objective': 'string', 'earth_model': 'string',
+    'waypoints': 'sequence<cruise_planner_msgs/Waypoint>', 'great_circle_time_s': 'double',
+    'great_circle_fuel_kg': 'double', 'saving_s': 'double', 'saving_kg': 'double',
+}
 PLAN_FEEDBACK = {
-    'earth_model': 'string', 'fraction_complete': 'double', 'sim_time_s': 'double',
+    'stage': 'string', 'earth_model': 'string', 'fraction_complete': 'double',
+    'sim_time_s': 'double',
     'distance_to_go_m': 'double',
 }
 AIRCRAFT_TYPE = {
@@ -143,6 +152,7 @@ def fields(msg_type):
     (Waypoint, WAYPOINT),
     (NavLogLeg, NAV_LOG_LEG),
     (NavLog, NAV_LOG),
+    (OptimizedRoute, OPTIMIZED_ROUTE),
 ], ids=lambda v: getattr(v, '__qualname__', None))
 def test_fields_are_the_contract(msg_type, expected):
     assert fields(msg_type) == list(expected.items())
