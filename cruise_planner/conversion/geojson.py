@@ -12,7 +12,13 @@ A plan as GeoJSON (RFC 7946): each model's ground track and the route's points.
   ``ground_distance_m``;
 - one ``Point`` per point of the route (origin, waypoints, destination) with ``name``,
   ``role`` (origin, waypoint, destination), ``index`` and, at a waypoint that changes the
-  level, ``altitude_m`` / ``mach``.
+  level, ``altitude_m`` / ``mach``;
+- for a plan with a route objective (``RoutePlan.optimized``), two more ``LineString``
+  features with a ``track`` property saying which: ``optimal`` (the searched track through
+  its waypoints, with ``objective``, ``flight_time_s`` and ``fuel_burned_kg`` of its flown
+  plan, ``saving_s``, ``saving_kg``) and ``great_circle`` (the great circle between the ends,
+  of the searched model's geometry: the WGS-84 geodesic for rotating_ellipsoid, with the
+  great-circle plan's ``flight_time_s`` and ``fuel_burned_kg``).
 
 Styles ride along as properties that the viewers read and others ignore: simplestyle's
 ``stroke`` / ``stroke-width`` / ``marker-color`` (geojson.io, QGIS's import keeps them as
@@ -21,9 +27,11 @@ is needed to open the file in geojson.io, QGIS or Foxglove.
 """
 
 import json
+import math
 import os
 
 from cruise_planner.conversion.plot_data import MODEL_COLORS
+from cruise_planner.physics import geodesy
 from cruise_planner.physics.route import route_points
 import numpy as np
 
@@ -32,6 +40,10 @@ MAX_TRACK_POINTS = 5000
 #: Decimal places of the coordinates (1e-7 deg is about 1 cm).
 COORDINATE_DECIMALS = 7
 _POINT_COLOR = '#000000'
+#: The optimal track and the great circle beside it.
+OPTIMAL_COLOR, GREAT_CIRCLE_COLOR = '#d62728', '#000000'
+#: Points on the great circle of an optimized plan's feature.
+GREAT_CIRCLE_POINTS = 181
 
 
 def _thinned(count):
@@ -83,7 +95,42 @@ def plan_feature_collection(route_plan) -> dict:
                        round(point.latitude_deg, COORDINATE_DECIMALS)]
         features.append({'type': 'Feature', 'properties': properties,
                          'geometry': {'type': 'Point', 'coordinates': coordinates}})
+    if route_plan.optimized is not None:
+        features.extend(optimized_features(route_plan))
     return {'type': 'FeatureCollection', 'features': features}
+
+
+def great_circle_line_deg(request, earth_model, count=GREAT_CIRCLE_POINTS):
+    """Return (latitudes, longitudes) in deg of the request's ends' great circle (geodesic)."""
+    ends = (request.origin_latitude_deg, request.origin_longitude_deg,
+            request.destination_latitude_deg, request.destination_longitude_deg)
+    if earth_model == 'rotating_ellipsoid':
+        return geodesy.wgs84_geodesic_points_deg(*ends, count)
+    lat, lon = geodesy.great_circle_points(*(math.radians(v) for v in ends), count)
+    return np.degrees(lat), np.degrees(lon)
+
+
+def optimized_features(route_plan) -> list:
+    """Return the ``optimal`` track's and the ``great_circle``'s LineString features."""
+    optimized, request = route_plan.optimized, route_plan.request
+    flown = route_plan.model(optimized.earth_model).summary
+    points = route_points(request)
+    track_lat = [p.latitude_deg for p in points]
+    track_lon = [p.longitude_deg for p in points]
+    gc_lat, gc_lon = great_circle_line_deg(request, optimized.earth_model)
+    common = {'route_id': request.route_id, 'model': optimized.earth_model,
+              'objective': optimized.objective}
+    return [
+        {'type': 'Feature', 'geometry': _track_geometry(track_lat, track_lon), 'properties': {
+            **common, 'track': 'optimal', 'flight_time_s': flown.flight_time_s,
+            'fuel_burned_kg': flown.fuel_burned_kg, 'saving_s': optimized.saving_s,
+            'saving_kg': optimized.saving_kg, 'stroke': OPTIMAL_COLOR, 'stroke-width': 2,
+            'style': {'color': OPTIMAL_COLOR, 'weight': 2}}},
+        {'type': 'Feature', 'geometry': _track_geometry(gc_lat, gc_lon), 'properties': {
+            **common, 'track': 'great_circle', 'flight_time_s': optimized.great_circle_time_s,
+            'fuel_burned_kg': optimized.great_circle_fuel_kg, 'stroke': GREAT_CIRCLE_COLOR,
+            'stroke-width': 2, 'style': {'color': GREAT_CIRCLE_COLOR, 'weight': 2}}},
+    ]
 
 
 def write_geojson(route_plan, path) -> str:
