@@ -14,6 +14,7 @@ through it (``tables[FIELD]``). Nothing here reads files or knows about ROS.
 """
 
 from dataclasses import dataclass
+import functools
 import math
 import time
 from typing import Callable, Mapping, Optional
@@ -50,6 +51,12 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.series import FIGURE_COUNT
+from cruise_planner.physics.series import route_ends_rad
+from cruise_planner.physics.series import SERIES_SIZE
+from cruise_planner.physics.series import SUMMARY_FIGURES
+from cruise_planner.physics.series import summary_figures
+from cruise_planner.physics.series import trajectory_series
 from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
@@ -255,96 +262,48 @@ def build_trajectory(request, times, states, arrays):
     """
     Turn a state history into the published time series (geographic truth for all).
 
-    Cross-track and distance to go are measured against the great circle on the sphere, and
-    for ``rotating_ellipsoid`` against the WGS-84 geodesic (the kernel's geodesic table; the
-    distance to go is then the hypotenuse of the along-track distance left and the
-    cross-track, the geodesic distance to the destination to second order in the offset).
+    The series are those of :func:`series.trajectory_series` (the one computation of the
+    single plan and the batch); each Trajectory field is a row of its array.
     """
-    aux = evaluate_states(states, *arrays)
-    lat = states[:, L.LATITUDE]
-    lon = states[:, L.LONGITUDE]
-    lat1, lon1 = math.radians(request.origin_latitude_deg), math.radians(
-        request.origin_longitude_deg)
-    lat2, lon2 = math.radians(request.destination_latitude_deg), math.radians(
-        request.destination_longitude_deg)
-    east, north = geodesy.azimuthal_equidistant_m(lat, lon, lat1, lon1)
-    if int(arrays[0][L.P_MODEL]) == L.MODEL_ROTATING_ELLIPSOID:
-        cross = aux[:, L.AUX_CROSS_TRACK].copy()
-        to_go = np.hypot(aux[:, L.AUX_TO_GO], cross)
-    else:
-        cross = EARTH_RADIUS_M * geodesy.cross_track_rad(lat, lon, lat1, lon1, lat2, lon2)
-        to_go = EARTH_RADIUS_M * geodesy.central_angle_rad(lat, lon, lat2, lon2)
-    gamma = states[:, L.GAMMA]
-    return Trajectory(
-        time_s=times, latitude_deg=np.degrees(lat),
-        longitude_deg=np.degrees((lon + np.pi) % (2 * np.pi) - np.pi),
-        altitude_m=states[:, L.ALTITUDE].copy(), east_m=east, north_m=north,
-        airspeed_mps=aux[:, L.AUX_AIRSPEED], ground_speed_mps=states[:, L.SPEED] * np.cos(gamma),
-        mach=aux[:, L.AUX_MACH], flight_path_angle_rad=gamma.copy(),
-        course_rad=np.mod(states[:, L.COURSE], 2 * np.pi), heading_rad=aux[:, L.AUX_HEADING],
-        bank_angle_rad=aux[:, L.AUX_BANK], angle_of_attack_rad=aux[:, L.AUX_ALPHA],
-        elevator_rad=aux[:, L.AUX_ELEVATOR], lift_coefficient=aux[:, L.AUX_CL],
-        drag_coefficient=aux[:, L.AUX_CD], thrust_n=aux[:, L.AUX_THRUST],
-        thrust_available_n=aux[:, L.AUX_THRUST_AVAILABLE], fuel_flow_kgps=aux[:, L.AUX_FUEL_FLOW],
-        mass_kg=states[:, L.MASS].copy(), distance_m=states[:, L.DISTANCE].copy(),
-        cross_track_m=cross, distance_to_go_m=to_go,
-        wind_east_mps=aux[:, L.AUX_WIND_EAST], wind_north_mps=aux[:, L.AUX_WIND_NORTH],
-        temperature_k=aux[:, L.AUX_TEMPERATURE],
-        true_airspeed_mps=aux[:, L.AUX_AIRSPEED].copy())
-
-
-def _time_mean_weights(times):
-    # Trapezoid-rule weights w with sum(w * values) = time mean of values over the flight.
-    if times.size < 2 or times[-1] <= times[0]:
-        return np.full(times.size, 1.0 / times.size)
-    steps = np.diff(times)
-    weights = np.zeros(times.size)
-    weights[:-1] += steps
-    weights[1:] += steps
-    return weights / (2.0 * (times[-1] - times[0]))
+    rows = np.empty((SERIES_SIZE, states.shape[0]))
+    trajectory_series(times, states, *arrays, route_ends_rad(request), rows)
+    return Trajectory(**dict(zip(TRAJECTORY_FIELDS, rows)))
 
 
 def route_distances_m(request):
     """Great-circle length on the sphere and WGS-84 geodesic length of the route (m)."""
-    ends = (request.origin_latitude_deg, request.origin_longitude_deg,
-            request.destination_latitude_deg, request.destination_longitude_deg)
+    return _route_distances_m(request.origin_latitude_deg, request.origin_longitude_deg,
+                              request.destination_latitude_deg,
+                              request.destination_longitude_deg)
+
+
+@functools.lru_cache(maxsize=4096)
+def _route_distances_m(*ends):
+    # geographiclib's inverse problem costs ~0.1 ms in Python: a schedule repeats its routes.
     return (float(geodesy.great_circle_distance_m(*ends)),
             geodesy.wgs84_geodesic_distance_m(*ends))
 
 
-def summarize(request, model, trajectory, steps, compute_time_s, distances_m=None):
-    """Summary figures of one model's trajectory."""
-    great_circle_m, geodesic_m = distances_m or route_distances_m(request)
-    t = trajectory.time_s
-    weights = _time_mean_weights(t)
-    mean_bank, mean_cl, mean_cd, mean_airspeed, mean_ground_speed = (np.stack([
-        trajectory.bank_angle_rad, trajectory.lift_coefficient, trajectory.drag_coefficient,
-        trajectory.airspeed_mps, trajectory.ground_speed_mps]) @ weights).tolist()
-    course = trajectory.course_rad
-    mean_wind = float((trajectory.wind_east_mps * np.sin(course)
-                       + trajectory.wind_north_mps * np.cos(course)) @ weights)
+def summary_of_figures(request, model, figures, steps, compute_time_s, distances_m):
+    """Return the Summary of a model given its :func:`series.summary_figures` output."""
+    values = dict(zip(SUMMARY_FIGURES, figures.tolist()))
+    great_circle_m, geodesic_m = distances_m
     return Summary(
         earth_model=model, aircraft=request.aircraft,
         cruise_altitude_m=request.cruise_altitude_m, mach=request.mach,
-        initial_mass_kg=request.mass_kg, flight_time_s=float(t[-1]),
-        fuel_burned_kg=float(trajectory.mass_kg[0] - trajectory.mass_kg[-1]),
-        ground_distance_m=float(trajectory.distance_m[-1]),
-        great_circle_distance_m=great_circle_m, geodesic_distance_m=geodesic_m,
-        arrival_latitude_deg=float(trajectory.latitude_deg[-1]),
-        arrival_longitude_deg=float(trajectory.longitude_deg[-1]),
-        arrival_altitude_m=float(trajectory.altitude_m[-1]),
-        arrival_miss_m=float(trajectory.distance_to_go_m[-1]),
-        max_abs_cross_track_m=float(np.max(np.abs(trajectory.cross_track_m))),
-        mean_bank_angle_rad=mean_bank,
-        max_abs_bank_angle_rad=float(np.max(np.abs(trajectory.bank_angle_rad))),
-        mean_lift_coefficient=mean_cl,
-        mean_drag_coefficient=mean_cd,
-        mean_airspeed_mps=mean_airspeed,
-        mean_ground_speed_mps=mean_ground_speed,
-        mean_true_airspeed_mps=mean_airspeed,
-        mean_wind_component_mps=mean_wind,
-        max_thrust_fraction=float(np.max(trajectory.thrust_n / trajectory.thrust_available_n)),
-        integrator=request.integrator, step_count=int(steps), compute_time_s=compute_time_s)
+        initial_mass_kg=request.mass_kg, great_circle_distance_m=great_circle_m,
+        geodesic_distance_m=geodesic_m, mean_true_airspeed_mps=values['mean_airspeed_mps'],
+        integrator=request.integrator, step_count=int(steps), compute_time_s=compute_time_s,
+        **values)
+
+
+def summarize(request, model, trajectory, steps, compute_time_s, distances_m=None):
+    """Summary figures of one model's trajectory (:func:`series.summary_figures`)."""
+    figures = np.empty(FIGURE_COUNT)
+    summary_figures(np.stack([getattr(trajectory, name) for name in TRAJECTORY_FIELDS]),
+                    figures)
+    return summary_of_figures(request, model, figures, steps, compute_time_s,
+                              distances_m or route_distances_m(request))
 
 
 def _at_fractions(trajectory, fractions):

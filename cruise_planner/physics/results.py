@@ -112,7 +112,8 @@ class Summary:
 
     def as_dict(self):
         """JSON-ready mapping, with the bank angles also in degrees."""
-        data = asdict(self)
+        # Plain values only: no deep copy (dataclasses.asdict) needed; a batch makes many.
+        data = {f.name: getattr(self, f.name) for f in fields(self)}
         data['mean_bank_deg'] = math.degrees(self.mean_bank_angle_rad)
         data['max_abs_bank_deg'] = math.degrees(self.max_abs_bank_angle_rad)
         return data
