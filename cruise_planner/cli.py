@@ -1,10 +1,11 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Command line: ``cruise-planner plan``, ``plot``, ``aircraft`` and ``demo``.
+Command line: ``cruise-planner plan``, ``batch``, ``plot``, ``aircraft`` and ``demo``.
 
-``plan`` plans a route, ``plot`` draws the figures of a plan or a bag, ``aircraft`` lists the
-aircraft types, ``demo`` runs the main job.
+``plan`` plans a route, ``batch`` plans a file of flights on Dask (``cruise_planner.batch``),
+``plot`` draws the figures of a plan or a bag, ``aircraft`` lists the aircraft types, ``demo``
+runs the main job.
 
 ``plan`` uses the defaults of config/planner.yaml and config/routes.yaml for everything not
 given (Zagreb-London, B747, 11000 m, Mach 0.9, flat and rotating_sphere); ``--aircraft``
@@ -127,6 +128,8 @@ def build_parser():
     plan_parser.add_argument('--sample-interval-s', type=float, help='output sample interval, s')
     plan_parser.add_argument('--route-id', default=None, help='name of the route in the output')
     plan_parser.add_argument('--json', action='store_true', help='print one JSON object')
+    add_batch_arguments(commands.add_parser(
+        'batch', help='plan a CSV or Parquet file of flights on Dask, results to Parquet'))
     plot_parser = commands.add_parser('plot', help='draw the figures of a bag or a plan JSON')
     plot_parser.add_argument('source', help='a recorded bag directory or a `plan --json` file')
     plot_parser.add_argument('--out', required=True, help='directory for the PNG figures')
@@ -135,6 +138,41 @@ def build_parser():
     list_parser = commands.add_parser('aircraft', help='list the aircraft types and their data')
     list_parser.add_argument('--json', action='store_true', help='print one JSON list')
     return parser
+
+
+def _positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f'expected a whole number of at least 1, got {text!r}')
+    return value
+
+
+def add_batch_arguments(parser):
+    """Add the options of ``batch`` to its parser."""
+    parser.add_argument('flights', metavar='FLIGHTS',
+                        help='a .csv or .parquet file: flight_id, origin, destination and '
+                             'optionally the options of `plan` as columns')
+    parser.add_argument('--out', required=True, metavar='RESULTS.parquet',
+                        help='results directory (Parquet parts), one row per flight and model')
+    parser.add_argument('--scheduler', metavar='tcp://HOST:PORT',
+                        help='a running Dask scheduler (default: a local cluster)')
+    parser.add_argument('--workers', type=_positive_int, metavar='N',
+                        help='worker processes of the local cluster (default: one per core); '
+                             'with --scheduler, the workers to wait for')
+    parser.add_argument('--chunk-size', type=_positive_int, metavar='N',
+                        help='flights per task (default: up to 1000)')
+    parser.add_argument('--resume', action='store_true',
+                        help='continue RESULTS: plan only the flights not in it')
+
+
+def _run_batch(arguments):
+    from cruise_planner.batch import runner
+    return runner.main(runner.BatchOptions(
+        flights_path=arguments.flights, out=arguments.out, scheduler=arguments.scheduler,
+        workers=arguments.workers, chunk_size=arguments.chunk_size, resume=arguments.resume))
 
 
 def inputs_from_arguments(arguments) -> RequestInputs:
@@ -267,6 +305,8 @@ def main(argv: Optional[List[str]] = None) -> int:
             return _run_plan(arguments)
         if arguments.command == 'aircraft':
             return _run_aircraft(arguments)
+        if arguments.command == 'batch':
+            return _run_batch(arguments)
         return _run_plot(arguments)
     except PlanningError as error:
         print(f'{PROGRAM}: error: {error}', file=sys.stderr)

@@ -1,0 +1,217 @@
+# Copyright 2026 The cruise_planner authors
+# SPDX-License-Identifier: Apache-2.0
+"""
+What a batch worker runs: a chunk of flights planned in one compiled call, as result rows.
+
+:func:`plan_chunk` takes rows of the flights file (``batch.flights``) and gives their result
+rows (``batch.output.SCHEMA``). Each row goes the way of ``cruise-planner plan``: its
+RequestInputs (``flights.request_of_row``) through the CLI's resolver (``resolve_inputs`` with
+the planner's defaults, the fleet and the row's weather file), then the validation
+(``validate_request``). The chunk's valid model plans are packed (``physics.batch.prepare``)
+and planned in one compiled call per weather field (``physics.batch.run_plans``); a flight
+that fails there is planned again by ``physics.plan``, the single-plan path, for the message
+``plan`` prints. A bad row fails alone: every one of its model rows gets ``success`` false and
+that message. Imports no Dask: the runner ships this function to the workers.
+"""
+
+from dataclasses import dataclass
+from dataclasses import field
+import os
+import time
+from typing import Dict, List, Optional, Tuple
+
+from cruise_planner import fleet
+from cruise_planner.batch.flights import ID_COLUMN
+from cruise_planner.batch.flights import parse_models
+from cruise_planner.batch.flights import request_of_row
+from cruise_planner.batch.flights import weather_path
+from cruise_planner.batch.output import SCHEMA
+from cruise_planner.batch.output import SUMMARY_COLUMNS
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.config import load_routes
+from cruise_planner.physics import plan
+from cruise_planner.physics import PlannerSettings
+from cruise_planner.physics import PlanningError
+from cruise_planner.physics import validate_request
+from cruise_planner.physics.batch import BATCH_INTEGRATOR
+from cruise_planner.physics.batch import checked_series_mask
+from cruise_planner.physics.batch import PLANNED
+from cruise_planner.physics.batch import prepare
+from cruise_planner.physics.batch import run_plans
+from cruise_planner.physics.planner import route_distances_m
+from cruise_planner.physics.planner import summary_of_figures
+from cruise_planner.resolver import RequestDefaults
+from cruise_planner.resolver import resolve_inputs
+from cruise_planner.resolver import ResolvedRequest
+import pyarrow as pa
+
+#: Weather fields a worker keeps loaded (a global 0.25 deg field takes hundreds of MB).
+_WEATHER_FIELDS_KEPT = 2
+_weather_fields: Dict[str, Tuple[tuple, object]] = {}
+
+
+@dataclass(frozen=True)
+class BatchContext:
+    """What every chunk of a batch shares: the planner's defaults and settings."""
+
+    defaults: RequestDefaults
+    settings: PlannerSettings
+
+    @classmethod
+    def from_config(cls) -> 'BatchContext':
+        """Return the context of config/planner.yaml and config/routes.yaml (as ``plan``)."""
+        parameters = load_planner_defaults()
+        return cls(RequestDefaults.from_parameters(parameters, load_routes()[0]),
+                   PlannerSettings.from_parameters(parameters))
+
+
+@dataclass
+class ChunkResult:
+    """A chunk's result rows and counts: flights, failed flights, model plans, seconds."""
+
+    table: pa.Table
+    flights: int
+    failed_flights: int
+    plans: int
+    seconds: float
+
+
+@dataclass
+class _Flight:
+    flight_id: str
+    models: Tuple[str, ...] = ()
+    resolved: Optional[ResolvedRequest] = None
+    error: Optional[str] = None
+    # Per model: a Summary (single-plan path) or (figures, steps, seconds) of the kernel.
+    outcomes: List[object] = field(default_factory=list)
+    failed_in_kernel: bool = False
+
+
+def _weather_field(path, weather_id):
+    """Return the WeatherField of a file (read once per version of the file)."""
+    from cruise_planner.weather.reader import read_weather
+    stat = os.stat(path)
+    signature = (stat.st_size, stat.st_mtime_ns, stat.st_ino, weather_id)
+    cached = _weather_fields.get(path)
+    if cached is not None and cached[0] == signature:
+        return cached[1]
+    weather = read_weather(path, name=weather_id)
+    while len(_weather_fields) >= _WEATHER_FIELDS_KEPT:
+        _weather_fields.pop(next(iter(_weather_fields)))
+    _weather_fields[path] = (signature, weather)
+    return weather
+
+
+def _weather_reader(path):
+    def weather_named(weather_id):
+        return _weather_field(path, weather_id)
+    return weather_named
+
+
+def _requested_models(row, defaults):
+    """Return the models a row asks for, for its result rows ('' when unreadable)."""
+    try:
+        return parse_models('earth_models', row.get('earth_models')) or defaults.earth_models
+    except PlanningError:
+        return ('',)
+
+
+def _message(error):
+    return str(error) if isinstance(error, (PlanningError, OSError, ValueError)) else (
+        f'internal error: {type(error).__name__}: {error}')
+
+
+def _single_plan(resolved, settings):
+    route_plan = plan(resolved.request, resolved.aircraft, settings, weather=resolved.weather,
+                      replays=False)
+    return [result.summary for result in route_plan.models]
+
+
+def _resolve(flight, row, context, groups):
+    """Resolve and validate a row; pack its model plans into groups (by weather field)."""
+    resolved = resolve_inputs(request_of_row(row), context.defaults, fleet.aircraft_named,
+                              _weather_reader(weather_path(row)))
+    flight.resolved = resolved
+    request, aircraft = resolved.request, resolved.aircraft
+    flight.models = tuple(request.earth_models)
+    validate_request(request, aircraft, context.settings.max_samples, resolved.weather)
+    if request.integrator != BATCH_INTEGRATOR:
+        flight.outcomes = _single_plan(resolved, context.settings)
+        return
+    checked = checked_series_mask(aircraft)
+    flight.outcomes = [None] * len(flight.models)
+    for index, model in enumerate(flight.models):
+        prepared = prepare(request, aircraft, model, context.settings, resolved.weather,
+                           checked)
+        groups.setdefault(id(prepared.field_table), []).append((flight, index, prepared))
+
+
+def plan_chunk(rows: pa.Table, context: BatchContext) -> ChunkResult:
+    """Plan every row of a chunk; return its result rows (one per flight and model)."""
+    started = time.perf_counter()
+    flights: List[_Flight] = []
+    groups: Dict[int, list] = {}
+    for row in rows.to_pylist():
+        flight = _Flight(str(row[ID_COLUMN]))
+        flights.append(flight)
+        try:
+            _resolve(flight, row, context, groups)
+        except Exception as error:   # a bad row never stops the batch
+            flight.error = _message(error)
+            flight.models = flight.models or _requested_models(row, context.defaults)
+    for group in groups.values():
+        outcome = run_plans([prepared for _, _, prepared in group], context.settings)
+        share_s = outcome.seconds / len(group)
+        for position, (flight, index, _) in enumerate(group):
+            if outcome.status[position] == PLANNED:
+                flight.outcomes[index] = (outcome.figures[position],
+                                          int(outcome.steps[position]), share_s)
+            else:
+                flight.failed_in_kernel = True
+    for flight in flights:
+        if flight.failed_in_kernel and flight.error is None:
+            # The single-plan path says why (and is the one reference if it does not fail).
+            try:
+                flight.outcomes = _single_plan(flight.resolved, context.settings)
+            except Exception as error:
+                flight.error = _message(error)
+    return _result(flights, time.perf_counter() - started)
+
+
+def _result(flights, seconds):
+    columns = {name: [] for name in SCHEMA.names}
+    failed = plans = 0
+    for flight in flights:
+        failed += flight.error is not None
+        for index, model in enumerate(flight.models):
+            columns['flight_id'].append(flight.flight_id)
+            columns['earth_model'].append(model)
+            columns['success'].append(flight.error is None)
+            columns['error'].append(flight.error)
+            if flight.error is not None:
+                for name in SUMMARY_COLUMNS:
+                    columns[name].append(None)
+                continue
+            plans += 1
+            summary = flight.outcomes[index]
+            if isinstance(summary, tuple):
+                figures, steps, share_s = summary
+                request = flight.resolved.request
+                summary = summary_of_figures(request, model, figures, steps, share_s,
+                                             route_distances_m(request))
+            values = summary.as_dict()
+            for name in SUMMARY_COLUMNS:
+                columns[name].append(values[name])
+    return ChunkResult(pa.Table.from_pydict(columns, schema=SCHEMA), len(flights), failed,
+                       plans, seconds)
+
+
+def warm_up(context: BatchContext) -> float:
+    """Plan one flight with every Earth model (loads the compiled kernels); return seconds."""
+    from cruise_planner.physics.layout import MODEL_NAMES
+    started = time.perf_counter()
+    origin, destination = context.defaults.origin_deg, context.defaults.destination_deg
+    plan_chunk(pa.table({ID_COLUMN: ['warm-up'], 'origin': [f'{origin[0]},{origin[1]}'],
+                         'destination': [f'{destination[0]},{destination[1]}'],
+                         'earth_models': [','.join(MODEL_NAMES)]}), context)
+    return time.perf_counter() - started
