@@ -32,13 +32,13 @@ from cruise_planner.physics.planner import kernel_parameters
 from cruise_planner.physics.planner import PlannerSettings
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.series import F_MAX_THRUST_FRACTION
 from cruise_planner.physics.series import FIGURE_COUNT
 from cruise_planner.physics.series import route_ends_rad
+from cruise_planner.physics.series import S_MASS
 from cruise_planner.physics.series import SERIES_SIZE
 from cruise_planner.physics.series import summary_figures
 from cruise_planner.physics.series import trajectory_series
-from cruise_planner.physics.series import F_MAX_THRUST_FRACTION
-from cruise_planner.physics.series import S_MASS
 from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
