@@ -11,9 +11,13 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
 - :mod:`~cruise_planner.testing.client`: a PlanRoute client (service and action) with the one
   handshake;
 - :mod:`~cruise_planner.testing.load_clients`: load-test clients in spawned processes;
+- :mod:`~cruise_planner.testing.dask_cluster`: a Dask scheduler and workers as processes on
+  127.0.0.1 (batch tests and benchmarks);
+- :mod:`~cruise_planner.testing.flights`: flights files of random routes for the batch;
 - :mod:`~cruise_planner.testing.reference`: independent reference formulas (haversine);
 - :mod:`~cruise_planner.testing.modules`: import a helper module beside a test file.
 
-Importing this package, ``domains``, ``environment``, ``processes``, ``reference`` or ``modules``
-loads no ROS library; ``client`` imports rclpy and the messages.
+Importing this package, ``domains``, ``environment``, ``processes``, ``reference``, ``modules``,
+``dask_cluster`` or ``flights`` loads no ROS library; ``client`` imports rclpy and the
+messages.
 """
