@@ -127,9 +127,9 @@ def _single_plan(resolved, settings):
     return [result.summary for result in route_plan.models]
 
 
-def _resolve(flight, row, context, groups):
+def _resolve(flight, row, context, aircraft_named, groups):
     """Resolve and validate a row; pack its model plans into groups (by weather field)."""
-    resolved = resolve_inputs(request_of_row(row), context.defaults, fleet.aircraft_named,
+    resolved = resolve_inputs(request_of_row(row), context.defaults, aircraft_named,
                               _weather_reader(weather_path(row)))
     flight.resolved = resolved
     request, aircraft = resolved.request, resolved.aircraft
@@ -151,11 +151,13 @@ def plan_chunk(rows: pa.Table, context: BatchContext) -> ChunkResult:
     started = time.perf_counter()
     flights: List[_Flight] = []
     groups: Dict[int, list] = {}
+    # fleet.aircraft_named, with the default fleet found once per chunk, not per row.
+    aircraft_named = fleet.fleet().aircraft_named
     for row in rows.to_pylist():
         flight = _Flight(str(row[ID_COLUMN]))
         flights.append(flight)
         try:
-            _resolve(flight, row, context, groups)
+            _resolve(flight, row, context, aircraft_named, groups)
         except Exception as error:   # a bad row never stops the batch
             flight.error = _message(error)
             flight.models = flight.models or _requested_models(row, context.defaults)
