@@ -218,6 +218,11 @@ TARGETS = {
     '9': ('plan with an OpenAP type / the B747, same run (worst type)', '<=', 1.3, 'x'),
     '10a': ('plan through a weather field / same plan in a constant wind', '<=', 2.0, 'x'),
     '10b': ('loads of a 0.25 deg global field in 20 requests', '<=', 1.0, ''),
+    '11a': ('batch on Dask, rotating_sphere, 2 workers, planning phase', '>=', 2000.0,
+            'plans/s'),
+    '11b': ('peak RSS of a 100 000-flight batch, both models, all processes', '<=', 2048.0,
+            'MB'),
+    '11c': ('batch on Dask, 2 workers / 1 worker', '>=', 1.8, 'x'),
 }
 
 

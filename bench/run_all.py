@@ -20,7 +20,7 @@ import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
-           'bench_earth_models', 'bench_aircraft', 'bench_weather')
+           'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_batch_dask')
 
 
 def machine():
@@ -184,6 +184,21 @@ def table_rows(r):
     single('10', f'  loads in {g["requests"]} cached requests', g['loads'], '')
     single('10', '  first request (reads the file)', g['first_request_s'], 's')
     figure('10', '  later requests (cached field)', g['cached_request_ms'], 'ms')
+    k = r['bench_batch_dask']
+    t = k['throughput']
+    figure('11', f'batch {t["flights"]:,} flights, {t["model"]}, 2 workers',
+           t['plans_per_s_2_workers'], 'plans/s')
+    figure('11', '  the same, 1 worker', t['plans_per_s_1_worker'], 'plans/s')
+    single('11', '  2 workers / 1 worker', k['scaling_1_to_2'], 'x')
+    figure('11', '  CPU cores the workers got, 2 workers', t['worker_cores_2_workers'], '')
+    figure('11', '  CPU cores the workers got, 1 worker', t['worker_cores_1_worker'], '')
+    figure('11', '  CPU cores of the client (scheduler in it)', t['client_cores_2_workers'], '')
+    figure('11', '  plans per second of worker CPU', t['plans_per_worker_cpu_s'], 'plans/s')
+    figure('11', '  cluster start and warm-up, 2 workers', t['start_s_2_workers'], 's')
+    for count, entry in k['memory'].items():
+        single('11', f'peak RSS, all processes, {int(count):,} flights x 2 models',
+               entry['peak_rss_mb'], 'MB')
+    single('11', '  growth of the peak with the batch size', k['peak_rss_growth_pct'], '%')
     return rows
 
 
@@ -202,6 +217,9 @@ def target_values(r):
         '9': r['bench_aircraft']['worst_ratio'],
         '10a': r['bench_weather']['jet_stream']['plan_ratio'],
         '10b': r['bench_weather']['global']['loads'],
+        '11a': r['bench_batch_dask']['throughput']['plans_per_s_2_workers']['median'],
+        '11b': r['bench_batch_dask']['peak_rss_mb'],
+        '11c': r['bench_batch_dask']['scaling_1_to_2'],
     }
 
 
@@ -229,7 +247,7 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '5': [('bench_scaling', 'profile_shortest'), ('bench_scaling', 'profile_longest')],
             '6': [('bench_batch', 'profile')],
             '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
-            '10a': [('bench_weather', 'profile')]}
+            '10a': [('bench_weather', 'profile')], '11a': [('bench_batch_dask', 'profile')]}
 
 
 def main():
