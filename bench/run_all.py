@@ -20,7 +20,8 @@ import benchlib
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
-           'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_batch_dask')
+           'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
+           'bench_batch_dask')
 
 
 def machine():
@@ -184,6 +185,13 @@ def table_rows(r):
     single('10', f'  loads in {g["requests"]} cached requests', g['loads'], '')
     single('10', '  first request (reads the file)', g['first_request_s'], 's')
     figure('10', '  later requests (cached field)', g['cached_request_ms'], 'ms')
+    life = r['bench_lifecycle']
+    for name, stats in life['transition_ms'].items():
+        figure('L', f'managed planner: {name} (change_state round trip)', stats, 'ms')
+    figure('L', 'full planner: goal rejected (goal response)', life['goal_rejected_ms'], 'ms')
+    figure('L', 'full planner: BUSY service answer', life['busy_answer_ms'], 'ms')
+    single('L', 'deactivate while a plan runs (waits for it)',
+           life['deactivate_with_a_running_plan_s'], 's')
     k = r['bench_batch_dask']
     t = k['throughput']
     figure('11', f'batch {t["flights"]:,} flights, {t["model"]}, 2 workers',

@@ -9,7 +9,9 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
 - :mod:`~cruise_planner.testing.processes`: a node process (start a console script, wait
   until ready, stop by signal, exit code, its log);
 - :mod:`~cruise_planner.testing.client`: a PlanRoute client (service and action) with the one
-  handshake;
+  handshake, and the lifecycle calls (change_state, get_state) of a managed planner;
+- :mod:`~cruise_planner.testing.diagnostics`: a /diagnostics subscriber (statuses by name, with
+  their stamps);
 - :mod:`~cruise_planner.testing.load_clients`: load-test clients in spawned processes;
 - :mod:`~cruise_planner.testing.dask_cluster`: a Dask scheduler and workers as processes on
   127.0.0.1 (batch tests and benchmarks);
@@ -18,6 +20,6 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
 - :mod:`~cruise_planner.testing.modules`: import a helper module beside a test file.
 
 Importing this package, ``domains``, ``environment``, ``processes``, ``reference``, ``modules``,
-``dask_cluster`` or ``flights`` loads no ROS library; ``client`` imports rclpy and the
-messages.
+``dask_cluster`` or ``flights`` loads no ROS library; ``client`` and ``diagnostics`` import
+rclpy and the messages.
 """

@@ -13,7 +13,7 @@ from cruise_planner.physics import (
     plan, PlannerSettings, PlanningError, RouteRequest, TRAJECTORY_FIELDS)
 from cruise_planner.physics.errors import Canceled, Infeasible, InvalidRequest
 from cruise_planner.physics.results import Trajectory as PhysicsTrajectory
-from cruise_planner.resolver import RequestDefaults, resolve_request
+from cruise_planner.resolver import RequestDefaults, resolve_inputs
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import HeadingProfile, RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
@@ -30,7 +30,7 @@ DEFAULTS = RequestDefaults(
 
 def resolved(message, b747):
     """Resolve a request message against DEFAULTS, as the node does."""
-    return resolve_request(convert.to_inputs(message), DEFAULTS, lambda name: b747)[0]
+    return resolve_inputs(convert.to_inputs(message), DEFAULTS, lambda name: b747).request
 
 
 @pytest.fixture(scope='module')
@@ -91,10 +91,10 @@ def test_aircraft_name_defaults_only_when_empty():
     assert convert.to_inputs(PlanRoute.Request()).aircraft is None
     assert convert.to_inputs(PlanRoute.Request(aircraft='x')).aircraft == 'x'
     named = []
-    resolve_request(convert.to_inputs(PlanRoute.Request(aircraft='x')), DEFAULTS,
-                    lambda name: named.append(name) or load_aircraft('b747'))
-    resolve_request(convert.to_inputs(PlanRoute.Request()), DEFAULTS,
-                    lambda name: named.append(name) or load_aircraft('b747'))
+    resolve_inputs(convert.to_inputs(PlanRoute.Request(aircraft='x')), DEFAULTS,
+                   lambda name: named.append(name) or load_aircraft('b747'))
+    resolve_inputs(convert.to_inputs(PlanRoute.Request()), DEFAULTS,
+                   lambda name: named.append(name) or load_aircraft('b747'))
     assert named == ['x', 'b747']
 
 
@@ -142,8 +142,21 @@ def test_summary_message_has_every_summary_figure(zagreb_london_plan):
     assert (msg.arrival.latitude, msg.arrival.longitude, msg.arrival.altitude) == (
         summary.arrival_latitude_deg, summary.arrival_longitude_deg, summary.arrival_altitude_m)
     for name in RouteSummary.get_fields_and_field_types():
-        if name not in ('header', 'route_id', 'arrival'):
+        if name not in ('header', 'route_id', 'arrival', 'planning_time'):
             assert getattr(msg, name) == getattr(summary, name), name
+    # planning_time is compute_time_s to the nanosecond.
+    nanoseconds = msg.planning_time.sec * 10**9 + msg.planning_time.nanosec
+    assert msg.planning_time.nanosec < 10**9
+    assert abs(nanoseconds - summary.compute_time_s * 1e9) <= 0.5 + 1e-6 * summary.compute_time_s
+
+
+@pytest.mark.parametrize('seconds, sec, nanosec', [
+    (0.0, 0, 0), (1.5, 1, 500_000_000), (2.000000001, 2, 1), (0.9999999996, 1, 0),
+    (12345.678901234, 12345, 678_901_234), (-0.25, 0, 0)])
+def test_duration_message_of_seconds(seconds, sec, nanosec):
+    duration = convert.duration_msg(seconds)
+    assert (duration.sec, duration.nanosec) == (sec, nanosec)
+    assert convert.duration_ns(duration) == sec * 10**9 + nanosec
 
 
 def test_result_holds_models_in_request_order(zagreb_london_plan):
