@@ -194,7 +194,8 @@ def _format_of(path):
 
 
 def _csv_header(path):
-    with open(path, newline='', encoding='utf-8') as stream:
+    # utf-8-sig: a spreadsheet's CSV may start with a byte-order mark (pyarrow skips it too).
+    with open(path, newline='', encoding='utf-8-sig') as stream:
         try:
             return tuple(next(csv.reader(stream)))
         except StopIteration:

@@ -239,3 +239,12 @@ def test_chunks_are_full_and_skip_the_done_ids(tmp_path):
 def test_every_optional_column_is_a_cli_option():
     # The batch's columns are the CLI's options: each has its `plan` option here.
     assert set(batch_flights.OPTION_COLUMNS) | {'origin', 'destination'} == set(CLI_OPTIONS)
+
+
+def test_a_spreadsheet_csv_with_a_byte_order_mark_is_read(tmp_path):
+    path = tmp_path / 'excel.csv'
+    path.write_bytes(b'\xef\xbb\xbfflight_id,origin,destination\r\nA,"45.7,16.0","51.4,-0.4"\r\n')
+    flights = check_flights_file(str(path))
+    assert flights.columns == ('flight_id', 'origin', 'destination')
+    assert next(read_chunks(flights, 10)).to_pylist() == [
+        {'flight_id': 'A', 'origin': '45.7,16.0', 'destination': '51.4,-0.4'}]
