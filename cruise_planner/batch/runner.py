@@ -137,10 +137,12 @@ def _client(options):
         finally:
             client.close()
         return
+    # The workers' own logs stay quiet: a heartbeat racing the scheduler's close logs an
+    # error with a traceback; what matters reaches the client (task errors, a lost worker).
     with _signal_ignored(signal.SIGINT):
         cluster = LocalCluster(n_workers=options.workers or os.cpu_count() or 1,
                                threads_per_worker=1, processes=True, host='127.0.0.1',
-                               dashboard_address=None, silence_logs=logging.ERROR)
+                               dashboard_address=None, silence_logs=logging.CRITICAL)
     try:
         client = Client(cluster)
         try:
