@@ -19,7 +19,7 @@ continues its bag: new splits after the earlier ones, which are never rewritten.
 Contract:
 
 - One plan (the messages of one header stamp) goes into one split, written once a message of
-  a newer plan arrives, else ``GROUP_LINGER_S`` after its first message; when the writer lags
+  a newer plan arrives, else ``GROUP_LINGER_S`` after its latest message; when the writer lags
   behind, every complete plan queued goes into one split.
 - Callbacks only queue the bytes; one writer thread writes. A SIGKILL loses at most the plan
   being received (and the split being written at that instant); every split listed before
@@ -70,8 +70,10 @@ TOPIC_TYPES = {
             msgtype)
     for short, msgtype in interface.RECORDABLE_TOPICS.items()}
 SUBSCRIPTION_DEPTH = interface.PLAN_SUBSCRIPTION_DEPTH
-# Time the writer waits after the first queued message, so one plan lands in one split [s].
-GROUP_LINGER_S = 0.05
+# Quiet time after a plan's latest message before the writer takes the plan as complete [s]:
+# a late-joining logger receives each topic's transient-local history when that topic is
+# matched, and on a loaded machine those arrivals spread over tens of milliseconds.
+GROUP_LINGER_S = 0.25
 # Retry interval of a split that could not be written (disk or permission error) [s].
 RETRY_INTERVAL_S = 1.0
 # Largest amount of unwritten message data kept for retrying [bytes].
@@ -327,7 +329,7 @@ class CruiseLogger(Node):
         A group is one plan (the queued messages with its header stamp). A plan is taken as
         complete once a message of a newer plan has arrived; then every complete plan queued
         is written together (one split per plan normally, larger splits when the writer lags
-        behind). The newest plan is written when its first message is GROUP_LINGER_S old, or
+        behind). The newest plan is written when its latest message is GROUP_LINGER_S old, or
         at close.
         """
         while True:
@@ -336,12 +338,13 @@ class CruiseLogger(Node):
                     return None
                 self._lock.wait()
                 continue
-            first_index = {}
+            first_index, last_index = {}, {}
             for index, message in enumerate(self._queue):
                 first_index.setdefault(message[4], index)
+                last_index[message[4]] = index
             newest = max(first_index, key=first_index.get)
             complete = [m for m in self._queue if m[4] != newest]
-            age_s = time.monotonic() - self._queue[first_index[newest]][5]
+            age_s = time.monotonic() - self._queue[last_index[newest]][5]
             if complete and not self._stopping:
                 group = complete
             elif self._stopping or age_s >= GROUP_LINGER_S:

@@ -110,14 +110,14 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
     client.plan()
     for round_ in range(2):
         on_disk = lf.recorded_count(output_dir)
-        kept = 6 * min(len(_plans(client)), HISTORY_PLANS)
+        kept = lf.PER_PLAN * min(len(_plans(client)), HISTORY_PLANS)
         logger = _start_logger(procs, output_dir, f'logger{round_}')
         # The kept plans on disk also show that the logger is matched (discovery takes 1-3 s).
         lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept, 20.0,
                     message='the kept plans recorded on start')
         for _ in range(3):
             client.plan()
-            time.sleep(0.1)        # a gap between plans (longer than GROUP_LINGER_S)
+            time.sleep(0.1)        # plans 0.1 s apart: the newer one completes the older
         # Under load the writer may lag behind a plan every 0.1 s (that is a burst, whose bound
         # is weaker: module docstring); the claim here is about plans recorded before the kill.
         lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept + lf.PER_PLAN * 3,

@@ -192,6 +192,11 @@ def test_action_feedback_grows_and_result_equals_service(client):
     status, result = run_goal(client, goal, feedback)
     assert status == GoalStatus.STATUS_SUCCEEDED
     assert result.success, result.message
+    # The feedback topic and the result service are separate channels: the final feedback
+    # (sent before the result) may still be on its way when the result arrives.
+    deadline = time.monotonic() + 5.0
+    while feedback[-1][1].fraction_complete < 1.0 and time.monotonic() < deadline:
+        time.sleep(0.01)
     assert len(feedback) >= 3, len(feedback)
     fractions = [f.fraction_complete for _, f in feedback]
     assert all(b >= a for a, b in zip(fractions, fractions[1:])), fractions
