@@ -8,10 +8,13 @@ from pathlib import Path
 import subprocess
 import time
 
+import airportsdata
 from cruise_planner import fleet
 from cruise_planner import plots
 from cruise_planner.config import load_planner_defaults, load_routes
+from cruise_planner.conversion.nav_log_table import format_nav_log
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.physics.request import Waypoint
 from cruise_planner.recording.bag_reader import read_plan_messages
 from cruise_planner.testing.environment import console_script
 from cruise_planner.weather.reader import read_weather
@@ -37,8 +40,13 @@ AIRCRAFT = ('b747', 'b744', 'a359')
 HEATHROW_DEG, KENNEDY_DEG = (51.4700, -0.4543), (40.6413, -73.7781)
 ROUTES = {'zagreb_london': None, 'london_new_york': (HEATHROW_DEG, KENNEDY_DEG)}
 AIRCRAFT_CASES = {f'{a}_{r}': (a, r) for r in ROUTES for a in AIRCRAFT}
+#: The route case: airports by code, two waypoints, a step climb to 12000 m at the second.
+ROUTE_CASE = 'zagreb_london_via_vienna_frankfurt'
+ROUTE_CODES = ('LDZA', 'LOWW', 'EDDF', 'EGLL')
+STEP_CLIMB_M = {'EDDF': 12000.0}
+ROUTE_MODELS = ('rotating_sphere', 'rotating_ellipsoid')
 ALL_CASES = {**{c: MODELS for c in EARTH_MODEL_CASES},
-             **{c: ('rotating_ellipsoid',) for c in AIRCRAFT_CASES}}
+             **{c: ('rotating_ellipsoid',) for c in AIRCRAFT_CASES}, ROUTE_CASE: ROUTE_MODELS}
 #: Summary fields that depend on the run, not on the request.
 RUN_DEPENDENT = ('compute_time_s', 'planning_time', 'header')
 
@@ -78,8 +86,8 @@ def test_demo_runs_and_prints_the_summary(demo_run):
 @pytest.mark.timeout(120)
 def test_every_figure_file(demo_run):
     out_dir, _, _ = demo_run
-    expected = sorted([prefix + name for prefix, _ in EARTH_MODEL_CASES.values()
-                       for name in plots.FIGURE_NAMES]
+    expected = sorted([prefix + name for prefix in [p for p, _ in EARTH_MODEL_CASES.values()]
+                       + ['route_'] for name in plots.FIGURE_NAMES]
                       + [plots.REPLAY_FIGURE_NAME, f'london_new_york_{plots.REPLAY_FIGURE_NAME}'])
     assert sorted(p.name for p in (out_dir / 'figures').iterdir()) == expected
     for name in expected:
@@ -108,7 +116,7 @@ def test_summary_equals_the_service_response(demo_run):
                     assert entry[key] == value, (route_id, key)
             assert entry['route_id'] == route_id
         assert [(c['reference_model'], c['other_model']) for c in response['comparisons']] == \
-            (list(ALL_PAIRS) if models == MODELS else [])
+            [(a, b) for i, a in enumerate(models) for b in models[i + 1:]]
         assert len(case['comparisons']) == len(response['comparisons'])
         for mine, theirs in zip(case['comparisons'], response['comparisons']):
             for key, value in theirs.items():
@@ -141,8 +149,16 @@ def _independent_plan(route_id, replays=False, out_dir=None):
     elif route_id in AIRCRAFT_CASES:
         aircraft_name, route = AIRCRAFT_CASES[route_id]
         ends, models = ROUTES[route] or ends, ALL_CASES[route_id]
-    else:
+    elif route_id != ROUTE_CASE:
         ends = ROUTES[route_id] or ends        # a replay route: every model
+    waypoints = ()
+    if route_id == ROUTE_CASE:
+        # The airports' reference points straight from airportsdata's ICAO table.
+        table = airportsdata.load('ICAO')
+        points = [(code, table[code]['lat'], table[code]['lon']) for code in ROUTE_CODES]
+        ends, models = (points[0][1:], points[-1][1:]), ROUTE_MODELS
+        waypoints = tuple(Waypoint(code, lat, lon, altitude_m=STEP_CLIMB_M.get(code))
+                          for code, lat, lon in points[1:-1])
     aircraft = fleet.aircraft_named(aircraft_name)
     # The seed's B747 flies the configured cruise; another type its own typical cruise.
     own = aircraft.name != defaults['default_aircraft']
@@ -156,7 +172,10 @@ def _independent_plan(route_id, replays=False, out_dir=None):
         aircraft.reference_mass_kg, aircraft.name, models, SAMPLE_INTERVAL_S,
         defaults['default_integrator'], wind_east_mps=wind, route_id=route_id,
         weather_id=WEATHER_FILE if weather else '',
-        departure_unix_time_s=weather.first_unix_time_s if weather else None)
+        departure_unix_time_s=weather.first_unix_time_s if weather else None,
+        waypoints=waypoints,
+        **({'origin_name': ROUTE_CODES[0], 'destination_name': ROUTE_CODES[-1]}
+           if waypoints else {}))
     return plan(request, aircraft, PlannerSettings.from_parameters(defaults), weather=weather,
                 replays=replays)
 
@@ -221,7 +240,9 @@ def test_printed_pairs_equal_an_independent_physics_plan(demo_run):
         assert float(row[2]) < 1.0 and float(row[4]) > 0.1 and float(row[1]) > 0.0, row
     assert _printed_rows(completed.stdout, 'sphere - flat') == []
     for model in MODELS:
-        assert len(_printed_rows(completed.stdout, model)) == len(EARTH_MODEL_CASES) + 1  # + air
+        # One row per Earth-model case, one in the air's table, one in the route's.
+        assert len(_printed_rows(completed.stdout, model)) == (
+            len(EARTH_MODEL_CASES) + 1 + (model in ROUTE_MODELS)), model
 
 
 @pytest.mark.timeout(120)
@@ -258,6 +279,30 @@ def test_printed_aircraft_rows_equal_an_independent_physics_plan(demo_run):
         summary = _independent_plan(route_id).model('rotating_ellipsoid').summary
         assert rows[0][5] == f'{summary.flight_time_s / 60:.1f}', route_id
         assert rows[0][6] == f'{summary.fuel_burned_kg:.0f}', route_id
+
+
+@pytest.mark.timeout(120)
+def test_route_nav_log_is_printed_and_equals_an_independent_physics_plan(demo_run):
+    """The route case: one nav-log row per leg, the step climb on the last, the plan's numbers."""
+    out_dir, completed, _ = demo_run
+    summary = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))
+    expected = _independent_plan(ROUTE_CASE)
+    for result in expected.models:
+        legs = summary['cases'][ROUTE_CASE]['nav_logs'][result.earth_model]
+        assert [(leg['from'], leg['to']) for leg in legs] == list(
+            zip(ROUTE_CODES[:-1], ROUTE_CODES[1:]))
+        assert [leg['altitude_m'] for leg in legs] == [11000.0, 11000.0, 12000.0]
+        for leg, entry in zip(legs, result.nav_log):
+            for key, value in entry.as_dict().items():
+                assert leg[key] == (value if isinstance(value, str) else pytest.approx(
+                    value, rel=1e-12, abs=1e-9)), (result.earth_model, key)
+        # The log adds up to the summary: the last leg's elapsed time and total fuel.
+        assert legs[-1]['elapsed_s'] == pytest.approx(result.summary.flight_time_s, rel=1e-12)
+        assert legs[-1]['fuel_total_kg'] == pytest.approx(result.summary.fuel_burned_kg,
+                                                          rel=1e-12)
+        assert format_nav_log(result.nav_log) in completed.stdout
+    figures = {Path(p).name for p in summary['files']['figures']}
+    assert {'route_ground_track.png', 'route_overview.png'} <= figures
 
 
 @pytest.mark.timeout(120)

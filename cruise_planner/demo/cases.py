@@ -18,6 +18,9 @@ the node's defaults (Zagreb-London, B747, 11000 m, Mach 0.9). Three groups:
 - ``aircraft``: the seed's B747 beside two OpenAP types on Zagreb-London and across the
   Atlantic, on the most complete model (rotating WGS-84 ellipsoid), each at its own typical
   cruise.
+- ``route``: a real route by airport codes, Zagreb (LDZA) via Vienna (LOWW) and Frankfurt
+  (EDDF), with a step climb to 12000 m at Frankfurt, to London Heathrow (EGLL): fly-by legs
+  on the rotating sphere and the rotating WGS-84 ellipsoid, and a navigation log per leg.
 - replays (in process, not through the service, which has no replays): each simpler model's
   Zagreb-London and London-New York plan flown open loop in the rotating-ellipsoid world.
 """
@@ -71,6 +74,8 @@ class Case:
     models: Tuple[str, ...] = MODELS
     #: File-name prefix of the case's figures; None: the case draws none.
     figure_prefix: Optional[str] = None
+    #: The route's waypoints, in order: (id, new cruise altitude [m], 0 keeping the level).
+    waypoints: Tuple[Tuple[str, float], ...] = ()
 
     def wind_mps(self):
         """Return the case's (east, north) wind, m/s."""
@@ -80,6 +85,10 @@ class Case:
 
 EARTH_MODEL_GROUP = 'earth models'
 AIRCRAFT_GROUP = 'aircraft'
+ROUTE_GROUP = 'route'
+ROUTE_CASE = 'zagreb_london_via_vienna_frankfurt'
+#: The route case's models: the rotating sphere and the rotating WGS-84 ellipsoid.
+ROUTE_MODELS = ('rotating_sphere', 'rotating_ellipsoid')
 CALM_CASE = 'zagreb_london'
 WIND_CASE = 'zagreb_london_wind'
 WEATHER_CASE = 'zagreb_london_jet_stream'
@@ -93,7 +102,11 @@ CASES = (
 ) + tuple(
     Case(f'{aircraft}_{route}', AIRCRAFT_GROUP, {'aircraft': aircraft, **fields},
          (FLEET_MODEL,))
-    for route, fields in ROUTES.items() for aircraft in FLEET)
+    for route, fields in ROUTES.items() for aircraft in FLEET) + (
+    Case(ROUTE_CASE, ROUTE_GROUP, {'origin_id': 'LDZA', 'destination_id': 'EGLL'},
+         ROUTE_MODELS, figure_prefix='route_',
+         waypoints=(('LOWW', 0.0), ('EDDF', 12000.0))),
+)
 
 
 def cases_of(group):

@@ -7,7 +7,8 @@ Every model of each Earth-model case's response, and the replays of each route i
 rotating-ellipsoid world.
 
 The great circle is drawn between the ends of the configured route the plan flew: the
-requests leave origin and destination at zero, so the node plans its ``default_route``. The
+requests leave origin and destination at zero, so the node plans its ``default_route``; the
+route case draws its points (airports, waypoints) from its navigation log. The
 ends reconstructed from the response's trajectories (``plot_data.route_from_trajectories``)
 must lie within 1 km of a route of config/routes.yaml (``plot_data.with_place_names``); that
 route's ends and names are drawn.
@@ -39,6 +40,15 @@ def route_ends(response):
                                known.name, known.origin.name, known.destination.name)
 
 
+def route_of(response, case):
+    """Return the RouteEnds a case's figures draw: its waypoints from the nav log, if any."""
+    from cruise_planner.conversion import plot_data
+    if case.waypoints:
+        return plot_data.route_from_nav_log(
+            plot_data.nav_log_from_message(response.nav_logs[0]), case.route_id)
+    return route_ends(response)
+
+
 def figure_title(response, case):
     """Title suffix of a case's figures: route, aircraft, altitude, Mach, wind."""
     summary = response.summaries[0]
@@ -65,7 +75,7 @@ def draw(responses, replays, figure_dir):
             continue
         response = responses[case.route_id]
         files += plots.draw_all(plot_models(response), str(figure_dir), case.figure_prefix,
-                                route_ends(response), figure_title(response, case))
+                                route_of(response, case), figure_title(response, case))
     for route, route_plan in replays.items():
         files.append(plots.draw_replays(route_plan, str(figure_dir), prefix=replay_prefix(route),
                                         title=f'{route}, {route_plan.request.aircraft.upper()}'))

@@ -129,10 +129,13 @@ def wait_ready(client, processes, tick):
 def plan(client, case, sample_interval_s):
     """Call the service for a case: its fields and models, all else the node's defaults."""
     from cruise_planner.conversion.messages import message_with
+    from cruise_planner_msgs.msg import Waypoint
     from cruise_planner_msgs.srv import PlanRoute
     request = message_with(PlanRoute.Request, {
         **case.fields, 'route_id': case.route_id, 'earth_models': list(case.models),
-        'sample_interval_s': float(sample_interval_s)})
+        'sample_interval_s': float(sample_interval_s),
+        'waypoints': [Waypoint(id=name, altitude_m=float(altitude_m))
+                      for name, altitude_m in case.waypoints]})
     response = client.call(request, CALL_TIMEOUT_S)
     if not response.success:
         raise DemoError(f'{client.service.srv_name} refused {case.route_id}: error_code '
@@ -144,6 +147,10 @@ def describe(case):
     """Return a short description of a case's request fields, for the progress line."""
     east, north = case.wind_mps()
     parts = [f'aircraft {case.fields["aircraft"]}'] if 'aircraft' in case.fields else []
+    if 'origin_id' in case.fields:
+        parts.append(' via '.join([case.fields['origin_id']] + [
+            name + (f' (to {altitude_m:g} m)' if altitude_m else '')
+            for name, altitude_m in case.waypoints]) + f' to {case.fields["destination_id"]}')
     if 'origin.latitude' in case.fields:
         parts.append(f'({case.fields["origin.latitude"]:g}, {case.fields["origin.longitude"]:g})'
                      f' to ({case.fields["destination.latitude"]:g}, '

@@ -5,17 +5,18 @@ The demo's summary: the content of ``summary.json`` and the tables of ``summary.
 
 summary.json holds every number unchanged from the responses (all compared pairs) and from
 the in-process replays; summary.md has per Earth-model case a table of the models and one of
-the pairs of ``cases.SHOWN_PAIRS``, the wind's effect, a table of the aircraft cases and one
-of the replays.
+the pairs of ``cases.SHOWN_PAIRS``, the wind's effect, a table of the aircraft cases, the
+route case's models and navigation log per leg, and a table of the replays.
 """
 
 import array
 import math
 import os
 
+from cruise_planner.conversion.nav_log_table import format_nav_log
 from cruise_planner.demo.cases import (
     AIR_CASES, AIRCRAFT_GROUP, CALM_CASE, CASES, cases_of, EARTH_MODEL_GROUP, FLEET_MODEL,
-    MODELS, SHOWN_PAIRS, WEATHER_CASE, WEATHER_ID, WIND_CASE)
+    MODELS, ROUTE_GROUP, SHOWN_PAIRS, WEATHER_CASE, WEATHER_ID, WIND_CASE)
 
 #: What each case's air is, for the tables.
 AIR_TEXT = {
@@ -94,9 +95,17 @@ def _case_data(case, response):
         comparison['max_bank_difference_deg'] = math.degrees(
             comparison['max_bank_difference_rad'])
     east, north = case.wind_mps()
-    return {'group': case.group, 'fields': dict(case.fields),
+    data = {'group': case.group, 'fields': dict(case.fields),
             'wind_mps': {'x_east': east, 'y_north': north}, 'models': models,
             'comparisons': comparisons}
+    if case.waypoints:
+        from cruise_planner.conversion.plot_data import nav_log_from_message
+        data['waypoints'] = [{'id': name, 'altitude_m': altitude_m}
+                             for name, altitude_m in case.waypoints]
+        data['nav_logs'] = {log.earth_model: [entry.as_dict()
+                                              for entry in nav_log_from_message(log)]
+                            for log in response.nav_logs}
+    return data
 
 
 def summary_data(responses, replays, figures, out_dir, bag_dir, csvs, timings):
@@ -187,6 +196,23 @@ def _aircraft_section(data):
             '(drag polar, thrust and fuel-flow models from OpenAP).', '']
 
 
+def _route_section(data):
+    lines = []
+    for case in cases_of(ROUTE_GROUP):
+        entry = data['cases'][case.route_id]
+        first = next(iter(entry['models'].values()))
+        via = ', '.join(point['id'] + (f" (step climb to {point['altitude_m']:g} m)"
+                                       if point['altitude_m'] else '')
+                        for point in entry['waypoints'])
+        lines += [f"## Route {case.route_id}: {entry['fields']['origin_id']} via {via} to "
+                  f"{entry['fields']['destination_id']}, {first['aircraft'].upper()}, "
+                  f"{first['cruise_altitude_m']:g} m, Mach {first['mach']:g}", '',
+                  _table(entry['models'].items(), TABLE_COLUMNS, 'model'), '']
+        for model, legs in entry['nav_logs'].items():
+            lines += [f'Navigation log, {model}:', '', '```', format_nav_log(legs), '```', '']
+    return lines
+
+
 def _replay_section(data):
     rows = [((route, model), values) for route, flown in data['replays'].items()
             for model, values in flown.items()]
@@ -204,7 +230,8 @@ def summary_markdown(data):
              f'Earth models: {", ".join(MODELS)}. The differences compare these pairs:']
     lines += [f'- `{name}`: {meaning}.' for name, meaning in data['shown_pairs'].items()]
     lines.append('')
-    lines += _earth_model_sections(data) + _aircraft_section(data) + _replay_section(data)
+    lines += (_earth_model_sections(data) + _aircraft_section(data) + _route_section(data)
+              + _replay_section(data))
     lines += ['Figures: ' + ', '.join(f'`{p}`' for p in data['files']['figures']), '',
               f"Bag: `{data['files']['bag']}`; CSVs: "
               + ', '.join(f'`{p}`' for p in data['files']['csv']), '']
