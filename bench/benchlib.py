@@ -219,7 +219,12 @@ TARGETS = {
     '10a': ('plan through a weather field / same plan in a constant wind', '<=', 2.0, 'x'),
     '10b': ('loads of a 0.25 deg global field in 20 requests', '<=', 1.0, ''),
     '11': ('plan through 10 waypoints / the direct plan of the same length', '<=', 1.5, 'x'),
-    '12': ('least-time track of 6,190 km through a 0.25 deg field, plan flown (worst way)',
+    '12a': ('batch on Dask, rotating_sphere, 2 workers, planning phase', '>=', 2000.0,
+            'plans/s'),
+    '12b': ('peak RSS of a 100 000-flight batch, both models, all processes', '<=', 2048.0,
+            'MB'),
+    '12c': ('batch on Dask, 2 workers / 1 worker', '>=', 1.8, 'x'),
+    '13': ('least-time track of 6,190 km through a 0.25 deg field, plan flown (worst way)',
            '<=', 100.0, 'ms'),
 }
 

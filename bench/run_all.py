@@ -21,7 +21,7 @@ import benchlib
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
-           'bench_routes', 'bench_optimal')
+           'bench_routes', 'bench_batch_dask', 'bench_optimal')
 
 
 def machine():
@@ -198,14 +198,29 @@ def table_rows(r):
             f', {w["waypoints"]} waypoints' if case == 'route' else ''),
             w['plan_ms'][case], 'ms')
     single('11', '  route / direct', w['ratio'], 'x')
+    k = r['bench_batch_dask']
+    t = k['throughput']
+    figure('12', f'batch {t["flights"]:,} flights, {t["model"]}, 2 workers',
+           t['plans_per_s_2_workers'], 'plans/s')
+    figure('12', '  the same, 1 worker', t['plans_per_s_1_worker'], 'plans/s')
+    single('12', '  2 workers / 1 worker', k['scaling_1_to_2'], 'x')
+    figure('12', '  CPU cores the workers got, 2 workers', t['worker_cores_2_workers'], '')
+    figure('12', '  CPU cores the workers got, 1 worker', t['worker_cores_1_worker'], '')
+    figure('12', '  CPU cores of the client (scheduler in it)', t['client_cores_2_workers'], '')
+    figure('12', '  plans per second of worker CPU', t['plans_per_worker_cpu_s'], 'plans/s')
+    figure('12', '  cluster start and warm-up, 2 workers', t['start_s_2_workers'], 's')
+    for count, entry in k['memory'].items():
+        single('12', f'peak RSS, all processes, {int(count):,} flights x 2 models',
+               entry['peak_rss_mb'], 'MB')
+    single('12', '  growth of the peak with the batch size', k['peak_rss_growth_pct'], '%')
     o = r['bench_optimal']
     for way, d in o['directions'].items():
-        figure('12', f'least-time track {o["route_km"]:,.0f} km {way}: search + flown plan',
+        figure('13', f'least-time track {o["route_km"]:,.0f} km {way}: search + flown plan',
                d['total_ms'], 'ms')
-        figure('12', '  the search alone', d['search_ms'], 'ms')
-        single('12', '  predicted saving over the great circle', d['predicted_saving_s'], 's')
+        figure('13', '  the search alone', d['search_ms'], 'ms')
+        single('13', '  predicted saving over the great circle', d['predicted_saving_s'], 's')
     for case, figures in o['opentop_s'].items():
-        single('12', f'ctx: opentop {case}, level and Mach fixed, free (issue 17)',
+        single('13', f'ctx: opentop {case}, level and Mach fixed, free (issue 17)',
                _triple(figures['fixed'], figures['free']), 's')
     return rows
 
@@ -226,7 +241,10 @@ def target_values(r):
         '10a': r['bench_weather']['jet_stream']['plan_ratio'],
         '10b': r['bench_weather']['global']['loads'],
         '11': r['bench_routes']['ratio'],
-        '12': r['bench_optimal']['worst_total_ms'],
+        '12a': r['bench_batch_dask']['throughput']['plans_per_s_2_workers']['median'],
+        '12b': r['bench_batch_dask']['peak_rss_mb'],
+        '12c': r['bench_batch_dask']['scaling_1_to_2'],
+        '13': r['bench_optimal']['worst_total_ms'],
     }
 
 
@@ -255,7 +273,8 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '6': [('bench_batch', 'profile')],
             '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
             '10a': [('bench_weather', 'profile')], '11': [('bench_routes', 'profile')],
-            '12': [('bench_optimal', 'profile')]}
+            '12a': [('bench_batch_dask', 'profile')],
+            '13': [('bench_optimal', 'profile')]}
 
 
 def main():

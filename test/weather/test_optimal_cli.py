@@ -32,7 +32,7 @@ def run_cli(*arguments):
 
 @pytest.fixture(scope='module')
 def atlantic(tmp_path_factory):
-    """The synthetic jet over the whole North Atlantic, 1 deg, 12 h."""
+    """Write the synthetic jet over the whole North Atlantic, 1 deg, 12 h."""
     return write_jet_stream_file(tmp_path_factory.mktemp('optimal') / 'atlantic.grib2',
                                  resolution_deg=1.0, area_deg=(20.0, 75.0, -90.0, 30.0),
                                  hours=(0.0, 6.0, 12.0))
