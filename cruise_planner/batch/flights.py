@@ -10,8 +10,9 @@ optional ``via`` (the waypoints, separated by spaces, each as ``plan --via``:
 ``earth_models`` (comma-separated), ``wind_east_mps``, ``wind_north_mps``, ``isa_deviation_k``,
 ``weather`` (a GRIB2 or NetCDF file, as ``plan --weather``), ``departure_time`` (UTC, e.g.
 ``2017-10-18T12:00Z``) and ``route_objective`` (as ``plan --route-objective``). An empty CSV
-cell or a Parquet null is an option not given: the CLI's default. CSV cells are read as text, so that ``nan`` is a NaN (which the validation rejects,
-naming the field) and an empty cell a default.
+cell or a Parquet null is an option not given: the CLI's default. CSV cells are read as text,
+so that ``nan`` is a NaN (which the validation rejects, naming the field) and an empty cell a
+default.
 
 - :func:`check_flights_file` checks the whole file before any work is done: its format, its
   columns (a required one missing, an unknown one) and its flight ids (empty, repeated);
