@@ -1,18 +1,20 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-Benchmark 12 (issue 17): the least-time track of a 6,190 km route through a gridded field.
+Benchmark 13 (issue 17): one least-time optimisation of a 6,190 km route, with the plan flown.
 
 New York JFK - Frankfurt (6,189 km on the sphere) and back, the B747 at 11000 m and Mach
 0.85, through the synthetic jet stream spread over the North Atlantic (0.25 deg, as GFS;
 20-75 N, 90 W-30 E; 6 levels, 3 times 6 h apart; ``weather.synthetic.jet_stream_arrays``).
-Per direction: the search alone (``route_search.optimal_track``: corridor, dynamic
-programming, candidates, Newton) and the great-circle plan of the same request flown by the
-rotating_sphere equations (what a route plan adds to the search), median of repeats after a
-warm-up. Target: the search and the flown plan within 100 ms. Context: opentop (OpenAP's
-optimiser, CasADi/IPOPT collocation on a plane, calm air) measured on this machine as issue 17
-quotes it: A320 Zagreb-London 2.4 s (level and Mach fixed), 3.2 s free; B744 New York-London
-48 s fixed, 304 s free (a worse local optimum than the fixed solve).
+Per direction, the whole of ``physics.plan`` with ``route_objective='time'`` (rotating_sphere):
+the search, the track flown as a route through its waypoints, and the great circle flown
+through the same field for the saving; and its parts timed alone: the search
+(``route_search.optimal_track``), the flight along the track (the plan of the request it
+returns, through its waypoints) and the great-circle flight. Median of repeats after a
+warm-up. Target: the whole plan within 100 ms. Context: opentop (OpenAP's optimiser,
+CasADi/IPOPT collocation on a plane, calm air) measured on this machine as issue 17 quotes it:
+A320 Zagreb-London 2.4 s (level and Mach fixed), 3.2 s free; B744 New York-London 48 s fixed,
+304 s free (a worse local optimum than the fixed solve).
 """
 
 import benchlib
@@ -35,6 +37,7 @@ def _field():
 
 def run(profile=False):
     """Measure; return the results dict."""
+    from dataclasses import replace
     from cruise_planner.physics import plan
     from cruise_planner.physics.planner import kernel_parameters
     from cruise_planner.physics.route_search import optimal_track
@@ -46,41 +49,50 @@ def run(profile=False):
     cases = {}
     for name, (origin, destination) in (('eastbound', (ORIGIN, DESTINATION)),
                                         ('westbound', (DESTINATION, ORIGIN))):
-        request = benchlib.route_request(origin, destination, models=('rotating_sphere',),
-                                         mach=0.85, weather_id=field.name)
-        params, tables = kernel_parameters(request, aircraft, 'rotating_sphere', settings,
+        direct = benchlib.route_request(origin, destination, models=('rotating_sphere',),
+                                        mach=0.85, weather_id=field.name)
+        optimized = replace(direct, route_objective='time')
+        flown_request = plan(optimized, aircraft, settings, weather=field,
+                             replays=False).request
+        params, tables = kernel_parameters(direct, aircraft, 'rotating_sphere', settings,
                                            weather=field)
 
-        def search(params=params, tables=tables, request=request):
+        def whole(request=optimized):
+            return plan(request, aircraft, settings, weather=field, replays=False)
+
+        def search(params=params, tables=tables, request=direct):
             return optimal_track(params, tables, (request.origin_latitude_deg,
                                                   request.origin_longitude_deg),
                                  (request.destination_latitude_deg,
                                   request.destination_longitude_deg), request.mass_kg,
                                  'time', weather=field)
 
-        def flight(request=request):
+        def track_flight(request=flown_request):
             return plan(request, aircraft, settings, weather=field, replays=False)
 
-        cases[name] = (search, flight)
-    for name, (search, flight) in cases.items():
-        search_s = benchlib.time_calls(search, REPEATS)
-        flight_s = benchlib.time_calls(flight, REPEATS)
-        total = [a + b for a, b in zip(search_s, flight_s)]
+        def great_circle_flight(request=direct):
+            return plan(request, aircraft, settings, weather=field, replays=False)
+
+        cases[name] = (whole, search, track_flight, great_circle_flight)
+    for name, (whole, search, track_flight, great_circle_flight) in cases.items():
+        timed = {part: benchlib.time_calls(call, REPEATS) for part, call in (
+            ('whole', whole), ('search', search), ('track_flight', track_flight),
+            ('great_circle_flight', great_circle_flight))}
         track = search()
-        flown = flight().models[0].summary
+        result = whole()
+        optimized = result.optimized
         results['directions'][name] = {
-            'search_ms': benchlib.scaled(benchlib.stats(search_s), 1e3),
-            'flight_ms': benchlib.scaled(benchlib.stats(flight_s), 1e3),
-            'total_ms': benchlib.scaled(benchlib.stats(total), 1e3),
-            'waypoints': track.waypoint_count, 'newton_steps': track.iterations,
-            'predicted_time_s': track.time_s,
-            'predicted_great_circle_time_s': track.great_circle_time_s,
+            **{f'{part}_ms': benchlib.scaled(benchlib.stats(times), 1e3)
+               for part, times in timed.items()},
+            'waypoints': len(optimized.waypoints), 'newton_steps': track.iterations,
+            'flown_time_s': result.models[0].summary.flight_time_s,
+            'flown_great_circle_time_s': optimized.great_circle_time_s,
+            'saving_s': optimized.saving_s, 'saving_kg': optimized.saving_kg,
             'predicted_saving_s': track.great_circle_time_s - track.time_s,
-            'flown_great_circle_time_s': flown.flight_time_s,
         }
-    results['worst_total_ms'] = max(d['total_ms']['median']
+    results['worst_total_ms'] = max(d['whole_ms']['median']
                                     for d in results['directions'].values())
-    if profile or not benchlib.target_met('12', results['worst_total_ms']):
+    if profile or not benchlib.target_met('13', results['worst_total_ms']):
         results['profile'] = benchlib.profile_text(cases['westbound'][0], repeats=20)
     return results
 

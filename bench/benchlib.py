@@ -224,8 +224,8 @@ TARGETS = {
     '12b': ('peak RSS of a 100 000-flight batch, both models, all processes', '<=', 2048.0,
             'MB'),
     '12c': ('batch on Dask, 2 workers / 1 worker', '>=', 1.8, 'x'),
-    '13': ('least-time track of 6,190 km through a 0.25 deg field, plan flown (worst way)',
-           '<=', 100.0, 'ms'),
+    '13': ('least-time plan of 6,190 km through a 0.25 deg field: search, track and great '
+           'circle flown (worst way)', '<=', 100.0, 'ms'),
 }
 
 

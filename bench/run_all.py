@@ -215,10 +215,12 @@ def table_rows(r):
     single('12', '  growth of the peak with the batch size', k['peak_rss_growth_pct'], '%')
     o = r['bench_optimal']
     for way, d in o['directions'].items():
-        figure('13', f'least-time track {o["route_km"]:,.0f} km {way}: search + flown plan',
-               d['total_ms'], 'ms')
+        figure('13', f'least-time plan {o["route_km"]:,.0f} km {way}: search, track and great '
+               'circle flown', d['whole_ms'], 'ms')
         figure('13', '  the search alone', d['search_ms'], 'ms')
-        single('13', '  predicted saving over the great circle', d['predicted_saving_s'], 's')
+        figure('13', '  the flight along the track', d['track_flight_ms'], 'ms')
+        figure('13', '  the great-circle flight', d['great_circle_flight_ms'], 'ms')
+        single('13', '  flown saving over the great circle', d['saving_s'], 's')
     for case, figures in o['opentop_s'].items():
         single('13', f'ctx: opentop {case}, level and Mach fixed, free (issue 17)',
                _triple(figures['fixed'], figures['free']), 's')
