@@ -430,9 +430,13 @@ def draw_plan(route_plan, out_dir, prefix='', title=''):
     if route_plan.replays:
         files.append(draw_replays(route_plan, out_dir, route, prefix, title))
     if searched:
-        files.append(_save(optimal_track_figure(route_plan, title), out_dir, prefix,
-                           OPTIMAL_FIGURE_NAME))
+        files.append(draw_optimal_track(route_plan, out_dir, prefix, title))
     return files
+
+
+def draw_optimal_track(route_plan, out_dir, prefix='', title=''):
+    """Write <prefix>optimal_track.png (:func:`optimal_track_figure`); return its path."""
+    return _save(optimal_track_figure(route_plan, title), out_dir, prefix, OPTIMAL_FIGURE_NAME)
 
 
 def optimal_track_figure(route_plan, title=''):

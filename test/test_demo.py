@@ -47,6 +47,9 @@ STEP_CLIMB_M = {'EDDF': 12000.0}
 ROUTE_MODELS = ('rotating_sphere', 'rotating_ellipsoid')
 ALL_CASES = {**{c: MODELS for c in EARTH_MODEL_CASES},
              **{c: ('rotating_ellipsoid',) for c in AIRCRAFT_CASES}, ROUTE_CASE: ROUTE_MODELS}
+#: The wind-optimal pair (in process, through the jet over the North Atlantic): route -> ends.
+LEAST_TIME_PAIR = {'jfk_heathrow_least_time': (KENNEDY_DEG, HEATHROW_DEG),
+                   'heathrow_jfk_least_time': (HEATHROW_DEG, KENNEDY_DEG)}
 #: Summary fields that depend on the run, not on the request.
 RUN_DEPENDENT = ('compute_time_s', 'planning_time', 'header')
 
@@ -88,7 +91,8 @@ def test_every_figure_file(demo_run):
     out_dir, _, _ = demo_run
     expected = sorted([prefix + name for prefix in [p for p, _ in EARTH_MODEL_CASES.values()]
                        + ['route_'] for name in plots.FIGURE_NAMES]
-                      + [plots.REPLAY_FIGURE_NAME, f'london_new_york_{plots.REPLAY_FIGURE_NAME}'])
+                      + [plots.REPLAY_FIGURE_NAME, f'london_new_york_{plots.REPLAY_FIGURE_NAME}']
+                      + [f'{route}_{plots.OPTIMAL_FIGURE_NAME}' for route in LEAST_TIME_PAIR])
     assert sorted(p.name for p in (out_dir / 'figures').iterdir()) == expected
     for name in expected:
         data = (out_dir / 'figures' / name).read_bytes()
@@ -323,6 +327,43 @@ def test_replays_equal_an_independent_physics_plan(demo_run):
         # Neglecting the rotation costs far more than neglecting the Earth's shape.
         misses = {m: summary['replays'][route][m]['miss_m'] for m in ('sphere', 'rotating_sphere')}
         assert misses['sphere'] > 20 * misses['rotating_sphere'], misses
+
+
+def _off_jet_axis_deg(latitude_deg, longitude_deg):
+    """Mean distance (deg of latitude) from the synthetic jet's axis at its first time."""
+    # weather.synthetic.jet_stream_arrays: the axis is 50 + 6 sin(2 pi / 60 (lon + 10)) at t 0.
+    axis = 50.0 + 6.0 * np.sin(2 * math.pi / 60.0 * (np.asarray(longitude_deg) + 10.0))
+    return float(np.mean(np.abs(np.asarray(latitude_deg) - axis)))
+
+
+@pytest.mark.timeout(120)
+def test_the_least_time_pair_rides_the_jet_east_and_leaves_it_west(demo_run):
+    out_dir, completed, _ = demo_run
+    pair = json.loads((out_dir / 'summary.json').read_text(encoding='utf-8'))['wind_optimal']
+    assert set(pair) == set(LEAST_TIME_PAIR)
+    for route, (origin, destination) in LEAST_TIME_PAIR.items():
+        entry = pair[route]
+        lat = np.array([w['latitude_deg'] for w in entry['waypoints']])
+        lon = np.array([w['longitude_deg'] for w in entry['waypoints']])
+        # The great circle at the same longitudes (on the sphere: tan lat along a meridian
+        # crossing is linear in sin and cos of the longitude).
+        o, d = np.radians(origin), np.radians(destination)
+        ends = np.array([[math.sin(o[1]), math.cos(o[1])], [math.sin(d[1]), math.cos(d[1])]])
+        a, b = np.linalg.solve(ends, np.tan([o[0], d[0]]))
+        great_lat = np.degrees(np.arctan(a * np.sin(np.radians(lon))
+                                         + b * np.cos(np.radians(lon))))
+        on_track, on_circle = _off_jet_axis_deg(lat, lon), _off_jet_axis_deg(great_lat, lon)
+        if route == 'jfk_heathrow_least_time':
+            assert entry['saving_s'] > 60.0 and entry['saving_kg'] > 0.0
+            assert on_track < on_circle - 0.5, (on_track, on_circle)
+        else:
+            assert on_track > on_circle + 1.0, (on_track, on_circle)
+            assert entry['saving_s'] > 0.0
+        assert entry['saving_s'] == pytest.approx(
+            entry['great_circle_time_s'] - entry['flight_time_s'], abs=1e-6)
+        assert (f'{entry["origin"]}-{entry["destination"]} least-time track '
+                f'({len(entry["waypoints"])} waypoints') in completed.stdout
+        assert Path(entry['figure']).name == f'{route}_{plots.OPTIMAL_FIGURE_NAME}'
 
 
 @pytest.mark.timeout(60)

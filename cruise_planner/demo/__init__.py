@@ -22,7 +22,8 @@ Steps, each printed as one line with the elapsed time (:mod:`.run`):
    in the rotating-ellipsoid world);
 8. write ``OUT/figures/*.png`` (:mod:`.figures`), ``OUT/responses.json`` (the raw
    responses), ``OUT/summary.json`` and ``OUT/summary.md`` (:mod:`.summary`), and print the
-   summary tables.
+   summary tables; the least-time pair JFK-Heathrow and back through the jet stream is
+   planned, printed and drawn in process (:mod:`.optimal`) before the summary.
 
 Exit code 0 when every step worked; 1 with a one-line message naming the failed step; 2 for
 bad options.

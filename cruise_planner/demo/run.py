@@ -177,7 +177,7 @@ def stop_nodes(processes, progress, ready):
 
 def run(arguments, domain_id):
     """Run every step; return the summary data. Raises DemoError naming a failed step."""
-    from cruise_planner.demo import recording, replays, summary
+    from cruise_planner.demo import optimal, recording, replays, summary
     from cruise_planner.testing.client import PlanRouteClient
     from cruise_planner.testing.processes import planner_params_file
     progress = Progress()
@@ -237,8 +237,11 @@ def run(arguments, domain_id):
     with progress.stage(f'drawing the figures into {_shown(figure_dir)}') as stage:
         files = figures.draw(responses, flown, figure_dir)
         stage.note = f': {len(files)} PNG files'
+    wind_optimal = optimal.fly_and_draw(progress, figure_dir, arguments.sample_interval_s)
+    files.extend(entry['figure'] for entry in wind_optimal.values())
     timings['total_before_summary'] = progress.elapsed()
     data = summary.summary_data(responses, flown, files, out_dir, bag_dir, csvs, timings)
+    data['wind_optimal'] = wind_optimal
     (out_dir / 'responses.json').write_text(json.dumps(
         {route_id: summary.message_to_dict(r) for route_id, r in responses.items()}),
         encoding='utf-8')
