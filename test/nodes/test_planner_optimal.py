@@ -9,7 +9,9 @@
 - an unknown objective: INVALID_REQUEST naming route_objective and the allowed values, by
   service and action (aborted), and the node goes on serving;
 - the action's feedback reports the search, then each model's flight, then the comparison,
-  with a fraction that never falls and ends at 1; its result equals the service's.
+  with a fraction that never falls and ends at 1; its result equals the service's;
+- the node's default_route_objective fills an empty route_objective; a field that covers the
+  great circle but not the corridor is INVALID_REQUEST naming weather_id and its bounds.
 """
 
 import os
@@ -25,11 +27,14 @@ from cruise_planner.weather.synthetic import write_jet_stream_file
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest
+from rclpy.parameter import Parameter
+from rclpy.parameter_client import AsyncParameterClient
 
 pytestmark = pytest.mark.timeout(180)
 
 CODES = PlanRoute.Response
 FIELD = 'atlantic.grib2'
+NARROW = 'narrow.grib2'
 JFK = (40.6413, -73.7781)
 LHR = (51.4700, -0.4543)
 
@@ -40,6 +45,8 @@ def weather_dir(tmp_path_factory):
     folder.mkdir()
     write_jet_stream_file(folder / FIELD, resolution_deg=1.0, area_deg=(20.0, 75.0, -90.0, 30.0),
                           hours=(0.0, 6.0, 12.0))
+    # Zagreb-London's great circle is inside it, its search corridor (267 km) is not.
+    write_jet_stream_file(folder / NARROW, resolution_deg=0.5, area_deg=(45.5, 52.0, -1.0, 16.5))
     return folder
 
 
@@ -154,3 +161,28 @@ def test_action_feedback_reports_the_search_then_the_flights_then_the_comparison
     assert [s.flight_time_s for s in done.result.summaries] == [
         s.flight_time_s for s in answer.summaries]
     assert done.result.optimized == answer.optimized
+
+
+def test_the_default_objective_is_the_parameter_and_a_short_field_is_named(client):
+    remote = AsyncParameterClient(client.node, 'cruise_planner')
+    assert remote.wait_for_services(10.0)
+
+    def set_objective(value):
+        return client.result(remote.set_parameters(
+            [Parameter('default_route_objective', value=value)]), 10.0).results[0]
+    assert set_objective('time').successful
+    try:
+        answer = client.call(transatlantic(''))
+        assert answer.success, answer.message
+        assert answer.optimized.route_objective == 'time' and answer.optimized.waypoints
+    finally:
+        assert set_objective('great_circle').successful
+    assert client.call(transatlantic('')).optimized.route_objective == 'great_circle'
+    request = PlanRoute.Request(weather_id=NARROW, earth_models=['rotating_sphere'])
+    assert client.call(request).success
+    request.route_objective = 'time'
+    answer = client.call(request)
+    assert not answer.success and answer.error_code == CODES.INVALID_REQUEST
+    assert answer.message.startswith('weather_id: the route search needs the field over its '
+                                     'corridor')
+    assert 'latitudes 45.50 N to 52.00 N, longitudes 1.00 W to 16.50 E' in answer.message

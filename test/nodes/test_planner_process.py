@@ -285,6 +285,7 @@ def set_value(client, parameters, name, value):
     ('default_earth_models', ['flat', 'flat'], 'default_earth_models'),
     ('default_integrator', 'euler', 'default_integrator'),
     ('default_route', 'nowhere', 'unknown route'),
+    ('default_route_objective', 'shortest', 'great_circle, time, fuel'),
     ('history_depth', 20, ''),
     ('default_mach', 'fast', ''),
 ])
