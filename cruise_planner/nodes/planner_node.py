@@ -723,7 +723,7 @@ class _FeedbackReporter:
         self._goal = goal_handle
         self._stop_plans = stop_plans
         self._stages = ()
-        self._searched_in = ''
+        self._searched_in = self._compared = ''
         self._last_fraction = 0.0
         self._last_sent = 0.0
 
@@ -733,7 +733,7 @@ class _FeedbackReporter:
         self._stages = models
         if route.route_objective != GREAT_CIRCLE and route.weather_id:
             self._stages = (SEARCH_STAGE,) + models + (COMPARISON_STAGE,)
-            self._searched_in = search_models(models)[1]
+            self._searched_in, self._compared = search_models(models)
         return self.progress
 
     def progress(self, stage, fraction, sim_time_s, distance_to_go_m):
@@ -743,7 +743,7 @@ class _FeedbackReporter:
         index = self._stages.index(stage) if stage in self._stages else 0
         overall = (index + fraction) / len(self._stages)
         kind, model = {SEARCH_STAGE: (FeedbackStage.ROUTE_SEARCH, self._searched_in),
-                       COMPARISON_STAGE: (FeedbackStage.COMPARISON, self._searched_in)}.get(
+                       COMPARISON_STAGE: (FeedbackStage.COMPARISON, self._compared)}.get(
                            stage, (FeedbackStage.FLIGHT, stage))
         self._send(kind, model, overall, sim_time_s, distance_to_go_m,
                    force=self._last_sent == 0.0)
