@@ -8,7 +8,8 @@ answered request or rejected goal) and keeps two windows of the last N: the outc
 share of rejected requests) and the planning_time of the plans served (latency percentiles,
 nearest rank). :func:`planner_status` and :func:`logger_status` turn figures into one
 diagnostic_msgs/DiagnosticStatus each, named ``<node>: <task>`` with the keys of
-:mod:`cruise_planner.interface`; the level rules are theirs:
+:mod:`cruise_planner.interface`; :class:`DiagnosticsPublisher` publishes a node's status at
+``DIAGNOSTICS_PERIOD_S``. The level rules are the status functions':
 
 - planner: WARN when more than half of the last N requests were rejected (any error but
   CANCELED, which the client asked for), else OK;
@@ -18,13 +19,15 @@ diagnostic_msgs/DiagnosticStatus each, named ``<node>: <task>`` with the keys of
 
 import collections
 import dataclasses
+import socket
 import threading
-from typing import Dict, Optional
+from typing import Callable, Dict, Optional
 
 from cruise_planner import interface
 from cruise_planner.interface import ErrorCode, LoggerDiagnosticKey, PlannerDiagnosticKey
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 import numpy as np
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 
 #: Outcomes that are not a rejection: a plan served, a cancel the client asked for.
 _NOT_REJECTED = (ErrorCode.NONE, ErrorCode.CANCELED)
@@ -177,3 +180,35 @@ def diagnostic_array(stamp, *statuses: DiagnosticStatus) -> DiagnosticArray:
     array = DiagnosticArray(status=list(statuses))
     array.header.stamp = stamp
     return array
+
+
+class DiagnosticsPublisher:
+    """
+    Publishes one node's DiagnosticStatus on ``/diagnostics`` every ``DIAGNOSTICS_PERIOD_S``.
+
+    ``status_of(node_name, hardware_id)`` returns the status now (:func:`planner_status`,
+    :func:`logger_status`); the name is the node's fully qualified name without the leading
+    slash, the hardware id the host name. The stamp is taken before the status, so the
+    figures count everything done before it. A failure is logged, never raised: a node must
+    not die of its diagnostics.
+    """
+
+    def __init__(self, node, status_of: Callable[[str, str], DiagnosticStatus]):
+        """Create the publisher and its timer (a callback group of its own) on node."""
+        self._node = node
+        self._status_of = status_of
+        self._hardware_id = socket.gethostname()
+        self._node_name = node.get_fully_qualified_name().lstrip('/')
+        self._publisher = node.create_publisher(
+            DiagnosticArray, interface.DIAGNOSTICS_TOPIC, interface.diagnostics_qos())
+        self._timer = node.create_timer(interface.DIAGNOSTICS_PERIOD_S, self.publish,
+                                        callback_group=MutuallyExclusiveCallbackGroup())
+
+    def publish(self):
+        """Publish the status now."""
+        try:
+            stamp = self._node.get_clock().now().to_msg()
+            status = self._status_of(self._node_name, self._hardware_id)
+            self._publisher.publish(diagnostic_array(stamp, status))
+        except Exception as error:  # noqa: B902 - the node must never die of diagnostics
+            self._node.get_logger().error(f'diagnostics: {error!r}')

@@ -40,7 +40,6 @@ import datetime
 import errno
 import os
 from pathlib import Path
-import socket
 import struct
 import threading
 import time
@@ -48,16 +47,14 @@ from typing import List, Optional
 
 from cruise_planner import interface
 from cruise_planner.interface import plan_topic_qos
-from cruise_planner.nodes.diagnostics import diagnostic_array, logger_status, LoggerHealth
+from cruise_planner.nodes.diagnostics import DiagnosticsPublisher, logger_status, LoggerHealth
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.recording.bag_writer import bag_qos, BagWriteError, BagWriter
 from cruise_planner.recording.csv_export import NavLogCsvExport, TrajectoryCsvExport
 from cruise_planner.recording.disk import directory_problem, free_disk_bytes
 from cruise_planner.recording.typestore import build_typestore
 from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
-from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.exceptions import InvalidTopicNameException, ParameterException
 from rclpy.node import Node
 from rclpy.validate_full_topic_name import validate_full_topic_name
@@ -455,13 +452,8 @@ class CruiseLogger(Node):
     # Diagnostics ----------------------------------------------------------------------
 
     def _start_diagnostics(self):
-        self._hardware_id = socket.gethostname()
-        self._diagnostics_name = self.get_fully_qualified_name().lstrip('/')
-        self._diagnostics_pub = self.create_publisher(
-            DiagnosticArray, interface.DIAGNOSTICS_TOPIC, interface.diagnostics_qos())
-        self._diagnostics_timer = self.create_timer(
-            interface.DIAGNOSTICS_PERIOD_S, self._publish_diagnostics,
-            callback_group=MutuallyExclusiveCallbackGroup())
+        self._diagnostics = DiagnosticsPublisher(
+            self, lambda name, hardware_id: logger_status(name, hardware_id, self.health()))
 
     def health(self):
         """Return the recording's health now (LoggerHealth), the directory checked now."""
@@ -477,15 +469,6 @@ class CruiseLogger(Node):
                        if problem is not None else bag_error)
         return LoggerHealth(bag=str(output_dir), free_disk_bytes=free_disk_bytes(output_dir),
                             bag_problem=bag_problem, **figures)
-
-    def _publish_diagnostics(self):
-        try:
-            # Stamped before the figures are taken: they count every write before it.
-            stamp = self.get_clock().now().to_msg()
-            status = logger_status(self._diagnostics_name, self._hardware_id, self.health())
-            self._diagnostics_pub.publish(diagnostic_array(stamp, status))
-        except Exception as error:  # noqa: B902 - the node must never die of diagnostics
-            self.get_logger().error(f'diagnostics: {error!r}')
 
     def close(self):
         """Write every queued message, stop the writer thread (called after spinning stops)."""

@@ -55,7 +55,6 @@ aircraft, route, models, integrator) by an on-set callback and on configure, at 
 
 import gc
 import os
-import socket
 import sys
 import threading
 import time
@@ -67,7 +66,8 @@ from cruise_planner import fleet
 from cruise_planner import interface
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode
-from cruise_planner.nodes.diagnostics import diagnostic_array, planner_status, PlannerStatistics
+from cruise_planner.nodes.diagnostics import DiagnosticsPublisher, planner_status
+from cruise_planner.nodes.diagnostics import PlannerStatistics
 from cruise_planner.nodes.lifecycle import guard_change_state
 from cruise_planner.nodes.plan_slots import Admission, PlanSlots
 from cruise_planner.nodes.spin import run_node
@@ -84,14 +84,13 @@ from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajec
 from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import ListWeather
 from cruise_planner_msgs.srv import PlanRoute
-from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Path
 import numpy as np
 from rcl_interfaces.msg import (
     FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult)
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.exceptions import ParameterException
 from rclpy.lifecycle import LifecycleNodeMixin, TransitionCallbackReturn
 from rclpy.node import Node
@@ -417,24 +416,10 @@ class PlannerNode(LifecycleNodeMixin, Node):
     # --- diagnostics ----------------------------------------------------------------------
 
     def _start_diagnostics(self):
-        self._hardware_id = socket.gethostname()
-        self._diagnostics_name = self.get_fully_qualified_name().lstrip('/')
-        self._diagnostics_pub = self.create_publisher(
-            DiagnosticArray, interface.DIAGNOSTICS_TOPIC, interface.diagnostics_qos())
-        self._diagnostics_timer = self.create_timer(
-            interface.DIAGNOSTICS_PERIOD_S, self._publish_diagnostics,
-            callback_group=MutuallyExclusiveCallbackGroup())
-
-    def _publish_diagnostics(self):
-        try:
-            # Stamped before the figures are taken: they count every answer sent before it.
-            stamp = self.get_clock().now().to_msg()
-            status = planner_status(self._diagnostics_name, self._hardware_id,
-                                    self._statistics.figures(), self._state_label(),
-                                    self.managed, self._slots.active)
-            self._diagnostics_pub.publish(diagnostic_array(stamp, status))
-        except Exception as error:  # noqa: B902 - the node must never die of diagnostics
-            self.get_logger().error(f'diagnostics: {error!r}')
+        self._diagnostics = DiagnosticsPublisher(
+            self, lambda name, hardware_id: planner_status(
+                name, hardware_id, self._statistics.figures(), self._state_label(),
+                self.managed, self._slots.active))
 
     # --- parameters -----------------------------------------------------------------------
 

@@ -1,6 +1,6 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
-"""Shared fixtures of the physics tests: the B747, the settings, the Zagreb-London request."""
+"""Fixtures every test folder shares: the B747, the planner settings, the seed's request."""
 
 from cruise_planner.config import load_aircraft
 from cruise_planner.config import load_planner_defaults
