@@ -68,7 +68,7 @@ def time_calls(function, repeats, warmup=3):
 @functools.lru_cache(maxsize=None)
 def aircraft():
     """Return the B747 of config/aircraft/b747.yaml (read once per process)."""
-    from cruise_planner.config import load_aircraft
+    from cruise_planner.fleet import load_aircraft
     return load_aircraft('b747')
 
 

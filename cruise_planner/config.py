@@ -54,26 +54,6 @@ def load_seed_aircraft(name: str, directory: Optional[str] = None) -> Aircraft:
     return aircraft_from_mapping(name, read_yaml(path))
 
 
-# The aircraft registry (cruise_planner.fleet) reads its seed files through the functions
-# above, so it is imported where used: these two are its entry points for callers of config.
-
-def available_aircraft(directory: Optional[str] = None) -> List[str]:
-    """Return every known aircraft id (seed files and OpenAP types), as fleet.Fleet.ids."""
-    from cruise_planner import fleet
-    return list(_fleet(fleet, directory).ids)
-
-
-def load_aircraft(name: str, directory: Optional[str] = None) -> Aircraft:
-    """Return the Aircraft of an id, any case (fleet.Fleet); InvalidRequest names an unknown."""
-    from cruise_planner import fleet
-    return _fleet(fleet, directory).aircraft_named(name)
-
-
-def _fleet(fleet, directory):
-    # The default fleet is made once; one of another directory is read afresh (tests).
-    return fleet.fleet() if directory is None else fleet.Fleet(directory)
-
-
 def parse_dms(text):
     """Decimal degrees of 'DD MM SS H' (H in N, S, E, W), or of a plain number."""
     parts = str(text).split()

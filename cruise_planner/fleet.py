@@ -92,6 +92,21 @@ def fleet(directory: Optional[str] = None) -> Fleet:
     return _fleet_of(os.path.abspath(directory or config.config_dir()))
 
 
+def load_aircraft(name: str, directory: Optional[str] = None) -> Aircraft:
+    """Return the Aircraft of an id, any case; InvalidRequest names an unknown one."""
+    return _fleet_for(directory).aircraft_named(name)
+
+
+def available_aircraft(directory: Optional[str] = None) -> List[str]:
+    """Return every known aircraft id (seed files and OpenAP types), as Fleet.ids."""
+    return list(_fleet_for(directory).ids)
+
+
+def _fleet_for(directory):
+    # The default fleet is made once; one of another directory is read afresh (tests).
+    return fleet() if directory is None else Fleet(directory)
+
+
 def aircraft_named(name) -> Aircraft:
     """Return the Aircraft of an id (any case) of the default fleet; the resolver's look-up."""
     return fleet().aircraft_named(name)

@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Fixtures every test folder shares: the B747, the planner settings, the seed's request."""
 
-from cruise_planner.config import load_aircraft
 from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import RouteRequest
 import pytest

@@ -7,7 +7,7 @@ import warnings
 
 from cruise_planner import fleet
 from cruise_planner.config import config_dir
-from cruise_planner.config import load_aircraft
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import InvalidRequest
 from cruise_planner.physics.aircraft import OpenapPerformance
 from cruise_planner.physics.aircraft import SeedPerformance

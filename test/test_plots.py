@@ -8,9 +8,10 @@ import struct
 import types
 
 from cruise_planner import plots
-from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.conversion import plot_data
 from cruise_planner.conversion.plan_json import plan_to_dict
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import geodesy, plan, PlannerSettings, RouteRequest
 from cruise_planner.physics import TRAJECTORY_FIELDS
 import numpy as np

@@ -199,7 +199,8 @@ def test_map_data_land_sea_and_borders():
 
 
 def test_ground_track_figure_is_a_map_with_the_waypoints_labelled(tmp_path):
-    from cruise_planner.config import load_aircraft, load_planner_defaults
+    from cruise_planner.config import load_planner_defaults
+    from cruise_planner.fleet import load_aircraft
     from cruise_planner.physics import PlannerSettings, plan, RouteRequest
     from cruise_planner.physics.request import Waypoint
     from cruise_planner.plots import draw_plan, ground_track_figure

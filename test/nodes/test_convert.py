@@ -6,8 +6,9 @@ import array
 import math
 
 from builtin_interfaces.msg import Time
-from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.conversion import messages as convert
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.interface import error_code_of, ErrorCode
 from cruise_planner.physics import (
     plan, PlannerSettings, PlanningError, RouteRequest, TRAJECTORY_FIELDS)

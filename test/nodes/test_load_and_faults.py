@@ -28,6 +28,7 @@ import time
 import types
 
 from cruise_planner import config
+from cruise_planner import fleet
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode, PLANNER_NODE
 from cruise_planner.physics import plan
@@ -169,7 +170,7 @@ class LocalPlanner:
         """Return (error code, message) the node should answer, (NONE, '') for a success."""
         try:
             resolved = resolve_inputs(convert.to_inputs(message), self.defaults,
-                                      config.load_aircraft)
+                                      fleet.load_aircraft)
             plan(resolved.request, resolved.aircraft, self.settings, replays=False)
         except PlanningError as error:
             return error_code_of(error), str(error)

@@ -11,7 +11,8 @@ import math
 import time
 
 from action_msgs.msg import GoalStatus
-from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.config import load_planner_defaults, load_routes
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary

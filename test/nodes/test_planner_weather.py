@@ -14,7 +14,8 @@ import re
 import time
 
 from cruise_planner import interface
-from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.config import load_planner_defaults, load_routes
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import plan, PlannerSettings, TRAJECTORY_FIELDS
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_inputs
 from cruise_planner.weather.reader import read_weather

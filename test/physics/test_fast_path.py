@@ -15,7 +15,7 @@ import os
 import subprocess
 import sys
 
-from cruise_planner.config import load_aircraft
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import layout as L
 from cruise_planner.physics import plan
 import numpy as np
@@ -60,7 +60,8 @@ def test_rk4_equals_dop853(zagreb_london, wind, settings, aircraft_id):
 _INTERPRETED = r"""
 import json, sys
 import numpy as np
-from cruise_planner.config import load_aircraft, load_planner_defaults
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import RouteRequest, PlannerSettings
 from cruise_planner.physics.planner import kernel_parameters, initial_state
 from cruise_planner.physics import layout as L

@@ -7,7 +7,7 @@ Whatever the request (floats including NaN, +/-inf, huge and subnormal values, v
 wrong type, arbitrary strings and Earth model lists): ``plan`` either raises PlanningError or
 returns a plan whose every series and summary figure is finite and whose rotating_sphere
 flight arrives within 1 km of the destination. The aircraft name goes through
-config.load_aircraft, as the node and the CLI do.
+fleet.load_aircraft, as the node and the CLI do.
 
 Derandomized (the same examples in every run, no example database) and without deadlines, so
 CI is reproducible; the sample cap of the settings bounds the work of every example.
@@ -17,8 +17,8 @@ import dataclasses
 import math
 import time
 
-from cruise_planner.config import load_aircraft
 from cruise_planner.config import load_planner_defaults
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings

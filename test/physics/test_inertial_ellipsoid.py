@@ -166,7 +166,8 @@ import json, sys
 from cruise_planner.physics import dynamics
 sys.path.insert(0, sys.argv[1])
 import test_inertial_ellipsoid as check
-from cruise_planner.config import load_aircraft, load_planner_defaults
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import PlannerSettings, RouteRequest
 request = RouteRequest(**json.loads(sys.argv[2]))
 settings = PlannerSettings.from_parameters(load_planner_defaults())

@@ -315,7 +315,7 @@ def test_bad_routes_are_refused_naming_the_waypoint(zagreb_london, b747, setting
 
 def test_a_climb_the_thrust_cannot_fly_is_infeasible_naming_the_waypoint(zagreb_london,
                                                                          settings):
-    from cruise_planner.config import load_aircraft
+    from cruise_planner.fleet import load_aircraft
     a320 = load_aircraft('a320')
     request = route(zagreb_london, [LDZA, Waypoint('UP', *LOWW, a320.ceiling_m - 10.0), EGLL],
                     aircraft='a320', mass_kg=a320.maximum_takeoff_mass_kg, mach=0.78,
@@ -344,7 +344,8 @@ def test_rk4_on_a_route_equals_dop853(zagreb_london, b747, settings):
 _INTERPRETED = r"""
 import json, sys
 import numpy as np
-from cruise_planner.config import load_aircraft, load_planner_defaults
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import RouteRequest, PlannerSettings
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.guidance import evaluate, passage_rate_m

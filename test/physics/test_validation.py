@@ -5,7 +5,7 @@
 import dataclasses
 import math
 
-from cruise_planner.config import load_aircraft
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlanningError
 from cruise_planner.physics.errors import Infeasible as INFEASIBLE

@@ -455,7 +455,8 @@ def test_rk4_equals_dop853_through_a_jet_stream(zagreb_london, b747, settings):
 _INTERPRETED = r"""
 import json, sys
 import numpy as np
-from cruise_planner.config import load_aircraft, load_planner_defaults
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import RouteRequest, PlannerSettings
 from cruise_planner.physics.planner import kernel_parameters, initial_state
 from cruise_planner.physics import layout as L
