@@ -12,8 +12,9 @@ A searched track's GeoJSON features and map figure, beside the great circle.
 
 import os
 
-from cruise_planner.config import load_aircraft, load_planner_defaults
+from cruise_planner.config import load_planner_defaults
 from cruise_planner.conversion.geojson import plan_feature_collection
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, WeatherField
 from cruise_planner.weather.synthetic import jet_stream_arrays
 import numpy as np

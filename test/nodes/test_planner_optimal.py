@@ -17,8 +17,9 @@
 import os
 
 from action_msgs.msg import GoalStatus
-from cruise_planner.config import load_aircraft, load_planner_defaults, load_routes
+from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.conversion.messages import to_inputs
+from cruise_planner.fleet import load_aircraft
 from cruise_planner.interface import FeedbackStage
 from cruise_planner.physics import plan, PlannerSettings
 from cruise_planner.resolver import RequestDefaults, resolve_inputs
