@@ -21,7 +21,7 @@ import benchlib
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
-           'bench_routes', 'bench_batch_dask')
+           'bench_routes', 'bench_batch_dask', 'bench_optimal')
 
 
 def machine():
@@ -213,6 +213,17 @@ def table_rows(r):
         single('12', f'peak RSS, all processes, {int(count):,} flights x 2 models',
                entry['peak_rss_mb'], 'MB')
     single('12', '  growth of the peak with the batch size', k['peak_rss_growth_pct'], '%')
+    o = r['bench_optimal']
+    for way, d in o['directions'].items():
+        figure('13', f'least-time plan {o["route_km"]:,.0f} km {way}: search, track and great '
+               'circle flown', d['whole_ms'], 'ms')
+        figure('13', '  the search alone', d['search_ms'], 'ms')
+        figure('13', '  the flight along the track', d['track_flight_ms'], 'ms')
+        figure('13', '  the great-circle flight', d['great_circle_flight_ms'], 'ms')
+        single('13', '  flown saving over the great circle', d['saving_s'], 's')
+    for case, figures in o['opentop_s'].items():
+        single('13', f'ctx: opentop {case}, level and Mach fixed, free (issue 17)',
+               _triple(figures['fixed'], figures['free']), 's')
     return rows
 
 
@@ -235,6 +246,7 @@ def target_values(r):
         '12a': r['bench_batch_dask']['throughput']['plans_per_s_2_workers']['median'],
         '12b': r['bench_batch_dask']['peak_rss_mb'],
         '12c': r['bench_batch_dask']['scaling_1_to_2'],
+        '13': r['bench_optimal']['worst_total_ms'],
     }
 
 
@@ -263,7 +275,8 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '6': [('bench_batch', 'profile')],
             '8': [('bench_earth_models', 'profile')], '9': [('bench_aircraft', 'profile')],
             '10a': [('bench_weather', 'profile')], '11': [('bench_routes', 'profile')],
-            '12a': [('bench_batch_dask', 'profile')]}
+            '12a': [('bench_batch_dask', 'profile')],
+            '13': [('bench_optimal', 'profile')]}
 
 
 def main():

@@ -41,6 +41,7 @@ from cruise_planner.physics.batch import prepare
 from cruise_planner.physics.batch import run_plans
 from cruise_planner.physics.planner import route_distances_m
 from cruise_planner.physics.planner import summary_of_figures
+from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import resolve_inputs
 from cruise_planner.resolver import ResolvedRequest
@@ -137,9 +138,11 @@ def _resolve(flight, row, context, aircraft_named, groups):
     flight.models = tuple(request.earth_models)
     validate_request(request, aircraft, context.settings.max_samples, context.settings,
                      resolved.weather)
-    if request.integrator != BATCH_INTEGRATOR or request.waypoints:
+    if (request.integrator != BATCH_INTEGRATOR or request.waypoints
+            or request.route_objective != GREAT_CIRCLE):
         # The compiled batch flies direct routes with rk4; a route through waypoints (its
-        # legs, turns, levels and nav log) or another integrator takes the single-plan path.
+        # legs, turns, levels and nav log), a route search (its track is such a route) or
+        # another integrator takes the single-plan path.
         flight.outcomes = _single_plan(resolved, context.settings)
         return
     checked = checked_series_mask(aircraft)

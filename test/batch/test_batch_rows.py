@@ -33,7 +33,8 @@ CLI_OPTIONS = {
     'mass_kg': '--mass-kg', 'cruise_altitude_m': '--altitude-m', 'mach': '--mach',
     'earth_models': '--models', 'wind_east_mps': '--wind-east-mps',
     'wind_north_mps': '--wind-north-mps', 'isa_deviation_k': '--isa-deviation-k',
-    'weather': '--weather', 'departure_time': '--departure-time'}
+    'weather': '--weather', 'departure_time': '--departure-time',
+    'route_objective': '--route-objective'}
 ZAGREB = '45.743,16.069'
 LONDON = '51.470,-0.454'
 LAGOS = '6.577,3.321'
@@ -180,6 +181,26 @@ def test_airport_codes_and_waypoints_are_planned_as_plan_plans_them(context, cap
     assert len(errors) == 1 and message == f'cruise-planner: error: {errors.pop()}'
     assert message.startswith('cruise-planner: error: via[1]')
     assert all(entry['success'] for (flight, _), entry in table.items() if flight == 'direct')
+
+
+def test_a_route_objective_is_searched_and_flown_as_plan_does(context, jet, capsys):
+    # The compiled batch flies great circles: a searched track takes plan's own path.
+    rows = [{'flight_id': 'searched', 'origin': ZAGREB, 'destination': LONDON,
+             'weather': str(jet), 'route_objective': 'time', 'earth_models': 'rotating_sphere'},
+            {'flight_id': 'direct', 'origin': ZAGREB, 'destination': LONDON,
+             'weather': str(jet), 'earth_models': 'rotating_sphere'},
+            {'flight_id': 'unknown', 'origin': ZAGREB, 'destination': LONDON,
+             'route_objective': 'shortest'}]
+    table = rows_of(plan_chunk(table_of(rows), context).table)
+    for row in rows[:2]:
+        code, data = cli_plan(capsys, row)
+        assert code == 0, data
+        assert_row_equals_summary(table[(row['flight_id'], 'rotating_sphere')],
+                                  data['models']['rotating_sphere']['summary'])
+    assert (table[('searched', 'rotating_sphere')]['flight_time_s']
+            < table[('direct', 'rotating_sphere')]['flight_time_s'])
+    errors = {entry['error'] for (flight, _), entry in table.items() if flight == 'unknown'}
+    assert len(errors) == 1 and errors.pop().startswith('route_objective: ')
 
 
 def test_typed_parquet_and_text_csv_give_the_same_rows(context, tmp_path):
