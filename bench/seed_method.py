@@ -89,7 +89,7 @@ def make_derivative(params):
         return route_length - along_cross(y[3], y[4], y[8], y[9])[0]
 
     def derivative(y):
-        speed, gamma, course, lon, lat, altitude, _, mass, east, north, _ = y
+        speed, gamma, course, lon, lat, altitude, _, mass, east, north, _, _ = y
         cg, sg = math.cos(gamma), math.sin(gamma)
         cc, sc = math.cos(course), math.sin(course)
         # ISA at the geometric altitude.
@@ -206,7 +206,8 @@ def make_derivative(params):
             d_east, d_north = 0.0, 0.0
         return (f_t + grav_t, (f_n + grav_n) / speed, (f_l + grav_l) / ground_speed,
                 ground_speed * sc / (r * math.cos(lat)), ground_speed * cc / r, speed * sg,
-                ground_speed, -fuel_flow, d_east, d_north, 1.0)
+                ground_speed, -fuel_flow, d_east, d_north, 1.0,
+                0.0)    # the leg: the seed flies one great-circle leg
 
     return derivative, distance_to_go
 
