@@ -119,11 +119,6 @@ class _Distance:
         return float(self.radius * geodesy.central_angle_rad(lat, lon, self.lat, self.lon))
 
 
-def _wind_along(states, aux):
-    course = states[:, L.COURSE]
-    return aux[:, L.AUX_WIND_EAST] * np.sin(course) + aux[:, L.AUX_WIND_NORTH] * np.cos(course)
-
-
 def _integrals(times, values, at_s):
     """Trapezoid integrals of values (linear between samples) from times[0] to each of at_s."""
     cumulative = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(times) * (
@@ -134,17 +129,19 @@ def _integrals(times, values, at_s):
     return cumulative[index] + 0.5 * (at_s - times[index]) * (values[index] + at_values)
 
 
-def navigation_log(model: str, legs, times, states, aux, arrays) -> List[NavLogEntry]:
+def navigation_log(model: str, legs, times, states, wind_along_mps,
+                   arrays) -> List[NavLogEntry]:
     """
     Return one NavLogEntry per leg of a flown route.
 
     ``legs`` are the route's ``route.ModelLeg`` of the model, ``times``/``states`` the
-    integrated samples (the arrival last), ``aux`` their auxiliary outputs and ``arrays`` the
-    kernel's (params, tables) after the integration, whose leg rows hold the passages the
-    integrator recorded (``layout.LEG_PASSED_*``).
+    integrated samples (the arrival last), ``wind_along_mps`` the wind component along the
+    course at each sample (m/s, + tailwind) and ``arrays`` the kernel's (params, tables) after
+    the integration, whose leg rows hold the passages the integrator recorded
+    (``layout.LEG_PASSED_*``).
     """
     params, tables = arrays
-    wind = _wind_along(states, aux)
+    wind = wind_along_mps
     offset = int(params[L.P_LEG_TABLE_OFFSET])
     # (time, mass, distance flown, passed within) where each leg ends.
     ends = []

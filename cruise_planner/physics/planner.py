@@ -483,7 +483,8 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
                                                        progress=callback,
                                                        arrays=(params, tables), weather=weather)
         check_coverage(request, model, times, states, arrays, weather)
-        aux = evaluate_states(states, *arrays)
+        # A route's track needs the path outputs; a direct plan's series compute their own.
+        aux = evaluate_states(states, *arrays) if len(legs) > 1 else None
         truth = None
         if model == 'flat' and len(legs) > 1:
             # The route on the sphere (the sphere models' legs are the same).
@@ -506,7 +507,10 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
             raise _thrust_infeasible(model, legs, states, trajectory, summary)
         if len(legs) > 1:
             _check_levels_reached(model, legs, states)
-        nav_log = tuple(navigation_log(model, legs, times, states, aux, arrays))
+        course = trajectory.course_rad
+        wind_along_mps = (trajectory.wind_east_mps * np.sin(course)
+                          + trajectory.wind_north_mps * np.cos(course))
+        nav_log = tuple(navigation_log(model, legs, times, states, wind_along_mps, arrays))
         results.append(ModelResult(model, trajectory, summary, nav_log))
     # Every pair, in request order (reference first): with flat, sphere and rotating_sphere
     # that is the seed's comparison of the model without Coriolis with the one with it too.
