@@ -281,7 +281,7 @@ def check_coverage(request, model, times, states, arrays, weather):
                          f'{times[row]:.0f} s after departure: {reason}')
 
 
-def build_trajectory(request, times, states, arrays, truth_arrays=None, aux=None):
+def build_trajectory(request, times, states, arrays, truth_arrays=None):
     """
     Turn a state history into the published time series (geographic truth for all).
 
@@ -292,25 +292,21 @@ def build_trajectory(request, times, states, arrays, truth_arrays=None, aux=None
     series, with cross-track against the route's path (legs and fly-by arcs) and distance to
     go as the distance to the active leg's end plus the later legs, on the sphere (the sphere
     models; for the flat model ``truth_arrays``, the sphere's kernel arrays of the same route,
-    give the path) or the ellipsoid. ``aux`` are the states' auxiliary outputs when already
-    evaluated (multi-leg routes only use them).
+    give the path) or the ellipsoid, from the path geometry alone.
     """
     rows = np.empty((SERIES_SIZE, states.shape[0]))
     trajectory_series(times, states, *arrays, route_ends_rad(request), rows)
     legs = int(arrays[0][L.P_LEG_COUNT])
     if legs > 1:
         rows[S_CROSS_TRACK], rows[S_TO_GO] = _route_track_m(
-            request, states, arrays, truth_arrays, aux, legs)
+            request, states, arrays, truth_arrays, legs)
     return Trajectory(**dict(zip(TRAJECTORY_FIELDS, rows)))
 
 
-def _route_track_m(request, states, arrays, truth_arrays, aux, legs):
+def _route_track_m(request, states, arrays, truth_arrays, legs):
     # Cross-track and distance to go of a route through waypoints (see build_trajectory).
     params, tables = truth_arrays or arrays
-    if truth_arrays is not None:
-        path = evaluate_paths(states, params, tables)
-    else:
-        path = aux if aux is not None else evaluate_states(states, *arrays)
+    path = evaluate_paths(states, params, tables)
     cross = path[:, L.AUX_CROSS_TRACK].copy()
     offset = int(params[L.P_LEG_TABLE_OFFSET])
     rows = tables[L.PLAN][offset:offset + legs * L.LEG_ROW].reshape(legs, L.LEG_ROW)
@@ -483,15 +479,13 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
                                                        progress=callback,
                                                        arrays=(params, tables), weather=weather)
         check_coverage(request, model, times, states, arrays, weather)
-        # A route's track needs the path outputs; a direct plan's series compute their own.
-        aux = evaluate_states(states, *arrays) if len(legs) > 1 else None
         truth = None
         if model == 'flat' and len(legs) > 1:
             # The route on the sphere (the sphere models' legs are the same).
             truth = kernel_parameters(request, aircraft, 'sphere', settings, legs=next(
                 (checked_legs[m] for m in ('sphere', 'rotating_sphere') if m in checked_legs),
                 None))
-        trajectory = build_trajectory(request, times, states, arrays, truth, aux)
+        trajectory = build_trajectory(request, times, states, arrays, truth)
         if not np.isfinite(np.concatenate([getattr(trajectory, name) for name in checked])).all():
             raise Infeasible('earth_models', f'{model}: the integration left the valid '
                              'state space')
