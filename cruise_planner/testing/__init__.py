@@ -17,7 +17,9 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
   127.0.0.1 (batch tests and benchmarks);
 - :mod:`~cruise_planner.testing.flights`: flights files of random routes for the batch;
 - :mod:`~cruise_planner.testing.reference`: independent reference formulas (haversine);
-- :mod:`~cruise_planner.testing.modules`: import a helper module beside a test file.
+- :mod:`~cruise_planner.testing.modules`: import a helper module beside a test file;
+- :mod:`~cruise_planner.testing.interpreted`: run a script with the kernels compiled and
+  interpreted (the kernels' equality tests).
 
 Importing this package, ``domains``, ``environment``, ``processes``, ``reference``, ``modules``,
 ``dask_cluster`` or ``flights`` loads no ROS library; ``client`` and ``diagnostics`` import

@@ -11,13 +11,11 @@ time, 0.01 kg in fuel, 1e-5 rad (0.0006 deg) in angles along the whole trajector
 
 import dataclasses
 import json
-import os
-import subprocess
-import sys
 
 from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import layout as L
 from cruise_planner.physics import plan
+from cruise_planner.testing.interpreted import compiled_and_interpreted
 import numpy as np
 import pytest
 
@@ -98,13 +96,7 @@ def test_compiled_kernel_equals_interpreted_python(zagreb_london, aircraft_id):
         earth_models=('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid'),
         wind_east_mps=20.0)
     argument = json.dumps(dataclasses.asdict(request))
-    results = []
-    for disable in ('0', '1'):
-        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
-        output = subprocess.run([sys.executable, '-c', _INTERPRETED, argument], env=env,
-                                check=True, capture_output=True, text=True).stdout
-        results.append(np.array(json.loads(output)))
-    compiled, interpreted = results
+    compiled, interpreted = compiled_and_interpreted(_INTERPRETED, argument)
     # The elevator of an OpenAP type is NaN by design (no pitching-moment data).
     elevator = L.STATE_SIZE + L.AUX_ELEVATOR
     assert np.isfinite(np.delete(compiled, elevator, axis=1)).all()

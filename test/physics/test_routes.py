@@ -16,6 +16,7 @@ import math
 from cruise_planner.physics import Infeasible, InvalidRequest, plan
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.request import Waypoint
+from cruise_planner.testing.interpreted import compiled_and_interpreted
 from geographiclib.geodesic import Geodesic
 import numpy as np
 import pytest
@@ -394,18 +395,9 @@ print(json.dumps(out))
 
 def test_the_compiled_route_kernel_equals_interpreted_python(zagreb_london):
     import json
-    import os
-    import subprocess
-    import sys
     request = route(zagreb_london, [LDZA, LOWW, Waypoint('EDDF', *EDDF, 12000.0), EGLL],
                     earth_models=ALL_MODELS, wind_east_mps=20.0)
     argument = json.dumps(dataclasses.asdict(request))
-    results = []
-    for disable in ('0', '1'):
-        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
-        output = subprocess.run([sys.executable, '-c', _INTERPRETED, argument], env=env,
-                                check=True, capture_output=True, text=True).stdout
-        results.append(np.array(json.loads(output)))
-    compiled, interpreted = results
+    compiled, interpreted = compiled_and_interpreted(_INTERPRETED, argument)
     assert np.isfinite(compiled).all()
     assert compiled == pytest.approx(interpreted, rel=1e-12, abs=1e-15)

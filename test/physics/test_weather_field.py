@@ -15,9 +15,6 @@ the pole; leaving the field is an error naming the point and the field's bounds.
 import dataclasses
 import json
 import math
-import os
-import subprocess
-import sys
 
 from cruise_planner.physics import InvalidRequest
 from cruise_planner.physics import layout as L
@@ -29,6 +26,7 @@ from cruise_planner.physics.weather import level_table
 from cruise_planner.physics.weather import level_weather_at
 from cruise_planner.physics.weather import weather_at
 from cruise_planner.physics.weather import WeatherField
+from cruise_planner.testing.interpreted import compiled_and_interpreted
 import numpy as np
 import pytest
 
@@ -514,12 +512,6 @@ def test_compiled_weather_kernel_equals_interpreted_python(zagreb_london):
         zagreb_london, earth_models=('flat', 'sphere', 'rotating_sphere'), weather_id='jet',
         departure_unix_time_s=T0 + 600.0)
     argument = json.dumps(dataclasses.asdict(request))
-    results = []
-    for disable in ('0', '1'):
-        env = dict(os.environ, NUMBA_DISABLE_JIT=disable)
-        output = subprocess.run([sys.executable, '-c', _INTERPRETED, argument], env=env,
-                                check=True, capture_output=True, text=True).stdout
-        results.append(np.array(json.loads(output)))
-    compiled, interpreted = results
+    compiled, interpreted = compiled_and_interpreted(_INTERPRETED, argument)
     assert np.isfinite(compiled).all()
     assert compiled == pytest.approx(interpreted, rel=1e-12, abs=1e-15)
