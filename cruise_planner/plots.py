@@ -447,10 +447,20 @@ def optimal_track_figure(route_plan, title=''):
     waypoints (dots), and the great circle (or WGS-84 geodesic) of the ends (dashed, gid
     ``great_circle``), each labelled with its flight time and fuel; the title gives the saving.
     """
-    optimized, request = route_plan.optimized, route_plan.request
+    optimized = route_plan.optimized
     result = route_plan.model(optimized.earth_model)
-    summary, trajectory = result.summary, result.trajectory
-    route = with_place_names(route_from_request(replace(request, waypoints=())))
+    route = route_from_request(replace(route_plan.request, waypoints=()))
+    return searched_track_figure(optimized, result.trajectory, result.summary, route, title)
+
+
+def searched_track_figure(optimized, trajectory, summary, route, title=''):
+    """
+    :func:`optimal_track_figure` from its parts (a plan JSON's, for ``cruise-planner plot``).
+
+    ``optimized``: the OptimizedRoute; ``trajectory``/``summary``: the flown plan of its
+    ``earth_model``; ``route``: the RouteEnds of the ends.
+    """
+    route = with_place_names(route)
     fig = Figure(figsize=(10.0, 6.6), layout='constrained')
     ax = fig.subplots()
     if optimized.earth_model == 'rotating_ellipsoid':
@@ -601,4 +611,10 @@ def plot_command(source_path, out_dir):
         if plot_set.replays:
             files.append(draw_replays(plot_set.replays, out_dir, plot_set.route,
                                       plot_set.prefix, plot_set.title))
+        optimized = plot_set.optimized
+        if optimized is not None and optimized.waypoints:
+            trajectory, summary = plot_set.models[optimized.earth_model]
+            files.append(_save(searched_track_figure(optimized, trajectory, summary,
+                                                     plot_set.route, plot_set.title),
+                               out_dir, plot_set.prefix, OPTIMAL_FIGURE_NAME))
     return files

@@ -85,3 +85,31 @@ def test_the_map_draws_the_flown_track_beside_the_great_circle(route_plan, tmp_p
     names = [os.path.basename(f) for f in files]
     assert 'optimal_track.png' in names and 'ground_track.png' in names
     assert all(os.path.getsize(f) > 20000 for f in files)
+
+
+def test_plot_of_the_plan_json_draws_the_optimal_map(route_plan, tmp_path):
+    """`cruise-planner plot` of `plan --json`: the same map, the ends alone on the others."""
+    import json
+    from cruise_planner.conversion.plan_json import plan_to_dict
+    from cruise_planner.conversion.plot_data import load_plan_json
+    from cruise_planner.plots import plot_command, searched_track_figure
+    path = tmp_path / 'plan.json'
+    path.write_text(json.dumps(plan_to_dict(route_plan)), encoding='utf-8')
+    (plot_set,) = load_plan_json(str(path))
+    assert plot_set.route.waypoints == ()      # 45 track waypoints are not labelled
+    assert (plot_set.route.origin_name, plot_set.route.destination_name) == ('KJFK', 'EGLL')
+    optimized = plot_set.optimized
+    assert optimized.waypoints == route_plan.optimized.waypoints
+    assert optimized.saving_s == route_plan.optimized.saving_s
+    trajectory, summary = plot_set.models[optimized.earth_model]
+    ax = searched_track_figure(optimized, trajectory, summary, plot_set.route).axes[0]
+    lines = {line.get_gid(): line for line in ax.lines if line.get_gid()}
+    flown = route_plan.models[0].trajectory
+    np.testing.assert_allclose(lines['optimal_track'].get_ydata(), flown.latitude_deg,
+                               atol=1e-9)
+    great = lines['great_circle']
+    assert off_great_circle_m(great.get_ydata(), great.get_xdata()).max() < 1.0
+    out = tmp_path / 'figures'
+    out.mkdir()
+    names = [os.path.basename(f) for f in plot_command(str(path), str(out))]
+    assert 'optimal_track.png' in names and 'ground_track.png' in names

@@ -61,7 +61,9 @@ class PlotSet:
     """
     One plan to draw: models {name: (Trajectory, Summary or None)}, route, file prefix.
 
-    ``replays``: the plan JSON's ``comparison.replay`` mapping when it has one.
+    ``replays``: the plan JSON's ``comparison.replay`` mapping when it has one; ``optimized``
+    its ``route.optimized`` (a ``results.OptimizedRoute``) when the track was searched (the
+    route is then its ends alone, the track's waypoints being drawn by the optimal map).
     """
 
     prefix: str
@@ -69,6 +71,7 @@ class PlotSet:
     route: RouteEnds
     title: str = ''
     replays: object = None
+    optimized: object = None
 
 
 @dataclass(frozen=True)
@@ -266,6 +269,13 @@ def load_plan_json(path) -> list:
         raise ValueError(f'{path}: not the JSON form of a plan (no "models" key)')
     models = models_from_dict(data)
     request = data.get('route')
+    optimized = None
+    if request and request.get('optimized'):
+        from cruise_planner.physics.results import OptimizedRoute
+        optimized = OptimizedRoute.from_dict(request['optimized'])
+        if optimized.waypoints:
+            request = dict(request, waypoints=[request['waypoints'][0],
+                                               request['waypoints'][-1]])
     if request:
         route = route_from_request(request)
         wind = _wind_text(request.get('wind_east_mps', 0.0), request.get('wind_north_mps', 0.0))
@@ -274,7 +284,7 @@ def load_plan_json(path) -> list:
         route = route_from_trajectories(models)
         title = ''
     replays = data.get('comparison', {}).get('replay') or None
-    return [PlotSet('', models, route, title, replays)]
+    return [PlotSet('', models, route, title, replays, optimized)]
 
 
 def plan_sets_from_messages(trajectories, summaries=(), nav_logs=()) -> list:

@@ -229,6 +229,15 @@ class OptimizedRoute:
                              for name, lat, lon in self.waypoints]
         return data
 
+    @classmethod
+    def from_dict(cls, data) -> 'OptimizedRoute':
+        """Return the OptimizedRoute of its :meth:`as_dict` mapping (null figures: NaN)."""
+        values = {name: (math.nan if value is None else value) for name, value in data.items()
+                  if name in cls.__dataclass_fields__}
+        values['waypoints'] = tuple((str(w['name']), float(w['latitude_deg']),
+                                     float(w['longitude_deg'])) for w in data['waypoints'])
+        return cls(**values)
+
 
 @dataclass
 class RoutePlan:
