@@ -6,12 +6,28 @@ Run a script twice, with the numba kernels compiled and interpreted: the tests' 
 numba compiles the package's kernels at import unless ``NUMBA_DISABLE_JIT=1``, so the two runs
 must be separate interpreters. The script reads its argument (``sys.argv[1]``) and prints one
 JSON array of numbers; :func:`compiled_and_interpreted` returns both runs' arrays.
+``KERNEL_SCRIPT`` is the start such a script shares: the imports of the kernel's pieces, the
+RouteRequest of its argument (``request``), the configured ``settings`` and the ``out`` list.
 """
 
 import json
 import os
 import subprocess
 import sys
+
+KERNEL_SCRIPT = r"""
+import json, sys
+import numpy as np
+from cruise_planner.config import load_planner_defaults
+from cruise_planner.fleet import load_aircraft
+from cruise_planner.physics import PlannerSettings, RouteRequest
+from cruise_planner.physics import layout as L
+from cruise_planner.physics.guidance import evaluate
+from cruise_planner.physics.planner import initial_state, kernel_parameters
+request = RouteRequest(**json.loads(sys.argv[1]))
+settings = PlannerSettings.from_parameters(load_planner_defaults())
+out = []
+"""
 
 
 def compiled_and_interpreted(script: str, argument: str):

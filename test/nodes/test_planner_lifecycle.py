@@ -151,14 +151,20 @@ def test_configure_then_activate_then_a_plan_succeeds(managed):
     assert {s.route_id for s in summaries} == {'served', 'served_goal'}
 
 
-def test_deactivate_refuses_new_requests_and_finishes_the_running_plan(managed):
-    m = managed()
+def activated_with_a_long_goal(m):
+    """Configure and activate a Managed planner, start a long goal: (client, goal handle)."""
     client = m.client
     assert client.change_state('configure') and client.change_state('activate')
     client.wait_ready(30.0, [m.planner])
     feedback = []
     handle = client.send_goal(long_goal(), feedback)
     assert wait_until(lambda: feedback, 20.0, [m.planner], 'the long goal to start')
+    return client, handle
+
+
+def test_deactivate_refuses_new_requests_and_finishes_the_running_plan(managed):
+    m = managed()
+    client, handle = activated_with_a_long_goal(m)
     result_future = client.result_async(handle)
     deactivate = client.change_state_async(Transition.TRANSITION_DEACTIVATE)
     wait_until(lambda: client.get_state() == 'deactivating', 10.0, [m.planner],
@@ -190,12 +196,7 @@ def test_deactivate_refuses_new_requests_and_finishes_the_running_plan(managed):
 
 def test_a_deactivation_past_its_timeout_cancels_the_running_plan(managed):
     m = managed('-p', 'deactivate_timeout_s:=0.2')
-    client = m.client
-    assert client.change_state('configure') and client.change_state('activate')
-    client.wait_ready(30.0, [m.planner])
-    feedback = []
-    handle = client.send_goal(long_goal(), feedback)
-    assert wait_until(lambda: feedback, 20.0, [m.planner], 'the long goal to start')
+    client, handle = activated_with_a_long_goal(m)
     started = time.monotonic()
     assert client.change_state('deactivate')
     deactivated_s = time.monotonic() - started

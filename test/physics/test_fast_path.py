@@ -16,6 +16,7 @@ from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import layout as L
 from cruise_planner.physics import plan
 from cruise_planner.testing.interpreted import compiled_and_interpreted
+from cruise_planner.testing.interpreted import KERNEL_SCRIPT
 import numpy as np
 import pytest
 
@@ -55,20 +56,9 @@ def test_rk4_equals_dop853(zagreb_london, wind, settings, aircraft_id):
             assert np.max(np.abs(getattr(ft, name) - getattr(rt, name))) < 1e-5, name
 
 
-_INTERPRETED = r"""
-import json, sys
-import numpy as np
-from cruise_planner.config import load_planner_defaults
-from cruise_planner.fleet import load_aircraft
-from cruise_planner.physics import RouteRequest, PlannerSettings
-from cruise_planner.physics.planner import kernel_parameters, initial_state
-from cruise_planner.physics import layout as L
-from cruise_planner.physics.guidance import evaluate
-request = RouteRequest(**json.loads(sys.argv[1]))
-out = []
+_INTERPRETED = KERNEL_SCRIPT + r"""
 for model in request.earth_models:
-    p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model,
-                                  PlannerSettings.from_parameters(load_planner_defaults()))
+    p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model, settings)
     y = initial_state(request, p)
     y[L.LATITUDE] += 0.01; y[L.COURSE] += 0.02; y[L.GAMMA] = 0.001; y[L.ALTITUDE] += 30
     dydt, aux = np.empty(L.STATE_SIZE), np.empty(L.AUX_SIZE)

@@ -17,6 +17,7 @@ from cruise_planner.physics import Infeasible, InvalidRequest, plan
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.request import Waypoint
 from cruise_planner.testing.interpreted import compiled_and_interpreted
+from cruise_planner.testing.interpreted import KERNEL_SCRIPT
 from geographiclib.geodesic import Geodesic
 import numpy as np
 import pytest
@@ -365,20 +366,10 @@ def test_rk4_on_a_route_equals_dop853(zagreb_london, b747, settings):
         assert np.max(np.abs(f.trajectory.cross_track_m - r.trajectory.cross_track_m)) < 20.0
 
 
-_INTERPRETED = r"""
-import json, sys
-import numpy as np
-from cruise_planner.config import load_planner_defaults
-from cruise_planner.fleet import load_aircraft
-from cruise_planner.physics import RouteRequest, PlannerSettings
-from cruise_planner.physics import layout as L
-from cruise_planner.physics.guidance import evaluate, passage_rate_m
-from cruise_planner.physics.planner import initial_state, kernel_parameters
-request = RouteRequest(**json.loads(sys.argv[1]))
-out = []
+_INTERPRETED = KERNEL_SCRIPT + r"""
+from cruise_planner.physics.guidance import passage_rate_m
 for model in request.earth_models:
-    p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model,
-                                  PlannerSettings.from_parameters(load_planner_defaults()))
+    p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model, settings)
     y = initial_state(request, p)
     # On the second leg's fly-by arc near LOWW, and on the third leg, climbing.
     for leg, lat, lon, altitude in ((1.5, 48.05, 16.52, 11000.0), (2.0, 50.2, 7.5, 11400.0)):

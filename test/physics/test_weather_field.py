@@ -27,6 +27,7 @@ from cruise_planner.physics.weather import level_weather_at
 from cruise_planner.physics.weather import weather_at
 from cruise_planner.physics.weather import WeatherField
 from cruise_planner.testing.interpreted import compiled_and_interpreted
+from cruise_planner.testing.interpreted import KERNEL_SCRIPT
 import numpy as np
 import pytest
 
@@ -479,24 +480,12 @@ def test_rk4_equals_dop853_through_a_jet_stream(zagreb_london, b747, settings):
         assert f.summary.mean_wind_component_mps < -10.0     # the jet is a headwind here
 
 
-_INTERPRETED = r"""
-import json, sys
-import numpy as np
-from cruise_planner.config import load_planner_defaults
-from cruise_planner.fleet import load_aircraft
-from cruise_planner.physics import RouteRequest, PlannerSettings
-from cruise_planner.physics.planner import kernel_parameters, initial_state
-from cruise_planner.physics import layout as L
-from cruise_planner.physics.guidance import evaluate
+_INTERPRETED = KERNEL_SCRIPT + r"""
 from cruise_planner.physics.weather import WeatherField
 from cruise_planner.weather.synthetic import jet_stream_arrays
 jet = WeatherField(**jet_stream_arrays(), name='jet')
-request = RouteRequest(**json.loads(sys.argv[1]))
-out = []
 for model in request.earth_models:
-    p, tables = kernel_parameters(request, load_aircraft('b747'), model,
-                                  PlannerSettings.from_parameters(load_planner_defaults()),
-                                  weather=jet)
+    p, tables = kernel_parameters(request, load_aircraft('b747'), model, settings, weather=jet)
     y = initial_state(request, p, tables)
     y[L.LATITUDE] += 0.01; y[L.COURSE] += 0.02; y[L.GAMMA] = 0.001; y[L.ALTITUDE] += 30
     y[L.TIME] = 4000.0
