@@ -97,10 +97,5 @@ def run(profile=False):
     return results
 
 
-def main():
-    """Run as a program: --json PATH writes the results."""
-    benchlib.run_as_program(run, __doc__)
-
-
 if __name__ == '__main__':
-    main()
+    benchlib.run_as_program(run, __doc__)

@@ -153,11 +153,5 @@ def run(profile=False):
     return results
 
 
-def main():
-    """Run as a program: --json PATH writes the results."""
-    args = benchlib.parse_args(__doc__.splitlines()[1])
-    benchlib.write_results(run(args.profile), args.json)
-
-
 if __name__ == '__main__':
-    main()
+    benchlib.run_as_program(run, __doc__)
