@@ -37,7 +37,7 @@ def run(profile=False):
             ros_environment(domain_id), benchlib.OUT_DIR / 'logs' / 'planner_lifecycle.log',
             '-p', 'managed:=true', '-p', 'max_concurrent_requests:=1'))
         client = stack.enter_context(PlanRouteClient(domain_id, 'bench_lifecycle'))
-        client.wait_lifecycle_ready(60.0, [node])
+        client.wait_lifecycle_ready(processes=[node])
         transitions = {name: [] for name in ('configure', 'activate', 'deactivate', 'cleanup')}
         for _ in range(REPEATS):
             for name, seconds in transitions.items():
@@ -46,7 +46,7 @@ def run(profile=False):
                     raise RuntimeError(f'{name} refused: {node.output()[-2000:]}')
                 seconds.append(time.perf_counter() - started)
         assert client.change_state('configure') and client.change_state('activate')
-        client.wait_ready(60.0, [node])
+        client.wait_ready(processes=[node])
 
         goal = PlanRouteAction.Goal(route_id='long', sample_interval_s=0.3,
                                     earth_models=['flat', 'sphere', 'rotating_sphere'])

@@ -201,7 +201,7 @@ def planner_session(log_name, client_name='bench_client', extra_env=None):
         env = dict(ros_environment(domain_id), **(extra_env or {}))
         node = stack.enter_context(start_planner(env, OUT_DIR / 'logs' / log_name))
         client = stack.enter_context(PlanRouteClient(domain_id, client_name, action=False))
-        client.wait_ready(60.0, [node])
+        client.wait_ready(processes=[node])
         yield node, client, domain_id
 
 

@@ -30,6 +30,7 @@ import sys
 from typing import List, Optional
 
 from cruise_planner import fleet
+from cruise_planner import warm_up
 from cruise_planner.config import load_planner_defaults
 from cruise_planner.config import load_routes
 from cruise_planner.conversion.geojson import write_geojson
@@ -145,6 +146,8 @@ def build_parser():
         'demo', help='plan Zagreb-London through the ROS nodes, record it, draw and summarise'))
     list_parser = commands.add_parser('aircraft', help='list the aircraft types and their data')
     list_parser.add_argument('--json', action='store_true', help='print one JSON list')
+    warm_up.add_arguments(commands.add_parser(
+        'warm-up', help="compile every kernel into numba's cache once (make setup runs it)"))
     return parser
 
 
@@ -333,6 +336,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         list(sys.argv[1:] if argv is None else argv)))
     if arguments.command == 'demo':
         return demo.main(arguments)
+    if arguments.command == 'warm-up':
+        return warm_up.main(arguments)
     try:
         if arguments.command == 'plan':
             return _run_plan(arguments)

@@ -10,6 +10,8 @@
 #      into the venv
 #   5. `pip install -e .` (no dependency resolution) so the console scripts exist, and links to
 #      setup.py's data_files in .venv/share (scripts/install_data_files.py)
+#   6. `cruise-planner warm-up`: every kernel compiled into numba's cache, once per version of
+#      the physics sources (the cache folder is keyed on their hash)
 # Each step is skipped when a stamp in .venv/.setup/ matches the hash of its inputs, so a rerun
 # with nothing changed takes well under a second. Safe to run concurrently (it takes a lock).
 #
@@ -153,6 +155,16 @@ if ! stamp_ok package "$PKG_HASH"; then
         --use-pep517 -e "$ROOT"
     run_logged data-files "$VENV/bin/python" "$ROOT/scripts/install_data_files.py" "$ROOT"
     stamp_set package "$PKG_HASH"
+    step_done
+fi
+
+# 6. The compiled kernels, into numba's cache (a folder keyed on the physics sources, see
+# cruise_planner/physics/kernel_cache.py): once per version of the physics, so that no node,
+# test or benchmark compiles them cold.
+read -r KERNEL_STATE KERNEL_DIR < <("$VENV/bin/python" -S "$ROOT/cruise_planner/physics/kernel_cache.py")
+if [ "$KERNEL_STATE" != warm ]; then
+    step "compiling the planner's kernels into numba's cache $KERNEL_DIR (1-3 min, once per version of the physics)"
+    run_logged warm-up "$VENV/bin/cruise-planner" warm-up
     step_done
 fi
 

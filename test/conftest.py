@@ -30,3 +30,21 @@ def zagreb_london(b747):
                                   routes[default].destination.position_deg)
     return RouteRequest(lat1, lon1, lat2, lon2, 11000.0, 0.9, b747.reference_mass_kg, 'b747',
                         ('flat', 'rotating_sphere'), 30.0, 'rk4', route_id='zagreb_london')
+
+
+#: Test folders and files whose tests start node or batch processes: their time limits get a
+#: node's start-up on top (a cold numba cache on a busy machine), so a slow start-up fails
+#: on the readiness wait's own message, not on the test's timeout.
+_STARTS_PROCESSES = ('nodes', 'batch', 'test_demo.py', 'test_installed_start.py')
+
+
+def pytest_collection_modifyitems(config, items):
+    """Add STARTUP_TIMEOUT_S to the timeout of every test that starts processes."""
+    from cruise_planner.testing.processes import STARTUP_TIMEOUT_S
+    default_s = float(config.getini('timeout') or 0.0)
+    for item in items:
+        if not any(part in _STARTS_PROCESSES for part in item.path.parts):
+            continue
+        marker = item.get_closest_marker('timeout')
+        own_s = float(marker.args[0]) if marker and marker.args else default_s
+        item.add_marker(pytest.mark.timeout(own_s + STARTUP_TIMEOUT_S), append=False)

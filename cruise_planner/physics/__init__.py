@@ -8,6 +8,9 @@ The public entry point is :func:`plan`; a weather field to plan through is a
 :class:`WeatherField` (read from files by ``cruise_planner.weather``).
 """
 
+# First of all: importing kernel_cache points numba's cache at a folder keyed on the kernel
+# sources, before any kernel is decorated.
+from cruise_planner.physics import kernel_cache  # noqa: F401
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.aircraft import aircraft_from_mapping
 from cruise_planner.physics.errors import Canceled

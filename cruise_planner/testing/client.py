@@ -29,6 +29,7 @@ import time
 
 from cruise_planner import interface
 from cruise_planner.testing.environment import DISCOVERY_RANGE
+from cruise_planner.testing.processes import STARTUP_TIMEOUT_S
 from cruise_planner.testing.processes import wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
@@ -114,19 +115,22 @@ class PlanRouteClient:
         return self.service.service_is_ready() and (
             self.action is None or self.action.server_is_ready())
 
-    def wait_ready(self, timeout_s=60.0, processes=()):
+    def wait_ready(self, timeout_s=STARTUP_TIMEOUT_S, processes=()):
         """
-        Wait for the planner's endpoints, then run the handshake.
+        Wait for the planner's readiness line and endpoints, then run the handshake.
 
         ``processes`` (NodeProcess) are watched: one that exits fails the wait at once, with
-        the end of its log (ProcessExited). TimeoutError after timeout_s.
+        the end of its log (ProcessExited); each one's readiness line (a planner's 'ready:')
+        is waited for first. TimeoutError after timeout_s.
         """
+        for process in processes:
+            process.wait_ready_line(timeout_s)
         wait_until(self.ready, timeout_s, processes,
                    f'the planner service {self.service.srv_name}'
                    + ('' if self.action is None else ' and its action server'))
         self.handshake(timeout_s)
 
-    def handshake(self, timeout_s=60.0, attempt_s=2.0):
+    def handshake(self, timeout_s=STARTUP_TIMEOUT_S, attempt_s=2.0):
         """Send probe requests until one is answered; return the attempts (TimeoutError)."""
         deadline = time.monotonic() + timeout_s
         attempts = 0
@@ -249,7 +253,7 @@ class PlanRouteClient:
         """Whether the planner's ~/change_state and ~/get_state have been discovered."""
         return all(client.service_is_ready() for client in self._lifecycle_clients())
 
-    def wait_lifecycle_ready(self, timeout_s=60.0, processes=(), attempt_s=2.0):
+    def wait_lifecycle_ready(self, timeout_s=STARTUP_TIMEOUT_S, processes=(), attempt_s=2.0):
         """
         Wait for the planner's ~/change_state and ~/get_state, then for a get_state answer.
 
@@ -279,7 +283,7 @@ class PlanRouteClient:
             request.transition = Transition(id=int(transition))
         return self._lifecycle_clients()[0].call_async(request)
 
-    def change_state(self, transition, timeout_s=60.0):
+    def change_state(self, transition, timeout_s=STARTUP_TIMEOUT_S):
         """Request a transition; return whether the planner answered success."""
         future = self.change_state_async(transition)
         return self.result(future, timeout_s, f'change_state {transition!r} answer').success

@@ -73,7 +73,7 @@ def run_client(index, count, timeout_s, barrier, queue):
     try:
         from cruise_planner.testing.client import PlanRouteClient
         client = PlanRouteClient(name=f'load_client_{index}', action=False)
-        client.wait_ready(60.0)
+        client.wait_ready()
         barrier.wait(timeout=120.0)
         for number in range(count):
             route_id = f'load-{index}-{number}'

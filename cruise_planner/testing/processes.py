@@ -29,6 +29,16 @@ from cruise_planner.testing.environment import console_script
 _PR_SET_PDEATHSIG = 1
 #: Seconds given to each escalation step (SIGTERM, then SIGKILL) after the first signal.
 ESCALATION_TIMEOUT_S = 5.0
+#: Seconds a node may take from its start to its readiness line. With the kernels in numba's
+#: cache (``make setup`` compiles them: ``cruise-planner warm-up``) a planner is ready in
+#: 2-15 s; on a cold cache it compiles them first: 45 s of CPU, measured as 159 s of wall time
+#: at a load average of 10 on this project's 2-core machine. Generous, because a wait ends at
+#: the readiness line or the process's exit, never by sleeping it out.
+STARTUP_TIMEOUT_S = 300.0
+#: What the planner node prints when it serves (service and action), and the logger when it
+#: records: the readiness lines the harness waits for.
+PLANNER_READY_LINE = 'ready: '
+LOGGER_READY_LINE = 'recording '
 
 
 class ProcessExited(RuntimeError):
@@ -76,13 +86,15 @@ class NodeProcess:
     """One node (or any console script) run as a child process, its output in a log file."""
 
     def __init__(self, command, env=None, log_path=None, name=None, cwd=None,
-                 die_with_parent=True):
+                 die_with_parent=True, ready_line=''):
         """
         Start command (a console script name or path, then its arguments).
 
         ``env`` is the whole environment (default: this process's); ``log_path`` the log file
-        (default: a new file in the temporary folder); ``name`` is used in messages.
+        (default: a new file in the temporary folder); ``name`` is used in messages;
+        ``ready_line`` what the process prints when it is ready (``PLANNER_READY_LINE``...).
         """
+        self.ready_line = ready_line
         executable = str(command[0])
         if os.sep not in executable:
             executable = console_script(executable)
@@ -127,6 +139,16 @@ class NodeProcess:
     def wait_until(self, predicate, timeout_s, what='the condition', period_s=0.05):
         """Poll predicate() until true (see :func:`wait_until`), failing early if this exits."""
         return wait_until(predicate, timeout_s, (self,), what, period_s)
+
+    def wait_for_output(self, text, timeout_s=STARTUP_TIMEOUT_S):
+        """Wait until the process has printed ``text`` (a readiness line); fail if it exits."""
+        return self.wait_until(lambda: text in self.output(), timeout_s,
+                               f'{self.name} to print {text.strip()!r}')
+
+    def wait_ready_line(self, timeout_s=STARTUP_TIMEOUT_S):
+        """Wait for this node's readiness line, if it has one (see ``ready_line``)."""
+        if self.ready_line:
+            self.wait_for_output(self.ready_line, timeout_s)
 
     def wait(self, timeout_s):
         """Wait for the process to exit; return its exit code (TimeoutError if it runs on)."""
@@ -212,15 +234,21 @@ def planner_params_file():
     return Path(config.config_dir()) / 'planner.yaml'
 
 
-def start_planner(env, log_path, *ros_args, params_file=None, name='planner_node'):
-    """Start ``planner_node`` with its parameters file (default config/planner.yaml)."""
+def start_planner(env, log_path, *ros_args, params_file=None, name='planner_node',
+                  ready_line=PLANNER_READY_LINE):
+    """
+    Start ``planner_node`` with its parameters file (default config/planner.yaml).
+
+    A managed planner (``managed:=true``) serves only once activated: pass ``ready_line=''``
+    and wait for its lifecycle services instead.
+    """
     params_file = planner_params_file() if params_file is None else params_file
     return NodeProcess(['planner_node', '--ros-args', '--params-file', params_file, *ros_args],
-                       env, log_path, name)
+                       env, log_path, name, ready_line=ready_line)
 
 
 def start_logger(env, log_path, output_dir, *ros_args, params_file=None, name='logger_node'):
     """Start ``logger_node`` recording into output_dir (with a parameters file if given)."""
     files = [] if params_file is None else ['--params-file', params_file]
     return NodeProcess(['logger_node', '--ros-args', *files, '-p', f'output_dir:={output_dir}',
-                        *ros_args], env, log_path, name)
+                        *ros_args], env, log_path, name, ready_line=LOGGER_READY_LINE)

@@ -18,6 +18,7 @@ import signal
 import subprocess
 import sys
 
+from cruise_planner.testing.processes import LOGGER_READY_LINE
 from cruise_planner.testing.processes import NodeProcess
 import logger_fixtures as lf
 
@@ -40,8 +41,7 @@ def main():
                          'logger', cwd=log_dir)
     client = None
     try:
-        lf.wait_for(lambda: 'recording' in logger.output() or not logger.alive(), 60.0,
-                    message='the logger to start')
+        logger.wait_for_output(LOGGER_READY_LINE)
         environments = {'planner': node_environment(planner.pid),
                         'logger': node_environment(logger.pid)}
         client = lf.PlanClient(0)

@@ -229,7 +229,7 @@ class PlanClient:
 
     def plan(self, timeout=120.0):
         """Call plan_route with the default request (Zagreb-London); wait for its messages."""
-        self.ros.wait_ready(60.0)
+        self.ros.wait_ready()
         before = {topic: self.count(topic) for topic in self.topics}
         response = self.ros.call(self.PlanRoute.Request(), timeout)
         assert response.success, response.message

@@ -31,7 +31,7 @@ def client(start_planner, make_client):
     """Return a PlanRoute client of one planner_node process, ready."""
     process = start_planner()
     client = make_client('fleet_test_client')
-    client.wait_ready(60.0, [process])
+    client.wait_ready(processes=[process])
     return client
 
 

@@ -76,7 +76,7 @@ def planner(start_planner):
 def client(planner, make_client):
     """Return a client of the shared planner, ready."""
     client = make_client('load_and_faults_client')
-    client.wait_ready(60.0, [planner])
+    client.wait_ready(processes=[planner])
     return client
 
 
@@ -307,14 +307,14 @@ def faults(start_planner, make_client):
     state = types.SimpleNamespace(
         start=start, process=start(),
         client=make_client('faults_client', planner_node=f'faults/{PLANNER_NODE}'))
-    state.client.wait_ready(60.0, [state.process])
+    state.client.wait_ready(processes=[state.process])
     return state
 
 
 @pytest.mark.timeout(120)
 def test_planner_killed_during_a_service_call(faults, tools):
     """The client's wait ends at its timeout; the restarted planner serves the same client."""
-    faults.client.wait_ready(60.0, [faults.process])
+    faults.client.wait_ready(processes=[faults.process])
     future = faults.client.service.call_async(tools.long_request(route_id='killed-call'))
     wait_until_busy(faults.process.pid)
     assert not future.done(), 'the long plan finished before the kill: make it longer'
@@ -334,7 +334,7 @@ def test_planner_killed_during_a_service_call(faults, tools):
 @pytest.mark.timeout(120)
 def test_planner_killed_during_an_action_goal(faults, tools):
     """A goal killed mid-integration: get_result ends at its timeout; a restart serves."""
-    faults.client.wait_ready(60.0, [faults.process])
+    faults.client.wait_ready(processes=[faults.process])
     feedback = []
     goal = tools.long_request(PlanRouteAction.Goal, route_id='killed-goal')
     handle = faults.client.send_goal(goal, feedback, 30.0)

@@ -27,8 +27,7 @@ client = lf.client
 
 
 def _wait_logger_ready(logger):
-    lf.wait_for(lambda: 'recording' in logger.output() or not logger.alive(), 30.0,
-                message='the logger to start')
+    logger.wait_ready_line()
     assert logger.alive(), logger.output()
 
 

@@ -30,8 +30,7 @@ client = lf.client
 
 def _start_logger(procs, output_dir, name):
     logger = procs.logger(output_dir, name=name)
-    lf.wait_for(lambda: 'recording' in logger.output() or not logger.alive(), 30.0,
-                message=f'{name} to start')
+    logger.wait_ready_line()
     assert logger.alive(), logger.output()
     return logger
 

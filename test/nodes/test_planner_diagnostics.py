@@ -42,7 +42,7 @@ def planner(start_planner):
 @pytest.fixture(scope='module')
 def client(planner, make_client):
     client = make_client('diagnostics_client')
-    client.wait_ready(30.0, [planner])
+    client.wait_ready(processes=[planner])
     return client
 
 

@@ -47,7 +47,7 @@ def planner(ros_context, tools):
 @pytest.fixture(scope='module')
 def client(planner, make_client):
     client = make_client('inprocess_client')
-    client.wait_ready(20.0)
+    client.wait_ready()
     return client
 
 

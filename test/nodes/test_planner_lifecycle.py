@@ -99,11 +99,12 @@ def managed(ros_domain, make_client, tmp_path):
     def start(*extra):
         namespace = f'lifecycle_{os.getpid()}_{next(_planner_numbers)}'
         planner = start_planner(ros_environment(ros_domain), tmp_path / f'{namespace}.log',
-                                *MANAGED, '-r', f'__ns:=/{namespace}', *extra)
+                                *MANAGED, '-r', f'__ns:=/{namespace}', *extra,
+                                ready_line='')    # serves once activated: lifecycle waits
         started.append(planner)
         client = make_client(f'client_{namespace}',
                              planner_node=f'{namespace}/{interface.PLANNER_NODE}')
-        client.wait_lifecycle_ready(30.0, [planner])
+        client.wait_lifecycle_ready(processes=[planner])
         return Managed(planner, client, DiagnosticsMonitor(client), namespace)
     yield start
     for planner in started:
@@ -124,7 +125,7 @@ def test_configure_then_activate_then_a_plan_succeeds(managed):
 
     assert client.change_state('configure')
     m.expect_state('inactive')
-    client.wait_ready(30.0, [m.planner])    # the endpoints exist; the handshake is answered
+    client.wait_ready(processes=[m.planner])    # the endpoints exist; the handshake is answered
     refused = client.call(quick())
     assert (refused.success, refused.error_code) == (False, CODES.INACTIVE)
     assert 'inactive' in refused.message and 'activated' in refused.message, refused.message
@@ -155,7 +156,7 @@ def activated_with_a_long_goal(m):
     """Configure and activate a Managed planner, start a long goal: (client, goal handle)."""
     client = m.client
     assert client.change_state('configure') and client.change_state('activate')
-    client.wait_ready(30.0, [m.planner])
+    client.wait_ready(processes=[m.planner])
     feedback = []
     handle = client.send_goal(long_goal(), feedback)
     assert wait_until(lambda: feedback, 20.0, [m.planner], 'the long goal to start')
@@ -221,7 +222,7 @@ def test_an_invalid_transition_is_refused_and_the_node_keeps_running(managed, tr
     assert 'change_state refused' in m.planner.output()
     # ... and it still goes through its lifecycle and plans.
     assert client.change_state('configure') and client.change_state('activate')
-    client.wait_ready(30.0, [m.planner])
+    client.wait_ready(processes=[m.planner])
     assert client.call(quick()).success
 
 
@@ -237,7 +238,7 @@ def test_transitions_from_every_state(managed):
     for transition in ('activate', 'configure', 'cleanup'):
         assert not client.change_state(transition), transition
     assert client.get_state() == 'active'
-    client.wait_ready(30.0, [m.planner])
+    client.wait_ready(processes=[m.planner])
     assert client.call(quick()).success
 
     assert client.change_state('deactivate') and client.change_state('cleanup')
@@ -248,7 +249,7 @@ def test_transitions_from_every_state(managed):
     assert client.node.count_publishers(summary_topic) == 0
     # Configured again from scratch: served again.
     assert client.change_state('configure') and client.change_state('activate')
-    client.wait_ready(30.0, [m.planner])
+    client.wait_ready(processes=[m.planner])
     assert client.call(quick()).success
 
     assert client.change_state('shutdown')
@@ -273,6 +274,6 @@ def test_configure_fails_on_a_bad_parameter_and_succeeds_once_it_is_fixed(manage
         [Parameter('default_aircraft', value='b747')]), 10.0).results[0]
     assert result.successful, result.reason
     assert client.change_state('configure') and client.change_state('activate')
-    client.wait_ready(30.0, [m.planner])
+    client.wait_ready(processes=[m.planner])
     response = client.call(quick())
     assert response.success and response.summaries[0].aircraft == 'b747'

@@ -59,7 +59,7 @@ def planner(start_planner, weather_dir):
 @pytest.fixture(scope='module')
 def client(planner, make_client):
     client = make_client('optimal_client')
-    client.wait_ready(60.0, [planner])
+    client.wait_ready(processes=[planner])
     return client
 
 

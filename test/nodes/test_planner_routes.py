@@ -34,7 +34,7 @@ ICAO = airportsdata.load('ICAO')
 def client(start_planner, make_client):
     process = start_planner()
     client = make_client('routes_client')
-    client.wait_ready(60.0, [process])
+    client.wait_ready(processes=[process])
     return client
 
 

@@ -28,7 +28,7 @@ def client(make_client):
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_node_exits_cleanly_on_signal(start_planner, client, signum, round_):
     planner = start_planner()
-    client.wait_ready(30.0, [planner])
+    client.wait_ready(processes=[planner])
     assert client.call(PlanRoute.Request()).success
     code = planner.stop(signum, timeout_s=5.0)
     assert code == 0, planner.output()
@@ -38,7 +38,7 @@ def test_node_exits_cleanly_on_signal(start_planner, client, signum, round_):
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_node_exits_cleanly_during_a_long_plan(start_planner, client, tools, signum):
     planner = start_planner()
-    client.wait_ready(30.0, [planner])
+    client.wait_ready(processes=[planner])
     feedback = []
     handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
     assert tools.wait_until(lambda: feedback, 20.0)

@@ -58,7 +58,7 @@ def planner(start_planner, weather_dir):
 @pytest.fixture(scope='module')
 def client(planner, make_client):
     client = make_client('weather_client')
-    client.wait_ready(60.0, [planner])
+    client.wait_ready(processes=[planner])
     return client
 
 
@@ -179,7 +179,7 @@ def test_list_weather_says_what_each_file_covers(client):
 def test_a_planner_without_weather_dir_refuses_weather_ids(start_planner, make_client, client):
     other = start_planner('-r', f'__node:={OTHER_NODE}')
     other_client = make_client('no_weather_client', planner_node=OTHER_NODE)
-    other_client.wait_ready(60.0, [other])
+    other_client.wait_ready(processes=[other])
     answer = other_client.call(weather_request('jet.grib2'))
     assert not answer.success and answer.error_code == CODES.INVALID_REQUEST
     assert 'no weather directory' in answer.message
