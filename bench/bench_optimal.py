@@ -39,7 +39,7 @@ def run(profile=False):
     """Measure; return the results dict."""
     from dataclasses import replace
     from cruise_planner.physics import plan
-    from cruise_planner.physics.planner import kernel_parameters
+    from cruise_planner.physics.packing import kernel_parameters
     from cruise_planner.physics.route_search import optimal_track
     aircraft = benchlib.aircraft()
     settings = benchlib.settings()

@@ -38,7 +38,7 @@ import json, sys, time
 import benchlib
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics.integrate import integrate_rk4
-from cruise_planner.physics.planner import initial_state, kernel_parameters
+from cruise_planner.physics.packing import initial_state, kernel_parameters
 aircraft = benchlib.aircraft()
 request = benchlib.zagreb_london_request()
 out = {}

@@ -13,7 +13,7 @@ flow, the arrival event) so that the benchmark measures the method, not differen
 It is not a second source of truth: nothing outside ``bench/`` may use it, and the benchmark
 checks on every run that it flies the same flight as the planner (arrival point, flight time
 and fuel against ``plan`` and against the converged run). Only the set-up (the parameter
-array of ``planner.kernel_parameters`` and ``planner.initial_state``) and the constants are
+array of ``packing.kernel_parameters`` and ``packing.initial_state``) and the constants are
 shared with the package; the state derivative and the integrator are written out here.
 """
 
@@ -269,8 +269,8 @@ def seed_flight(request, aircraft, model, settings):
     Keys: flight_time_s, fuel_burned_kg, arrival_latitude_deg, arrival_longitude_deg,
     arrival_altitude_m, steps, samples.
     """
-    from cruise_planner.physics.planner import initial_state
-    from cruise_planner.physics.planner import kernel_parameters
+    from cruise_planner.physics.packing import initial_state
+    from cruise_planner.physics.packing import kernel_parameters
     params, _ = kernel_parameters(request, aircraft, model, settings)
     y0 = initial_state(request, params)
     flight_time_s, arrival, history, steps = fly(params, y0)

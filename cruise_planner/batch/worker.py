@@ -35,12 +35,12 @@ from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
 from cruise_planner.physics import validate_request
 from cruise_planner.physics.batch import BATCH_INTEGRATOR
-from cruise_planner.physics.batch import checked_series_mask
-from cruise_planner.physics.batch import PLANNED
 from cruise_planner.physics.batch import prepare
 from cruise_planner.physics.batch import run_plans
-from cruise_planner.physics.planner import route_distances_m
-from cruise_planner.physics.planner import summary_of_figures
+from cruise_planner.physics.outputs import checked_series_mask
+from cruise_planner.physics.outputs import PLANNED
+from cruise_planner.physics.outputs import route_distances_m
+from cruise_planner.physics.outputs import summary_of_figures
 from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import resolve_inputs

@@ -16,7 +16,6 @@ from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.errors import PlanningError
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.planner import plan
-from cruise_planner.physics.planner import PlannerSettings
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.request import Waypoint
@@ -26,6 +25,7 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
+from cruise_planner.physics.settings import PlannerSettings
 from cruise_planner.physics.weather import WeatherField
 
 __all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',

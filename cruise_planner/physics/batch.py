@@ -5,14 +5,15 @@ Many plans in one compiled call: the batch path of the physics core.
 
 A batch is a list of model plans (one request, aircraft and Earth model each) that fly
 through the same air: one weather field, or none. :func:`prepare` packs one model plan with
-the planner's own functions (``planner.kernel_parameters``, ``planner.initial_state``);
+the planner's own functions (``packing.kernel_parameters``, ``packing.initial_state``);
 :func:`run_plans` stacks them and calls :func:`plan_many`, which for every plan runs the
-planner's integrator loop (``integrate.rk4_advance``), its series and summary
-(``series.trajectory_series``, ``series.summary_figures``) and the checks of ``planner.plan``
-after an integration, without returning to Python between plans. Its outcome per plan is the
-summary's figures and step count, or a status saying that the plan fails; the failure's
-message is the single plan's (``planner.plan`` knows it): a caller asks it for the few plans
-that fail.
+planner's integrator loop (``integrate.rk4_advance``), its series
+(``series.trajectory_series``) and the single plan's own checks after an integration and
+summary figures (``outputs.post_flight_status``), without returning to Python between plans.
+Its outcome per plan is the summary's figures and step count, or a status
+(``outputs.PLANNED``, ``outputs.FAILED_*``) saying that the plan fails; the failure's message
+is the single plan's (``planner.plan`` knows it): a caller asks it for the few plans that
+fail.
 
 Only the fixed-step RK4 integrator (``rk4``) runs here; requests for another are planned one
 by one with ``planner.plan``. Validation (``request.validate_request``) stays the caller's,
@@ -27,34 +28,33 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics.air import first_uncovered_sample
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.integrate import rk4_advance
-from cruise_planner.physics.planner import initial_state
-from cruise_planner.physics.planner import kernel_parameters
-from cruise_planner.physics.planner import PlannerSettings
+from cruise_planner.physics.outputs import checked_series_mask
+from cruise_planner.physics.outputs import FAILED_COVERAGE
+from cruise_planner.physics.outputs import FAILED_FUEL
+from cruise_planner.physics.outputs import FAILED_SAMPLES
+from cruise_planner.physics.outputs import FAILED_STATE
+from cruise_planner.physics.outputs import FAILED_THRUST
+from cruise_planner.physics.outputs import PLANNED
+from cruise_planner.physics.outputs import post_flight_status
+from cruise_planner.physics.packing import initial_state
+from cruise_planner.physics.packing import kernel_parameters
 from cruise_planner.physics.request import RouteRequest
-from cruise_planner.physics.results import TRAJECTORY_FIELDS
-from cruise_planner.physics.series import F_MAX_THRUST_FRACTION
 from cruise_planner.physics.series import FIGURE_COUNT
 from cruise_planner.physics.series import route_ends_rad
-from cruise_planner.physics.series import S_MASS
 from cruise_planner.physics.series import SERIES_SIZE
-from cruise_planner.physics.series import summary_figures
 from cruise_planner.physics.series import trajectory_series
+from cruise_planner.physics.settings import PlannerSettings
 from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 
+# A BatchOutcome's statuses are the outputs' (PLANNED, FAILED_*): the batch's API names them.
+__all__ = ['BATCH_INTEGRATOR', 'BatchOutcome', 'FAILED_COVERAGE', 'FAILED_FUEL',
+           'FAILED_SAMPLES', 'FAILED_STATE', 'FAILED_THRUST', 'PLANNED', 'PreparedPlan',
+           'plan_many', 'prepare', 'run_plans']
+
 #: The integrator the compiled batch path runs.
 BATCH_INTEGRATOR = 'rk4'
-
-# Outcome of one plan in plan_many (``status``).
-PLANNED = 0
-FAILED_SAMPLES = 1       # the arrival not reached within max_samples (planner: Infeasible)
-FAILED_COVERAGE = 2      # the flight leaves the weather field (InvalidRequest weather_id)
-FAILED_STATE = 3         # a series not finite (Infeasible earth_models)
-FAILED_FUEL = 4          # more fuel than the aircraft carries (Infeasible mass_kg)
-FAILED_THRUST = 5        # thrust required above thrust available (Infeasible)
-#: Thrust fraction above which ``planner.plan`` says the plan is infeasible.
-THRUST_FRACTION_LIMIT = 1.0 + 1e-9
 
 
 @dataclass(frozen=True)
@@ -72,18 +72,13 @@ class PreparedPlan:
     sample_interval_s: float
 
 
-def checked_series_mask(aircraft: Aircraft) -> np.ndarray:
-    """Return which series must be finite in a plan of this aircraft (the others are NaN)."""
-    return np.array([name not in aircraft.unavailable_series for name in TRAJECTORY_FIELDS])
-
-
 def prepare(request: RouteRequest, aircraft: Aircraft, model: str, settings: PlannerSettings,
             weather: Optional[WeatherField] = None, checked: Optional[np.ndarray] = None
             ) -> PreparedPlan:
     """
-    Pack one model of a validated request for the batch (``planner.kernel_parameters``).
+    Pack one model of a validated request for the batch (``packing.kernel_parameters``).
 
-    ``checked`` is :func:`checked_series_mask` of the aircraft (made here when not given).
+    ``checked`` is ``outputs.checked_series_mask`` of the aircraft (made here when not given).
     """
     params, tables = kernel_parameters(request, aircraft, model, settings, weather=weather)
     return PreparedPlan(
@@ -106,7 +101,7 @@ def plan_many(initial_states, params, plan_tables, table_bounds, field_table, en
     plan_tables[table_bounds[i]:table_bounds[i + 1]] and the shared field_table; its route
     ends ends_rad[i]; the series that must be finite checked_series[i]. Each runs as
     ``planner.plan`` runs one model with ``rk4``: the integration to the arrival event within
-    max_samples samples, then the checks of its series.
+    max_samples samples, then the checks of its series (``outputs.post_flight_status``).
     """
     states = np.empty((max_samples, L.STATE_SIZE))
     times = np.empty(max_samples)
@@ -135,24 +130,9 @@ def plan_many(initial_states, params, plan_tables, table_bounds, field_table, en
             continue
         series = np.empty((SERIES_SIZE, count))
         trajectory_series(times[:count], flown, p, tables, ends_rad[i], series)
-        finite = True
-        for name in range(SERIES_SIZE):
-            if checked_series[i, name]:
-                for row in range(count):
-                    if not np.isfinite(series[name, row]):
-                        finite = False
-        if not finite:
-            status[i] = FAILED_STATE
-            continue
-        if series[S_MASS, count - 1] < empty_mass_kg[i]:
-            status[i] = FAILED_FUEL
-            continue
-        summary_figures(series, out)
-        if out[F_MAX_THRUST_FRACTION] > THRUST_FRACTION_LIMIT:
-            status[i] = FAILED_THRUST
-            continue
-        status[i] = PLANNED
-        figures[i, :] = out
+        status[i] = post_flight_status(series, checked_series[i], empty_mass_kg[i], out)
+        if status[i] == PLANNED:
+            figures[i, :] = out
 
 
 @dataclass

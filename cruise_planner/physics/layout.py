@@ -17,7 +17,7 @@ names are the only place where a position in an array gets its meaning. Four arr
   tables passes ``NO_TABLES``;
 - the auxiliary outputs ``aux`` (``AUX_SIZE``): what the guidance chose and the aircraft gave.
 
-Build ``p`` and ``tables`` with :func:`cruise_planner.physics.planner.kernel_parameters`, never
+Build ``p`` and ``tables`` with :func:`cruise_planner.physics.packing.kernel_parameters`, never
 by hand. Each block keeps room to grow; a new entry takes the next free index of its block.
 """
 

@@ -3,10 +3,10 @@
 """
 The published series and the summary figures of one model's state history (numba).
 
-One computation for every caller: ``planner.build_trajectory`` and ``planner.summarize`` (a
-single plan) and the batch kernel (``physics.batch``, many plans in one compiled call) both
-call :func:`trajectory_series` and :func:`summary_figures`, so a batch row equals the plan of
-the same flight.
+One computation for every caller: ``outputs.trajectory_rows`` and
+``outputs.post_flight_status`` (a single plan) and the batch kernel (``physics.batch``, many
+plans in one compiled call) both call :func:`trajectory_series` and :func:`summary_figures`,
+so a batch row equals the plan of the same flight.
 
 - :func:`trajectory_series` fills an array of shape (``SERIES_SIZE``, samples) whose rows are
   the series of ``results.TRAJECTORY_FIELDS``, in that order (geographic truth for all models).

@@ -23,7 +23,7 @@ from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import PlannerSettings, RouteRequest
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.planner import initial_state, kernel_parameters
+from cruise_planner.physics.packing import initial_state, kernel_parameters
 request = RouteRequest(**json.loads(sys.argv[1]))
 settings = PlannerSettings.from_parameters(load_planner_defaults())
 out = []

@@ -15,7 +15,7 @@ import math
 from cruise_planner.conversion.plan_json import plan_to_dict
 from cruise_planner.physics import plan
 from cruise_planner.physics import RouteRequest
-from cruise_planner.physics.planner import replay_in_ellipsoid
+from cruise_planner.physics.replay import replay_in_ellipsoid
 from cruise_planner.physics.request import MAX_ROUTE_LATITUDE_DEG
 from geographiclib.geodesic import Geodesic
 import numpy as np

@@ -24,7 +24,7 @@ import math
 from cruise_planner.physics import WeatherField
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import InvalidRequest
-from cruise_planner.physics.planner import kernel_parameters
+from cruise_planner.physics.packing import kernel_parameters
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.route_search import optimal_track
 from cruise_planner.physics.route_search import SearchSettings
