@@ -17,7 +17,7 @@ names are the only place where a position in an array gets its meaning. Four arr
   tables passes ``NO_TABLES``;
 - the auxiliary outputs ``aux`` (``AUX_SIZE``): what the guidance chose and the aircraft gave.
 
-Build ``p`` and ``tables`` with :func:`cruise_planner.physics.planner.kernel_parameters`, never
+Build ``p`` and ``tables`` with :func:`cruise_planner.physics.packing.kernel_parameters`, never
 by hand.
 
 Every layout is declared, not numbered by hand: an array is a :class:`Layout`, split into
