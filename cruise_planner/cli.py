@@ -40,7 +40,7 @@ from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
-from cruise_planner.physics.route_search import OBJECTIVES
+from cruise_planner.physics.request import OBJECTIVES
 from cruise_planner.physics.weather import format_time_utc
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import RequestInputs

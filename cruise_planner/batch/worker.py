@@ -41,7 +41,7 @@ from cruise_planner.physics.batch import prepare
 from cruise_planner.physics.batch import run_plans
 from cruise_planner.physics.planner import route_distances_m
 from cruise_planner.physics.planner import summary_of_figures
-from cruise_planner.physics.route_search import GREAT_CIRCLE
+from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import resolve_inputs
 from cruise_planner.resolver import ResolvedRequest

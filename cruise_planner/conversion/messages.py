@@ -24,7 +24,7 @@ from builtin_interfaces.msg import Duration, Time
 from cruise_planner.interface import ErrorCode
 from cruise_planner.interface import NOTES_SEPARATOR
 from cruise_planner.physics import TRAJECTORY_FIELDS
-from cruise_planner.physics.route_search import GREAT_CIRCLE
+from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.resolver import RequestInputs
 from cruise_planner.resolver import WaypointInput
 from cruise_planner_msgs.msg import (

@@ -77,8 +77,7 @@ from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.planner import COMPARISON_STAGE, search_models, SEARCH_STAGE
 from cruise_planner.physics.request import (
-    INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S)
-from cruise_planner.physics.route_search import GREAT_CIRCLE, OBJECTIVES
+    GREAT_CIRCLE, INTEGRATORS, MAX_SAMPLE_INTERVAL_S, MIN_SAMPLE_INTERVAL_S, OBJECTIVES)
 from cruise_planner.resolver import RequestDefaults, RequestInputs, resolve_inputs
 from cruise_planner.weather.cache import WeatherCache
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction

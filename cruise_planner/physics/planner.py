@@ -41,6 +41,7 @@ from cruise_planner.physics.guidance import path_geometry
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.navlog import navigation_log
 from cruise_planner.physics.performance import pack_aircraft
+from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.physics.request import MAX_ROUTE_LATITUDE_DEG
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
@@ -58,7 +59,6 @@ from cruise_planner.physics.route import model_legs
 from cruise_planner.physics.route import pack_legs
 from cruise_planner.physics.route import route_points
 from cruise_planner.physics.route import true_airspeed_mps
-from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.physics.route_search import optimal_track
 from cruise_planner.physics.route_search import waypoint_name
 from cruise_planner.physics.series import FIGURE_COUNT

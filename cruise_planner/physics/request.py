@@ -32,10 +32,14 @@ from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.route import model_legs
-from cruise_planner.physics.route_search import GREAT_CIRCLE
-from cruise_planner.physics.route_search import OBJECTIVES
 from cruise_planner.physics.weather import format_time_utc
 import numpy as np
+
+#: The route objectives: the great circle (no search), least time, least fuel.
+GREAT_CIRCLE = 'great_circle'
+OBJECTIVES = (GREAT_CIRCLE, 'time', 'fuel')
+#: The objectives the route search minimises (``physics.route_search``).
+SEARCH_OBJECTIVES = OBJECTIVES[1:]
 
 MAX_ROUTE_ID_LENGTH = 256
 MIN_ROUTE_LENGTH_M = 1000.0
