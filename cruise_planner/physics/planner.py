@@ -33,6 +33,7 @@ from cruise_planner.physics.packing import initial_state
 from cruise_planner.physics.packing import kernel_arrays
 from cruise_planner.physics.packing import kernel_parameters
 from cruise_planner.physics.replay import replay_in_ellipsoid
+from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
 from cruise_planner.physics.request import Waypoint
@@ -42,7 +43,6 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.route import leg_levels
 from cruise_planner.physics.route import ModelLeg
 from cruise_planner.physics.route import true_airspeed_mps
-from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.physics.route_search import optimal_track
 from cruise_planner.physics.route_search import waypoint_name
 from cruise_planner.physics.settings import PlannerSettings
