@@ -35,6 +35,10 @@ ESCALATION_TIMEOUT_S = 5.0
 #: at a load average of 10 on this project's 2-core machine. Generous, because a wait ends at
 #: the readiness line or the process's exit, never by sleeping it out.
 STARTUP_TIMEOUT_S = 300.0
+#: Seconds to wait for what takes well under a second on an idle machine (a message recorded,
+#: a service answered, a log line, a goal's feedback): a busy 2-core machine stretches those
+#: by one or two orders of magnitude, and a wait ends at the event, never by sleeping it out.
+EVENT_TIMEOUT_S = 60.0
 #: What the planner node prints when it serves (service and action), and the logger when it
 #: records: the readiness lines the harness waits for.
 PLANNER_READY_LINE = 'ready: '

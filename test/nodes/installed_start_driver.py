@@ -18,6 +18,7 @@ import signal
 import subprocess
 import sys
 
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.processes import LOGGER_READY_LINE
 from cruise_planner.testing.processes import NodeProcess
 import logger_fixtures as lf
@@ -46,7 +47,7 @@ def main():
                         'logger': node_environment(logger.pid)}
         client = lf.PlanClient(0)
         client.plan()
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, EVENT_TIMEOUT_S,
                     message='the plan on disk')
         codes = {'logger': logger.stop(signal.SIGINT), 'planner': planner.stop(signal.SIGINT)}
         print(json.dumps({'codes': codes, 'environments': environments,

@@ -20,6 +20,7 @@ import time
 
 from cruise_planner import interface
 from cruise_planner.testing.environment import ros_environment
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.processes import NodeProcess, start_logger, start_planner
 import pytest
 
@@ -234,7 +235,8 @@ class PlanClient:
         response = self.ros.call(self.PlanRoute.Request(), timeout)
         assert response.success, response.message
         models = len(response.trajectories)
-        wait_for(lambda: all(self.count(t) >= before[t] + models for t in self.topics), 10.0,
+        wait_for(lambda: all(self.count(t) >= before[t] + models for t in self.topics),
+                 EVENT_TIMEOUT_S,
                  message='the plan messages at the test subscriber')
         return response
 

@@ -36,6 +36,7 @@ from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
 from cruise_planner.resolver import RequestDefaults, resolve_inputs
 from cruise_planner.testing import load_clients
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 from hypothesis import example
@@ -287,7 +288,7 @@ def served_again(client, process, timeout_s=60.0, attempt_s=3.0):
     raise AssertionError(f'restarted planner did not answer in {timeout_s} s')
 
 
-def wait_until_busy(pid, cpu_s=0.3, timeout_s=20.0):
+def wait_until_busy(pid, cpu_s=0.3, timeout_s=EVENT_TIMEOUT_S):
     """Wait until a process has used cpu_s of CPU time more than now (it is computing)."""
     process = psutil.Process(pid)
     before = sum(process.cpu_times()[:2])

@@ -16,6 +16,7 @@ import signal
 import time
 
 from cruise_planner.testing.modules import import_beside
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 import pytest
 
 lf = import_beside(__file__, 'logger_fixtures')
@@ -54,11 +55,11 @@ def test_bag_has_every_message_field_by_field(procs, client, tmp_path):
     logger = procs.logger(output_dir)
     _wait_logger_ready(logger)
     # The late-joining logger records the earlier plan (transient local).
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the plan published before the logger started, on disk')
     for plans in range(2, 5):
         client.plan()
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN * plans, 20.0,
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN * plans, EVENT_TIMEOUT_S,
                     message=f'plan {plans} on disk')
     assert logger.stop(signal.SIGTERM) == 0, logger.output()
     assert 'Traceback' not in logger.output()
@@ -125,7 +126,7 @@ def test_bag_metadata_is_rosbag2_mcap_with_the_interface_hashes(procs, client, t
     import yaml
     output_dir = tmp_path / 'rec'
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the plan on disk')
     share = lf.ROOT / '.venv' / 'share' / 'cruise_planner_msgs' / 'msg'
     info = yaml.safe_load((output_dir / 'metadata.yaml').read_text())
@@ -154,7 +155,7 @@ def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, clien
     blocker.write_text('a file, not a directory')
     bad_dir = blocker / 'rec'
     logger = _logger_after_a_plan(procs, client, bad_dir)
-    lf.wait_for(lambda: 'cannot write bag split' in logger.output(), 20.0,
+    lf.wait_for(lambda: 'cannot write bag split' in logger.output(), EVENT_TIMEOUT_S,
                 message='the write error in the log')
     text = logger.output()
     assert str(blocker) in text and 'ENOTDIR' in text, text
@@ -165,9 +166,10 @@ def test_unwritable_output_dir_is_logged_and_the_node_keeps_running(procs, clien
     good_dir = tmp_path / 'good'
     result = _set_parameter(client, 'output_dir', str(good_dir))
     assert result.successful, result.reason
-    lf.wait_for(lambda: lf.recorded_count(good_dir) >= lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(good_dir) >= lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the kept messages written to the new output_dir')
-    lf.wait_for(lambda: 'works again' in logger.output(), 10.0, message='the recovery log line')
+    lf.wait_for(lambda: 'works again' in logger.output(),
+                EVENT_TIMEOUT_S, message='the recovery log line')
     assert logger.stop(signal.SIGTERM) == 0
     assert lf.recorded_count(good_dir) == lf.PER_PLAN
 
@@ -179,12 +181,13 @@ def test_csv_error_does_not_stop_the_bag(procs, client, tmp_path):
     output_dir.mkdir()
     (output_dir / 'csv').write_text('a file where the csv folder would go')
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the plan on disk')
-    lf.wait_for(lambda: 'cannot write CSV' in logger.output(), 10.0, message='the CSV error')
+    lf.wait_for(lambda: 'cannot write CSV' in logger.output(),
+                EVENT_TIMEOUT_S, message='the CSV error')
     assert 'EEXIST' in logger.output() or 'ENOTDIR' in logger.output(), logger.output()
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2 * lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2 * lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the next plan')
     assert logger.alive()
     assert logger.stop(signal.SIGTERM) == 0
@@ -224,7 +227,8 @@ def test_a_planner_under_another_node_name_is_recorded(procs, ros_domain, tmp_pa
     fleet = lf.PlanClient(ros_domain, planner_node='fleet_planner')
     try:
         fleet.plan()
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0, message='the plan')
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN,
+                    EVENT_TIMEOUT_S, message='the plan')
         for value, words in (('a b', 'not a valid node name'), ('', 'node name')):
             result = _set_parameter(fleet, 'planner_node', value)
             assert not result.successful and words in result.reason, result.reason
@@ -232,7 +236,8 @@ def test_a_planner_under_another_node_name_is_recorded(procs, ros_domain, tmp_pa
         assert not result.successful and 'fleet_planner' in result.reason, result.reason
         result = _set_parameter(fleet, 'planner_node', 'cruise_planner')
         assert result.successful, result.reason
-        lf.wait_for(lambda: 'recording /cruise_planner/trajectory' in logger.output(), 10.0,
+        lf.wait_for(lambda: 'recording /cruise_planner/trajectory' in logger.output(),
+                    EVENT_TIMEOUT_S,
                     message='the logger subscribed to the planner under its new name')
         assert logger.stop(signal.SIGTERM) == 0, logger.output()
     finally:
@@ -250,14 +255,14 @@ def _set_parameter(client, name, value):
     from rclpy.parameter import Parameter as RclpyParameter
     setter = client.node.create_client(SetParameters, '/cruise_logger/set_parameters')
     try:
-        assert setter.wait_for_service(timeout_sec=10.0)
+        assert setter.wait_for_service(timeout_sec=EVENT_TIMEOUT_S)
         parameter_value = RclpyParameter('x', value=value).get_parameter_value()
         request = SetParameters.Request(parameters=[Parameter(
             name=name, value=ParameterValue(**{
                 field: getattr(parameter_value, field)
                 for field in ParameterValue.get_fields_and_field_types()}))])
         future = setter.call_async(request)
-        lf.wait_for(future.done, 10.0, message=f'set_parameters {name}')
+        lf.wait_for(future.done, EVENT_TIMEOUT_S, message=f'set_parameters {name}')
         return future.result().results[0]
     finally:
         client.node.destroy_client(setter)
@@ -279,7 +284,8 @@ def test_bad_parameters_on_set_are_rejected(procs, client, tmp_path):
     assert result.successful, result.reason
     procs.planner()
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2, 20.0, message='the summaries')
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2,
+                EVENT_TIMEOUT_S, message='the summaries')
     time.sleep(0.5)
     assert logger.stop(signal.SIGTERM) == 0
     bag = lf.read_bag_isolated(output_dir)
@@ -293,7 +299,7 @@ def test_burst_of_plans_loses_nothing(procs, client, tmp_path):
     """40 plans, 4 at a time (the planner's default cap): every message is in the bag."""
     output_dir = tmp_path / 'rec'
     logger = _logger_after_a_plan(procs, client, output_dir)
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the first plan')
     plans = 1
     for _ in range(10):

@@ -16,6 +16,7 @@ import time
 from cruise_planner.interface import LoggerDiagnosticKey as Key
 from cruise_planner.testing.diagnostics import DiagnosticsMonitor, logger_status_name
 from cruise_planner.testing.modules import import_beside
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from diagnostic_msgs.msg import DiagnosticStatus
 import pytest
 from rosbags.highlevel import AnyReader
@@ -58,7 +59,8 @@ def test_figures_are_those_of_the_bag_on_disk(procs, client, monitor, tmp_path):
     logger = start(procs, client, monitor, output_dir)
     client.plan()
     client.plan()
-    status = monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == TWO_PLANS,
+    status = monitor.wait_for(NAME, EVENT_TIMEOUT_S,
+                              lambda s: s.values[Key.MESSAGES_RECORDED] == TWO_PLANS,
                               processes=[logger])
     assert lf.recorded_count(output_dir) == 2 * lf.PER_PLAN
     assert status.number(Key.BYTES_RECORDED) == raw_bytes(output_dir)
@@ -79,7 +81,7 @@ def test_unwritable_output_dir_is_error_within_2_s_and_ok_once_writable(procs, c
     moved = tmp_path / 'rec.moved'
     logger = start(procs, client, monitor, output_dir)
     client.plan()
-    monitor.wait_for(NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == ONE_PLAN
+    monitor.wait_for(NAME, EVENT_TIMEOUT_S, lambda s: s.values[Key.MESSAGES_RECORDED] == ONE_PLAN
                      and s.level == OK, processes=[logger])
 
     os.rename(output_dir, moved)
@@ -91,7 +93,7 @@ def test_unwritable_output_dir_is_error_within_2_s_and_ok_once_writable(procs, c
 
     # A plan now cannot be written: kept, the write error reported, still ERROR.
     client.plan()
-    failing = monitor.wait_for(NAME, 10.0, lambda s: 'ENOTDIR' in s.values[
+    failing = monitor.wait_for(NAME, EVENT_TIMEOUT_S, lambda s: 'ENOTDIR' in s.values[
         Key.LAST_WRITE_ERROR] and s.values[Key.MESSAGES_PENDING] == ONE_PLAN, processes=[logger])
     assert failing.level == ERROR and failing.values[Key.MESSAGES_RECORDED] == ONE_PLAN
 
@@ -99,7 +101,8 @@ def test_unwritable_output_dir_is_error_within_2_s_and_ok_once_writable(procs, c
     os.rename(moved, output_dir)
     since = time.time()
     recovered = monitor.wait_for(
-        NAME, 5.0, lambda s: s.level == OK and s.values[Key.MESSAGES_RECORDED] == TWO_PLANS,
+        NAME, EVENT_TIMEOUT_S,
+        lambda s: s.level == OK and s.values[Key.MESSAGES_RECORDED] == TWO_PLANS,
         stamped_after=since, processes=[logger])
     assert recovered.values[Key.MESSAGES_PENDING] == '0'
     assert 'ENOTDIR' in recovered.values[Key.LAST_WRITE_ERROR]     # the last error, kept
@@ -115,6 +118,6 @@ def test_a_csv_that_cannot_be_written_is_a_warning(procs, client, monitor, tmp_p
     logger = start(procs, client, monitor, output_dir)
     client.plan()
     status = monitor.wait_for(
-        NAME, 10.0, lambda s: s.values[Key.MESSAGES_RECORDED] == ONE_PLAN
+        NAME, EVENT_TIMEOUT_S, lambda s: s.values[Key.MESSAGES_RECORDED] == ONE_PLAN
         and s.level == WARN, processes=[logger])
     assert 'CSV' in status.message and 'csv' in status.values[Key.LAST_WRITE_ERROR]

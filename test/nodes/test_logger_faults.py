@@ -15,6 +15,7 @@ import signal
 import time
 
 from cruise_planner.testing.modules import import_beside
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 import pytest
 
 # Plans the planner keeps for late subscribers: history_depth 10 / two models per plan.
@@ -63,7 +64,7 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     first = _start_logger(procs, output_dir, 'logger1')
     client.plan()
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2 * lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 2 * lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='two plans on disk')
     first.kill()
     assert first.popen.returncode == -signal.SIGKILL
@@ -79,10 +80,10 @@ def test_sigkill_between_plans_then_restart(procs, client, tmp_path):
     # Restart into the same directory: transient local delivers the kept plans again.
     second = _start_logger(procs, output_dir, 'logger2')
     latest = plans[max(plans)]
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 4 * lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 4 * lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the restarted logger recording the kept plans')
     client.plan()
-    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 5 * lf.PER_PLAN, 20.0,
+    lf.wait_for(lambda: lf.recorded_count(output_dir) >= 5 * lf.PER_PLAN, EVENT_TIMEOUT_S,
                 message='the third plan')
     time.sleep(0.3)
     assert second.stop(signal.SIGTERM) == 0, second.output()
@@ -112,7 +113,7 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
         kept = lf.PER_PLAN * min(len(_plans(client)), HISTORY_PLANS)
         logger = _start_logger(procs, output_dir, f'logger{round_}')
         # The kept plans on disk also show that the logger is matched (discovery takes 1-3 s).
-        lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept, 20.0,
+        lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept, EVENT_TIMEOUT_S,
                     message='the kept plans recorded on start')
         for _ in range(3):
             client.plan()
@@ -120,7 +121,7 @@ def test_sigkill_during_plans_loses_at_most_the_plan_being_received(procs, clien
         # Under load the writer may lag behind a plan every 0.1 s (that is a burst, whose bound
         # is weaker: module docstring); the claim here is about plans recorded before the kill.
         lf.wait_for(lambda: lf.recorded_count(output_dir) >= on_disk + kept + lf.PER_PLAN * 3,
-                    20.0,
+                    EVENT_TIMEOUT_S,
                     message='the three plans recorded before the kill')
         client.plan()              # ... and the kill while this plan is being received
         logger.kill()

@@ -18,6 +18,7 @@ import time
 from cruise_planner import interface
 from cruise_planner.interface import ErrorCode, PlannerDiagnosticKey as Key
 from cruise_planner.testing.diagnostics import DiagnosticsMonitor, planner_status_name
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.processes import wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
@@ -78,7 +79,7 @@ def status_after(monitor, planner, **conditions):
     """Return the first status stamped after now (with conditions on its values, if any)."""
     since = time.time()
     return monitor.wait_for(
-        NAME, 5.0, lambda s: all(s.values[k] == str(v) for k, v in conditions.items()),
+        NAME, EVENT_TIMEOUT_S, lambda s: all(s.values[k] == str(v) for k, v in conditions.items()),
         stamped_after=since, processes=[planner])
 
 
@@ -100,11 +101,12 @@ def test_counts_latency_and_level_after_good_and_bad_requests(client, monitor, p
     # A long plan fills the planner (cap 1): two service requests BUSY, a goal rejected.
     feedback = []
     handle = client.send_goal(long_goal(), feedback)
-    assert wait_until(lambda: feedback, 20.0, [planner], 'the long goal to start')
+    assert wait_until(lambda: feedback, EVENT_TIMEOUT_S, [planner], 'the long goal to start')
     status_after(monitor, planner, **{Key.ACTIVE_PLANS: 1})    # seen while it runs
     for _ in range(2):
         assert client.call(quick()).error_code == ErrorCode.BUSY
-    assert not client.result(client.send_goal_async(quick(PlanRouteAction.Goal)), 10.0).accepted
+    assert not client.result(client.send_goal_async(quick(PlanRouteAction.Goal)),
+                             EVENT_TIMEOUT_S).accepted
     answer = client.result(client.result_async(handle), 60.0)
     assert answer.result.success, answer.result.message
     served_ns.append(nanoseconds(answer.result.planning_time))
@@ -145,7 +147,7 @@ def test_counts_latency_and_level_after_good_and_bad_requests(client, monitor, p
 def test_published_once_a_second(monitor, planner):
     since = time.time()
     wait_until(lambda: len([s for s in monitor.statuses(NAME) if s.stamp_s > since]) >= 4,
-               10.0, [planner], 'four statuses')
+               EVENT_TIMEOUT_S, [planner], 'four statuses')
     stamps = [s.stamp_s for s in monitor.statuses(NAME) if s.stamp_s > since][:4]
     periods = [b - a for a, b in zip(stamps, stamps[1:])]
     assert all(0.8 < period < 1.2 for period in periods), periods

@@ -16,6 +16,7 @@ from cruise_planner.fleet import load_aircraft
 from cruise_planner.interface import plan_topic_qos
 from cruise_planner.nodes.planner_node import PARAMETERS, PlannerNode
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary, Trajectory
 from cruise_planner_msgs.srv import PlanRoute
@@ -142,7 +143,7 @@ def test_late_subscriber_receives_the_plan(client, make_client, tools):
         return (any(m.route_id == route_id for m in received['summary'])
                 and any(m.route_id == route_id for m in received['trajectory'])
                 and received['path'])
-    assert tools.wait_until(arrived, 10.0), {k: len(v) for k, v in received.items()}
+    assert tools.wait_until(arrived, EVENT_TIMEOUT_S), {k: len(v) for k, v in received.items()}
     summary = [m for m in received['summary'] if m.route_id == route_id][0]
     assert summary.flight_time_s == response.summaries[0].flight_time_s
     trajectory = [m for m in received['trajectory'] if m.route_id == route_id][0]
@@ -164,7 +165,7 @@ def test_an_exception_in_a_callback_is_answered_internal(planner, client, monkey
     assert response.error_code == PlanRoute.Response.INTERNAL
     assert 'ZeroDivisionError: simulated bug' in response.message
     handle = client.send_goal(PlanRouteAction.Goal())
-    answer = client.result(client.result_async(handle), 10.0)
+    answer = client.result(client.result_async(handle), EVENT_TIMEOUT_S)
     assert answer.status == GoalStatus.STATUS_ABORTED
     assert answer.result.error_code == PlanRoute.Response.INTERNAL
     monkeypatch.undo()

@@ -20,6 +20,7 @@ from action_msgs.msg import GoalStatus
 from cruise_planner import interface
 from cruise_planner.testing.diagnostics import DiagnosticsMonitor, planner_status_name
 from cruise_planner.testing.environment import ros_environment
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.processes import start_planner, wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary
@@ -79,7 +80,7 @@ class Managed:
         """Assert that the state seen through ~/get_state and on /diagnostics is label."""
         assert self.client.get_state() == label
         since = time.time()
-        status = self.monitor.wait_for(planner_status_name(self.node), 5.0,
+        status = self.monitor.wait_for(planner_status_name(self.node), EVENT_TIMEOUT_S,
                                        stamped_after=since, processes=[self.planner])
         assert status.values['state'] == label, status
         assert status.values['managed'] == 'true'
@@ -129,7 +130,7 @@ def test_configure_then_activate_then_a_plan_succeeds(managed):
     refused = client.call(quick())
     assert (refused.success, refused.error_code) == (False, CODES.INACTIVE)
     assert 'inactive' in refused.message and 'activated' in refused.message, refused.message
-    goal = client.result(client.send_goal_async(quick(PlanRouteAction.Goal)), 10.0)
+    goal = client.result(client.send_goal_async(quick(PlanRouteAction.Goal)), EVENT_TIMEOUT_S)
     assert not goal.accepted
 
     assert client.change_state('activate')
@@ -147,7 +148,7 @@ def test_configure_then_activate_then_a_plan_succeeds(managed):
     assert status == GoalStatus.STATUS_SUCCEEDED and result.success, result.message
     # Only the active node published: the plans served, none of the refused requests.
     assert wait_until(lambda: {s.route_id for s in summaries} == {'served', 'served_goal'},
-                      10.0, what='the summaries of the plans served')
+                      EVENT_TIMEOUT_S, what='the summaries of the plans served')
     time.sleep(0.3)
     assert {s.route_id for s in summaries} == {'served', 'served_goal'}
 
@@ -159,7 +160,7 @@ def activated_with_a_long_goal(m):
     client.wait_ready(processes=[m.planner])
     feedback = []
     handle = client.send_goal(long_goal(), feedback)
-    assert wait_until(lambda: feedback, 20.0, [m.planner], 'the long goal to start')
+    assert wait_until(lambda: feedback, EVENT_TIMEOUT_S, [m.planner], 'the long goal to start')
     return client, handle
 
 
@@ -168,14 +169,14 @@ def test_deactivate_refuses_new_requests_and_finishes_the_running_plan(managed):
     client, handle = activated_with_a_long_goal(m)
     result_future = client.result_async(handle)
     deactivate = client.change_state_async(Transition.TRANSITION_DEACTIVATE)
-    wait_until(lambda: client.get_state() == 'deactivating', 10.0, [m.planner],
+    wait_until(lambda: client.get_state() == 'deactivating', EVENT_TIMEOUT_S, [m.planner],
                'the deactivating state')
 
     # Deactivating: a new request is refused at once with a clear message, a goal rejected.
     refused = client.call(quick())
     assert (refused.success, refused.error_code) == (False, CODES.INACTIVE)
     assert 'deactivating' in refused.message, refused.message
-    goal = client.result(client.send_goal_async(quick(PlanRouteAction.Goal)), 10.0)
+    goal = client.result(client.send_goal_async(quick(PlanRouteAction.Goal)), EVENT_TIMEOUT_S)
     assert not goal.accepted
     assert not result_future.done() and not deactivate.done(), 'the plan did not outlast us'
 
@@ -201,7 +202,7 @@ def test_a_deactivation_past_its_timeout_cancels_the_running_plan(managed):
     started = time.monotonic()
     assert client.change_state('deactivate')
     deactivated_s = time.monotonic() - started
-    answer = client.result(client.result_async(handle), 10.0)
+    answer = client.result(client.result_async(handle), EVENT_TIMEOUT_S)
     assert answer.status == GoalStatus.STATUS_ABORTED
     assert answer.result.error_code == CODES.CANCELED, answer.result.message
     assert deactivated_s < 2.0, deactivated_s        # 0.2 s, then the cancel at the next chunk
@@ -243,7 +244,7 @@ def test_transitions_from_every_state(managed):
 
     assert client.change_state('deactivate') and client.change_state('cleanup')
     assert client.get_state() == 'unconfigured'
-    assert wait_until(lambda: m.planning_services() == [], 10.0,
+    assert wait_until(lambda: m.planning_services() == [], EVENT_TIMEOUT_S,
                       what='the planning endpoints to be released')
     summary_topic = interface.planner_endpoint(interface.SUMMARY_TOPIC, m.node)
     assert client.node.count_publishers(summary_topic) == 0
@@ -256,7 +257,7 @@ def test_transitions_from_every_state(managed):
     assert client.get_state() == 'finalized'
     assert not client.change_state('configure')
     assert client.get_state() == 'finalized'
-    assert wait_until(lambda: m.planning_services() == [], 10.0,
+    assert wait_until(lambda: m.planning_services() == [], EVENT_TIMEOUT_S,
                       what='the planning endpoints to be released at shutdown')
     assert m.planner.alive()
 
@@ -266,12 +267,13 @@ def test_configure_fails_on_a_bad_parameter_and_succeeds_once_it_is_fixed(manage
     client = m.client
     assert not client.change_state('configure')
     assert client.get_state() == 'unconfigured'
-    assert wait_until(lambda: "invalid parameter 'default_aircraft'" in m.planner.output(), 5.0)
+    assert wait_until(lambda: "invalid parameter 'default_aircraft'" in m.planner.output(),
+                      EVENT_TIMEOUT_S)
     assert 'a380' in m.planner.output()
     parameters = AsyncParameterClient(client.node, m.node)
-    assert parameters.wait_for_services(10.0)
+    assert parameters.wait_for_services(EVENT_TIMEOUT_S)
     result = client.result(parameters.set_parameters(
-        [Parameter('default_aircraft', value='b747')]), 10.0).results[0]
+        [Parameter('default_aircraft', value='b747')]), EVENT_TIMEOUT_S).results[0]
     assert result.successful, result.reason
     assert client.change_state('configure') and client.change_state('activate')
     client.wait_ready(processes=[m.planner])

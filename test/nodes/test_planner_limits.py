@@ -10,6 +10,7 @@ action goal is rejected at once; a cancelled goal frees its slot at once.
 import time
 
 from action_msgs.msg import GoalStatus
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest
@@ -41,7 +42,7 @@ def start_long_goal(client, tools):
     """Send a long goal and wait until it is integrating (first feedback)."""
     feedback = []
     handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
-    assert tools.wait_until(lambda: feedback, 20.0), 'no feedback from the long goal'
+    assert tools.wait_until(lambda: feedback, EVENT_TIMEOUT_S), 'no feedback from the long goal'
     return handle, feedback
 
 
@@ -59,7 +60,7 @@ def test_second_long_request_past_the_cap_is_busy(client, tools, planner):
     # does), at once: never accepted and then aborted.
     sent = time.monotonic()
     third = wait(client, client.send_goal_async(
-        tools.long_request(PlanRouteAction.Goal, route_id='third')), 10.0, planner,
+        tools.long_request(PlanRouteAction.Goal, route_id='third')), EVENT_TIMEOUT_S, planner,
         'the goal response past the cap')
     rejected_after_s = time.monotonic() - sent
     assert not third.accepted
@@ -76,8 +77,8 @@ def test_second_long_request_past_the_cap_is_busy(client, tools, planner):
 
 def test_cancelled_goal_frees_its_slot_at_once(client, tools):
     handle, _ = start_long_goal(client, tools)
-    client.result(client.cancel_async(handle), 10.0)
-    answer = client.result(client.result_async(handle), 10.0)
+    client.result(client.cancel_async(handle), EVENT_TIMEOUT_S)
+    answer = client.result(client.result_async(handle), EVENT_TIMEOUT_S)
     assert answer.status == GoalStatus.STATUS_CANCELED
     # With a cap of 1, BUSY here would mean the cancelled goal still held the planner.
     response = client.call(PlanRoute.Request())

@@ -23,6 +23,7 @@ from cruise_planner.fleet import load_aircraft
 from cruise_planner.interface import FeedbackStage
 from cruise_planner.physics import plan, PlannerSettings
 from cruise_planner.resolver import RequestDefaults, resolve_inputs
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner.weather.reader import read_weather
 from cruise_planner.weather.synthetic import write_jet_stream_file
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
@@ -166,11 +167,11 @@ def test_action_feedback_reports_the_search_then_the_flights_then_the_comparison
 
 def test_the_default_objective_is_the_parameter_and_a_short_field_is_named(client):
     remote = AsyncParameterClient(client.node, 'cruise_planner')
-    assert remote.wait_for_services(10.0)
+    assert remote.wait_for_services(EVENT_TIMEOUT_S)
 
     def set_objective(value):
         return client.result(remote.set_parameters(
-            [Parameter('default_route_objective', value=value)]), 10.0).results[0]
+            [Parameter('default_route_objective', value=value)]), EVENT_TIMEOUT_S).results[0]
     assert set_objective('time').successful
     try:
         answer = client.call(transatlantic(''))

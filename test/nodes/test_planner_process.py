@@ -14,6 +14,7 @@ from action_msgs.msg import GoalStatus
 from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.srv import PlanRoute
@@ -222,11 +223,11 @@ def test_action_feedback_grows_and_result_equals_service(client):
 def test_cancel_stops_the_integration(client, tools):
     feedback = []
     handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
-    assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
+    assert tools.wait_until(lambda: feedback, EVENT_TIMEOUT_S), 'no feedback'
     canceled_at = time.monotonic()
-    cancel = client.result(client.cancel_async(handle), 10.0)
+    cancel = client.result(client.cancel_async(handle), EVENT_TIMEOUT_S)
     assert len(cancel.goals_canceling) == 1
-    answer = client.result(client.result_async(handle), 20.0)
+    answer = client.result(client.result_async(handle), EVENT_TIMEOUT_S)
     stopped_s = time.monotonic() - canceled_at
     assert answer.status == GoalStatus.STATUS_CANCELED, answer.result.message
     assert answer.result.error_code == CODES.CANCELED
@@ -242,7 +243,7 @@ def test_short_request_is_answered_while_a_long_plan_runs(client, tools, long_vi
         feedback = []
         handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
         long_result = client.result_async(handle)
-        assert tools.wait_until(lambda: feedback, 20.0), 'no feedback'
+        assert tools.wait_until(lambda: feedback, EVENT_TIMEOUT_S), 'no feedback'
     else:
         long_result = client.service.call_async(tools.long_request())
         time.sleep(0.15)    # the long plan takes ~1 s; let it start
@@ -263,17 +264,17 @@ def test_short_request_is_answered_while_a_long_plan_runs(client, tools, long_vi
 @pytest.fixture(scope='module')
 def parameters(client):
     remote = AsyncParameterClient(client.node, 'cruise_planner')
-    assert remote.wait_for_services(10.0)
+    assert remote.wait_for_services(EVENT_TIMEOUT_S)
     return remote
 
 
 def get_value(client, parameters, name):
-    return client.result(parameters.get_parameters([name]), 10.0).values[0]
+    return client.result(parameters.get_parameters([name]), EVENT_TIMEOUT_S).values[0]
 
 
 def set_value(client, parameters, name, value):
     return client.result(parameters.set_parameters([Parameter(name, value=value)]),
-                         10.0).results[0]
+                         EVENT_TIMEOUT_S).results[0]
 
 
 @pytest.mark.parametrize('name, value, reason', [
@@ -323,7 +324,7 @@ def test_a_burst_of_requests_is_answered_every_one(client, tools):
     burst_client = client.node.create_client(PlanRoute, '/cruise_planner/plan_route',
                                              qos_profile=deep)
     try:
-        assert burst_client.wait_for_service(10.0)
+        assert burst_client.wait_for_service(EVENT_TIMEOUT_S)
         futures = [burst_client.call_async(PlanRoute.Request(route_id=f'burst-{i}'))
                    for i in range(40)]
         assert tools.wait_until(lambda: all(f.done() for f in futures), 30.0), \

@@ -18,6 +18,7 @@ import threading
 from action_msgs.msg import GoalStatus
 import airportsdata
 from cruise_planner import interface
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import NavLog, Waypoint
 from cruise_planner_msgs.srv import PlanRoute
@@ -116,7 +117,7 @@ def test_nav_log_topic_is_latched_and_equals_the_response(client, tools):
             NavLog, interface.NAV_LOG_TOPIC_NAME, on_message, interface.plan_topic_qos(100))
     try:
         # A late subscriber gets the kept history (transient local), this plan's among it.
-        assert tools.wait_until(lambda: len(ours()) >= len(MODELS), 20.0)
+        assert tools.wait_until(lambda: len(ours()) >= len(MODELS), EVENT_TIMEOUT_S)
         assert [m.earth_model for m in ours()] == list(MODELS)
         for message, sent in zip(ours(), response.nav_logs):
             assert message == sent

@@ -9,6 +9,7 @@ handling did not manage that here; see shared/notes/ros-jazzy-on-pip.md).
 
 import signal
 
+from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest
@@ -41,7 +42,7 @@ def test_node_exits_cleanly_during_a_long_plan(start_planner, client, tools, sig
     client.wait_ready(processes=[planner])
     feedback = []
     handle = client.send_goal(tools.long_request(PlanRouteAction.Goal), feedback)
-    assert tools.wait_until(lambda: feedback, 20.0)
+    assert tools.wait_until(lambda: feedback, EVENT_TIMEOUT_S)
     code = planner.stop(signum, timeout_s=5.0)
     assert code == 0, planner.output()
     assert planner.stop_seconds < EXIT_WITHIN_S, planner.stop_seconds
