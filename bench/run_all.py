@@ -6,7 +6,9 @@ Run every benchmark, write out/bench/results.json and print one table and the ta
 Each bench script runs in its own process, one after the other (so that they do not disturb
 each other, and the ROS ones get a fresh rclpy), and writes out/bench/<script>.json; this
 collects them. Where a target is missed, the script has profiled its workload: the profile
-is printed under the table (and stored in the JSON). ``make bench`` runs this.
+is printed under the table (and stored in the JSON). The measured table of
+docs/performance.md is then rewritten from the results (``performance_page``). ``make bench``
+runs this.
 """
 
 import json
@@ -17,6 +19,7 @@ import sys
 import time
 
 import benchlib
+import performance_page
 
 SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
@@ -250,6 +253,14 @@ def target_values(r):
     }
 
 
+def targets_of(results):
+    """Return {target key: {target, description, value, met}} of the results."""
+    values = target_values(results)
+    return {key: {'target': f'{cmp} {limit:g} {unit}', 'description': text,
+                  'value': values[key], 'met': benchlib.target_met(key, values[key])}
+            for key, (text, cmp, limit, unit) in benchlib.TARGETS.items()}
+
+
 def print_table(rows):
     """Print the rows as one fixed-width table."""
     header = ('#', 'quantity', 'median', 'min', 'max', 'unit')
@@ -280,7 +291,7 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
 
 
 def main():
-    """Run everything, print the table and the targets, write out/bench/results.json."""
+    """Run everything, print the table and the targets, write results.json and the docs."""
     started = time.monotonic()
     benchlib.OUT_DIR.mkdir(parents=True, exist_ok=True)
     info = machine()
@@ -288,10 +299,7 @@ def main():
     for name in SCRIPTS:
         results[name], durations[name] = run_script(name)
     info['load_average_at_end'] = os.getloadavg()
-    values = target_values(results)
-    targets = {key: {'target': f'{cmp} {limit:g} {unit}', 'description': text,
-                     'value': values[key], 'met': benchlib.target_met(key, values[key])}
-               for key, (text, cmp, limit, unit) in benchlib.TARGETS.items()}
+    targets = targets_of(results)
     total_s = time.monotonic() - started
     print()
     print(f'cruise_planner benchmarks: {info["nproc"]} x {info["cpu_model"]}, Python '
@@ -332,6 +340,7 @@ def main():
     out = {'machine': info, 'targets': targets, 'durations_s': durations, **results}
     (benchlib.OUT_DIR / 'results.json').write_text(json.dumps(out, indent=2) + '\n')
     print(f'Results: {benchlib.OUT_DIR / "results.json"}')
+    print(f'Measured table: {performance_page.write_page(out)}')
 
 
 if __name__ == '__main__':
