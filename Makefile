@@ -29,7 +29,8 @@ test: setup
 lint: setup
 	@$(IN_ENV) $(VENV)/bin/python -m pytest test -m linter $(PYTEST_ARGS)
 
-# Benchmarks (bench/): prints a table, writes out/bench/results.json.
+# Benchmarks (bench/): prints a table, writes out/bench/results.json and the measured table
+# of docs/performance.md.
 bench: setup
 	@$(IN_ENV) $(VENV)/bin/python bench/run_all.py
 
