@@ -203,7 +203,7 @@ def _row_13(r):
 def _row_r(r):
     g = r['bench_recording']
     return (f'a split of one plan ({g["messages_per_split"]} messages, '
-            f'{g["message_bytes_per_split"] / 1e3:,.0f} kB) '
+            f'{g["split_bytes"] / 1e3:,.0f} kB) '
             f'{_n(g["split_ms_first"]["median"], 1)} ms, '
             f'{_n(g["split_ms_at_size"]["median"], 1)} ms once the bag holds '
             f'{g["splits_in_bag"]} splits (the metadata.yaml rewrite, '

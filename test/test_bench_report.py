@@ -92,7 +92,7 @@ def fake_results():
                           'worst_total_ms': 27.3,
                           'opentop_s': {'b744_new_york_london': {'fixed': 48.0,
                                                                  'free': 304.0}}},
-        'bench_recording': {'messages_per_split': 6, 'message_bytes_per_split': 105_000,
+        'bench_recording': {'messages_per_split': 6, 'split_bytes': 105_000,
                             'split_ms_first': stats(18.4), 'split_ms_at_size': stats(45.1),
                             'splits_in_bag': 500, 'metadata_rewrite_ms_at_size': stats(19.2),
                             'csv_ms_per_trajectory': stats(3.2)},
