@@ -253,7 +253,7 @@ def target_values(r):
     }
 
 
-def targets_of(results):
+def targets_of(results: dict) -> dict:
     """Return {target key: {target, description, value, met}} of the results."""
     values = target_values(results)
     return {key: {'target': f'{cmp} {limit:g} {unit}', 'description': text,
