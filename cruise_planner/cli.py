@@ -41,7 +41,7 @@ from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
 from cruise_planner.physics.route_search import OBJECTIVES
-from cruise_planner.physics.weather import format_time_utc
+from cruise_planner.physics.utc_time import format_time_utc
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import RequestInputs
 from cruise_planner.resolver import resolve_inputs

@@ -21,10 +21,10 @@ from typing import Callable, Mapping, Optional, Tuple
 
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import Waypoint
 from cruise_planner.physics.route_search import GREAT_CIRCLE
-from cruise_planner.physics.weather import WeatherField
 from cruise_planner.points import NamedPoint
 from cruise_planner.points import parse_via
 from cruise_planner.points import position_name

@@ -14,6 +14,7 @@ from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.errors import PlanningError
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.planner import plan
 from cruise_planner.physics.planner import PlannerSettings
@@ -26,7 +27,6 @@ from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
-from cruise_planner.physics.weather import WeatherField
 
 __all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',
            'ModelResult', 'PlannerSettings', 'PlanningError', 'RoutePlan', 'RouteRequest',

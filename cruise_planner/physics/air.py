@@ -8,9 +8,9 @@ a state, so that the source of the air changes in one place. The parameter vecto
 
 - no weather field (``p[P_WEATHER] == 0``): the ISA at the state's altitude with its
   temperature raised by ``p[P_ISA_DEVIATION]``, and the constant wind of p;
-- a weather field in ``tables[FIELD]`` (:mod:`cruise_planner.physics.weather`): its wind, and its
-  temperature (or, where it has none, the ISA's plus the deviation), at the state's position
-  and at the time ``y[TIME]`` after departure.
+- a weather field in ``tables[FIELD]`` (interpolated by ``physics.field_interpolation``): its
+  wind, and its temperature (or, where it has none, the ISA's plus the deviation), at the
+  state's position and at the time ``y[TIME]`` after departure.
 
 Altitude is flown as pressure altitude (a flight level): the ISA pressure at the state's
 altitude is the pressure the aircraft holds, and it picks the field's level. Density is
@@ -31,8 +31,8 @@ from cruise_planner.physics.atmosphere import TROPOPAUSE_GEOPOTENTIAL_M
 from cruise_planner.physics.atmosphere import TROPOSPHERE_LAPSE_KPM
 from cruise_planner.physics.dynamics import ellipsoid_radii_m
 from cruise_planner.physics.earth import ISA_EARTH_RADIUS_M
-from cruise_planner.physics.weather import covers
-from cruise_planner.physics.weather import weather_and_rates_at
+from cruise_planner.physics.field_interpolation import covers
+from cruise_planner.physics.field_interpolation import weather_and_rates_at
 from numba import njit
 import numpy as np
 

@@ -26,6 +26,7 @@ from typing import List, Optional, Sequence
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.air import first_uncovered_sample
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import rk4_advance
 from cruise_planner.physics.planner import initial_state
 from cruise_planner.physics.planner import kernel_parameters
@@ -39,7 +40,6 @@ from cruise_planner.physics.series import S_MASS
 from cruise_planner.physics.series import SERIES_SIZE
 from cruise_planner.physics.series import summary_figures
 from cruise_planner.physics.series import trajectory_series
-from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 

@@ -35,6 +35,7 @@ from cruise_planner.physics.earth import WGS84_FLATTENING
 from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.guidance import path_geometry
@@ -69,7 +70,6 @@ from cruise_planner.physics.series import SERIES_SIZE
 from cruise_planner.physics.series import SUMMARY_FIGURES
 from cruise_planner.physics.series import summary_figures
 from cruise_planner.physics.series import trajectory_series
-from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 

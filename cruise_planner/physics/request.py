@@ -34,7 +34,7 @@ from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.route import model_legs
 from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.physics.route_search import OBJECTIVES
-from cruise_planner.physics.weather import format_time_utc
+from cruise_planner.physics.utc_time import format_time_utc
 import numpy as np
 
 MAX_ROUTE_ID_LENGTH = 256

@@ -83,11 +83,11 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.dynamics import model_accelerations
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.physics.field_interpolation import covers
+from cruise_planner.physics.field_interpolation import level_table
+from cruise_planner.physics.field_interpolation import level_weather_at
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
-from cruise_planner.physics.weather import covers
-from cruise_planner.physics.weather import level_table
-from cruise_planner.physics.weather import level_weather_at
 from geographiclib.geodesic import Geodesic
 from numba import njit
 import numpy as np

@@ -20,8 +20,8 @@ import time
 from typing import Callable, List, Optional, Tuple
 
 from cruise_planner.physics.errors import InvalidRequest
-from cruise_planner.physics.weather import longitude_extent
-from cruise_planner.physics.weather import WeatherField
+from cruise_planner.physics.forecast_field import longitude_extent
+from cruise_planner.physics.forecast_field import WeatherField
 
 FIELD = 'weather_id'
 MAX_ID_LENGTH = 255

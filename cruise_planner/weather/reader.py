@@ -28,7 +28,7 @@ from typing import Optional
 import warnings
 
 from cruise_planner.physics.errors import InvalidRequest
-from cruise_planner.physics.weather import WeatherField
+from cruise_planner.physics.forecast_field import WeatherField
 import numpy as np
 
 FIELD = 'weather_id'

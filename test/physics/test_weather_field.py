@@ -21,11 +21,11 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics import plan
 from cruise_planner.physics import TRAJECTORY_FIELDS
 from cruise_planner.physics.air import air_at
-from cruise_planner.physics.weather import covers
-from cruise_planner.physics.weather import level_table
-from cruise_planner.physics.weather import level_weather_at
-from cruise_planner.physics.weather import weather_at
-from cruise_planner.physics.weather import WeatherField
+from cruise_planner.physics.field_interpolation import covers
+from cruise_planner.physics.field_interpolation import level_table
+from cruise_planner.physics.field_interpolation import level_weather_at
+from cruise_planner.physics.field_interpolation import weather_at
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.testing.interpreted import compiled_and_interpreted
 from cruise_planner.testing.interpreted import KERNEL_SCRIPT
 import numpy as np
@@ -481,7 +481,7 @@ def test_rk4_equals_dop853_through_a_jet_stream(zagreb_london, b747, settings):
 
 
 _INTERPRETED = KERNEL_SCRIPT + r"""
-from cruise_planner.physics.weather import WeatherField
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.weather.synthetic import jet_stream_arrays
 jet = WeatherField(**jet_stream_arrays(), name='jet')
 for model in request.earth_models:

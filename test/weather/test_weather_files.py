@@ -107,7 +107,7 @@ def test_longitude_conventions_and_latitude_orders_give_the_same_field(tmp_path)
                                               file_format='netcdf'))]
     assert all(f.periodic for f in fields)
     from cruise_planner.physics import layout as L
-    from cruise_planner.physics.weather import weather_at
+    from cruise_planner.physics.field_interpolation import weather_at
     rng = np.random.default_rng(5)
     for _ in range(200):
         lat, lon = np.radians(rng.uniform(-90, 90)), np.radians(rng.uniform(-360, 360))
