@@ -4,7 +4,8 @@
 Integrators with the arrival event: the seed's fixed-step RK4 and scipy's adaptive DOP853.
 
 Both integrate the same right-hand side (``guidance.evaluate``) and stop where the distance
-to go along the model's own path crosses zero (an event, not a fixed end time).
+to go along the model's own path crosses zero (an event, not a fixed end time; the route's
+events are ``route_events``).
 
 - ``integrate_rk4``: classical 4th-order Runge-Kutta, as in the seed's ``rk.m``, compiled with
   numba. The step divides the sample interval, so samples are step points; the last step
@@ -21,8 +22,8 @@ Both advance the route's leg index (``layout.LEG``) where the next leg's fly-by 
 
 The compiled RK4 inlines ``guidance.evaluate`` and everything it calls. numba's on-disk cache
 checks only the source file of the function it compiled: after a change to a kernel in
-another file (air, weather, guidance, dynamics, ...), clear the cache (``make clean``) or a
-stale ``rk4_advance`` keeps running the old right-hand side.
+another file (air, field_interpolation, guidance, legs, route_events, dynamics, ...), clear
+the cache (``make clean``) or a stale ``rk4_advance`` keeps running the old right-hand side.
 """
 
 import math
@@ -30,18 +31,18 @@ import math
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import Infeasible
-from cruise_planner.physics.guidance import distance_to_arc_end_m
-from cruise_planner.physics.guidance import distance_to_go_m
-from cruise_planner.physics.guidance import distance_to_switch_m
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.guidance import leg_value
-from cruise_planner.physics.guidance import next_leg_phase
-from cruise_planner.physics.guidance import on_arc
-from cruise_planner.physics.guidance import passage_pending
-from cruise_planner.physics.guidance import passage_rate_m
-from cruise_planner.physics.guidance import path_geometry
-from cruise_planner.physics.guidance import record_passage
-from cruise_planner.physics.guidance import route_to_go_m
+from cruise_planner.physics.legs import leg_value
+from cruise_planner.physics.legs import on_arc
+from cruise_planner.physics.legs import path_geometry
+from cruise_planner.physics.legs import route_to_go_m
+from cruise_planner.physics.route_events import distance_to_arc_end_m
+from cruise_planner.physics.route_events import distance_to_go_m
+from cruise_planner.physics.route_events import distance_to_switch_m
+from cruise_planner.physics.route_events import next_leg_phase
+from cruise_planner.physics.route_events import passage_pending
+from cruise_planner.physics.route_events import passage_rate_m
+from cruise_planner.physics.route_events import record_passage
 from numba import njit
 import numpy as np
 

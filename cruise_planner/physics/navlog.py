@@ -7,7 +7,7 @@ Leg k ends where the aircraft passes the waypoint at its end: at the closest app
 (for a fly-by turn, the middle of the arc), measured in the model's own geometry (the flat
 model's plane, the sphere of the sphere models, the WGS-84 ellipsoid); the last leg ends at the
 arrival. The integrators locate the closest approach as an event (the offset from the waypoint
-turns perpendicular to the velocity: ``guidance.passage_rate_m``) and record the state there in
+turns perpendicular to the velocity: ``route_events.passage_rate_m``) and record the state there in
 the leg table; the last leg's end is the arrival state. So each leg's figures (time, fuel,
 distance, mean ground speed = distance / time, the time mean of the wind along the track) add
 up to the flight's: the last ``elapsed_s`` is the flight time and the last ``fuel_total_kg``

@@ -38,8 +38,8 @@ from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.guidance import path_geometry
 from cruise_planner.physics.integrate import INTEGRATORS
+from cruise_planner.physics.legs import path_geometry
 from cruise_planner.physics.navlog import navigation_log
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.request import MAX_ROUTE_LATITUDE_DEG

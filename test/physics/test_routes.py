@@ -367,7 +367,7 @@ def test_rk4_on_a_route_equals_dop853(zagreb_london, b747, settings):
 
 
 _INTERPRETED = KERNEL_SCRIPT + r"""
-from cruise_planner.physics.guidance import passage_rate_m
+from cruise_planner.physics.route_events import passage_rate_m
 for model in request.earth_models:
     p, tables = kernel_parameters(request, load_aircraft(request.aircraft), model, settings)
     y = initial_state(request, p)
