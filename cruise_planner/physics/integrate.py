@@ -18,7 +18,8 @@ events are ``route_events``).
 
 Each returns (times_s, states) with the arrival state last, and the number of steps taken.
 Both advance the route's leg index (``layout.LEG``) where the next leg's fly-by turn begins
-(the leg switch event, located like the arrival); a one-leg plan never switches.
+(the leg switch event, located like the arrival, then ``route_events.switch_leg``); a one-leg
+plan never switches.
 
 The compiled RK4 inlines ``guidance.evaluate`` and everything it calls. numba's on-disk cache
 checks only the source file of the function it compiled: after a change to a kernel in
@@ -39,10 +40,10 @@ from cruise_planner.physics.legs import route_to_go_m
 from cruise_planner.physics.route_events import distance_to_arc_end_m
 from cruise_planner.physics.route_events import distance_to_go_m
 from cruise_planner.physics.route_events import distance_to_switch_m
-from cruise_planner.physics.route_events import next_leg_phase
 from cruise_planner.physics.route_events import passage_pending
 from cruise_planner.physics.route_events import passage_rate_m
 from cruise_planner.physics.route_events import record_passage
+from cruise_planner.physics.route_events import switch_leg
 from numba import njit
 import numpy as np
 
@@ -179,9 +180,7 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                                              _SWITCH, k1, k2, k3, k4, stage, aux, trial)
                         steps += located
                         y[:] = trial
-                        y[L.LEG] = next_leg_phase(y, p, tables)
-                        if passage_pending(y, p, tables) and passage_rate_m(y, p, tables) >= 0.0:
-                            record_passage(y, p, tables)     # no turn: the switch is the passage
+                        switch_leg(y, p, tables)
                         done_s += h
                         to_go_before = distance_to_go_m(y, p, tables)
                         continue
@@ -345,9 +344,7 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
         elif final:
             break
         else:
-            y[L.LEG] = next_leg_phase(y, params, tables)
-            if passage_pending(y, params, tables) and passage_rate_m(y, params, tables) >= 0.0:
-                record_passage(y, params, tables)      # no turn: the switch is the passage
+            switch_leg(y, params, tables)
     arrival_s = end_s
     count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
     if count + 1 > max_samples:

@@ -8,8 +8,8 @@ integrators (``integrate``) locate its zero and act there:
 - the arrival (:func:`distance_to_go_m`): the route length left, or under a control history
   the time left; the flight ends;
 - the leg switch (:func:`distance_to_switch_m`): the next leg's fly-by turn begins (or, with
-  no turn, its start point is reached); ``y[LEG]`` advances to the next leg, into its arc
-  phase when it begins with a turn (:func:`next_leg_phase`);
+  no turn, its start point is reached); :func:`switch_leg` advances ``y[LEG]`` to the next
+  leg, into its arc phase when it begins with a turn (:func:`next_leg_phase`);
 - the arc end (:func:`distance_to_arc_end_m`): the fly-by arc ends, the turn rate stops and
   ``y[LEG]`` leaves the arc phase;
 - the passage (:func:`passage_rate_m`): the closest approach to the active leg's start point
@@ -112,3 +112,16 @@ def next_leg_phase(y, p, tables):
     leg = math.floor(y[L.LEG]) + 1.0
     row = int(p[L.P_LEG_TABLE_OFFSET]) + int(leg) * L.LEG_ROW
     return leg + (L.ARC_PHASE if tables[L.PLAN][row + L.LEG_TURN_DIRECTION] != 0.0 else 0.0)
+
+
+@njit(cache=True, error_model='numpy')
+def switch_leg(y, p, tables):
+    """
+    Advance y (in place) from its leg to the next at the leg switch event.
+
+    y[LEG] becomes :func:`next_leg_phase`; a leg that begins without a fly-by turn starts at
+    its start point, so where the aircraft is already past it the switch is its passage.
+    """
+    y[L.LEG] = next_leg_phase(y, p, tables)
+    if passage_pending(y, p, tables) and passage_rate_m(y, p, tables) >= 0.0:
+        record_passage(y, p, tables)     # no turn: the switch is the passage
