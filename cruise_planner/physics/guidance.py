@@ -33,6 +33,10 @@ statically unstable in height (less gravity higher up: e-folding in sqrt(R / 2g)
 so that a gravity-model difference of 1e-4 alone would grow into kilometres on Zagreb-London,
 while a fixed lift coefficient has the aircraft's own phugoid stability. In a replay the
 flight ends at the history's end time (the event function is the time left).
+
+:func:`evaluate` computes what the three controls share (the air, the frames, the path, the
+model's accelerations, the force produced and the state derivative) and calls one kernel per
+control mode for its forces, each inlined.
 """
 
 import math
@@ -87,6 +91,133 @@ def history_at(p, tables, time_s):
             tables[bank] + weight * (tables[bank + 1] - tables[bank]))
 
 
+@njit(cache=True, error_model='numpy', inline='always')
+def _lift_and_drag(mass, lift_per_mass, q, mach, p):
+    # (lift_n, lift_coefficient, drag_coefficient, drag_n) of a lift per unit mass.
+    lift = mass * lift_per_mass
+    cl = lift / (q * p[L.P_AREA])
+    cd = drag_coefficient_at(cl, mach, p)
+    drag = q * p[L.P_AREA] * cd
+    return lift, cl, cd, drag
+
+
+@njit(cache=True, error_model='numpy', inline='always')
+def _hold_accelerations(y, p, tables, cg, cc, sc, air, path, gravity, q, mach):
+    # The hold laws: the accelerations (along, normal-up, right) of a first-order approach
+    # to the active leg's altitude and Mach and to its path, within the climb law's limits.
+    speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
+    altitude, mass = y[L.ALTITUDE], y[L.MASS]
+    (temperature, pressure, density, sound_speed, wind_e, wind_n, temperature_rate,
+     wind_e_rate, wind_n_rate) = air
+    cross, _, path_course, path_rate = path
+    grav_t, grav_n, _ = gravity
+    # Desired accelerations (first-order approach to the references).
+    altitude_ref, mach_ref = leg_references(y, p, tables)
+    airspeed_ref = mach_ref * sound_speed
+    wind_along = wind_e * sc + wind_n * cc
+    wind_cross = wind_e * cc - wind_n * sc
+    speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
+                                           - wind_cross * wind_cross))
+    acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]
+    course_cmd = path_course - math.atan(cross / p[L.P_TRACK_LENGTH])
+    course_rate = path_rate + wrap_angle_rad(course_cmd - course) / p[L.P_TAU_COURSE]
+    root = speed_ref - wind_along
+    if root > 0.0:
+        # Feed-forward of the change of the speed reference as the course turns in a
+        # cross wind (d speed_ref / d course = wind_cross speed_ref / root): turning at
+        # a constant TAS, the ground speed changes by the wind's projection, and without
+        # this the speed law would ask the engines for it (a thrust spike in every fly-by
+        # arc across a jet) instead of the banked lift, which provides it.
+        acc_t += wind_cross * speed_ref / root * course_rate
+    if p[L.P_WEATHER] != 0.0:
+        # Feed-forward of the change of the speed reference as the air changes along
+        # the flight, so that the TAS is held through the field (not lagging by tau).
+        airspeed_ref_rate = 0.5 * airspeed_ref * temperature_rate / temperature
+        acc_t += wind_e_rate * sc + wind_n_rate * cc
+        if root > 0.0:
+            acc_t += (airspeed_ref * airspeed_ref_rate
+                      - wind_cross * (wind_e_rate * cc - wind_n_rate * sc)) / root
+    # sin of the commanded flight-path angle: vertical speed (h_ref - h) / tau_h.
+    climb = (altitude_ref - altitude) / (p[L.P_TAU_ALTITUDE] * speed)
+    speeding_up = speed_ref - speed > SPEED_CHANGE_MPS
+    climbing = climb * speed > LEVEL_CHANGE_MPS
+    if speeding_up or climbing:
+        # What the thrust available (less the reserve) leaves above the drag of level
+        # flight: the speed is held first (constant Mach), the climb gets the rest.
+        lift_estimate = mass * max(0.0, -grav_n)
+        drag_estimate = q * p[L.P_AREA] * drag_coefficient_at(
+            lift_estimate / (q * p[L.P_AREA]), mach, p)
+        excess = ((1.0 - p[L.P_THRUST_RESERVE]) * thrust_available_at(
+            pressure, density, mach, altitude, p) - drag_estimate) / mass
+        if speeding_up:
+            acc_t = min(acc_t, excess + grav_t)
+        if climbing:
+            gravity_mps2 = math.sqrt(grav_t * grav_t + grav_n * grav_n)
+            climb = min(climb, p[L.P_CLIMB_RATE] / speed,
+                        max(0.0, (excess - acc_t) / gravity_mps2))
+    elif climb * speed < -LEVEL_CHANGE_MPS:
+        climb = max(climb, -p[L.P_DESCENT_RATE] / speed)
+    limit = math.sin(p[L.P_GAMMA_LIMIT])
+    gamma_cmd = math.asin(min(limit, max(-limit, climb)))
+    acc_n = speed * (gamma_cmd - gamma) / p[L.P_TAU_GAMMA]
+    acc_l = speed * cg * course_rate
+    return acc_t, acc_n, acc_l
+
+
+@njit(cache=True, error_model='numpy', inline='always')
+def _guidance_controls(y, p, tables, cg, cc, sc, air, path, gravity, ground, airframe, q,
+                       mach):
+    # CONTROLS_GUIDANCE: the specific force the hold laws ask for, split along and across
+    # the air-relative velocity into thrust minus drag, lift and a limited bank.
+    acc_t, acc_n, acc_l = _hold_accelerations(y, p, tables, cg, cc, sc, air, path, gravity,
+                                              q, mach)
+    grav_t, grav_n, grav_l = gravity
+    t_e, t_n, t_u, n_e, n_n, n_u, l_e, l_n, l_u = ground
+    a_e, a_n, a_u, an_e, an_n, an_u, ar_e, ar_n, ar_u = airframe
+    # Specific force the aircraft must produce (east, north, up).
+    f_t, f_n, f_l = acc_t - grav_t, acc_n - grav_n, acc_l - grav_l
+    fe = f_t * t_e + f_n * n_e + f_l * l_e
+    fn = f_t * t_n + f_n * n_n + f_l * l_n
+    fu = f_t * t_u + f_n * n_u + f_l * l_u
+    tangential = fe * a_e + fn * a_n + fu * a_u
+    pe, pn, pu = fe - tangential * a_e, fn - tangential * a_n, fu - tangential * a_u
+    lift_up = pe * an_e + pn * an_n + pu * an_u
+    lift_right = pe * ar_e + pn * ar_n + pu * ar_u
+    bank = math.atan2(lift_right, lift_up)
+    lift_per_mass = math.sqrt(lift_up * lift_up + lift_right * lift_right)
+    bank_limit = p[L.P_BANK_LIMIT]
+    if abs(bank) > bank_limit:
+        bank = math.copysign(bank_limit, bank)
+        lift_per_mass = lift_up / math.cos(bank_limit)
+    mass = y[L.MASS]
+    lift, cl, cd, drag = _lift_and_drag(mass, lift_per_mass, q, mach, p)
+    thrust = mass * tangential + drag
+    fuel_flow = fuel_flow_at(thrust, mach, y[L.ALTITUDE], p)
+    return tangential, lift_per_mass, bank, lift, cl, cd, drag, thrust, fuel_flow
+
+
+@njit(cache=True, error_model='numpy', inline='always')
+def _fixed_controls(y, p, q, mach):
+    # CONTROLS_FIXED: the specific forces of p (open loop, tests); no thrust, no fuel flow.
+    tangential = p[L.P_FIXED_TANGENTIAL]
+    lift_per_mass = p[L.P_FIXED_LIFT]
+    bank = p[L.P_FIXED_BANK]
+    lift, cl, cd, drag = _lift_and_drag(y[L.MASS], lift_per_mass, q, mach, p)
+    return tangential, lift_per_mass, bank, lift, cl, cd, drag, math.nan, 0.0
+
+
+@njit(cache=True, error_model='numpy', inline='always')
+def _history_controls(y, p, tables, q, mach):
+    # CONTROLS_HISTORY: thrust, lift coefficient and bank of the control history at y[TIME].
+    mass = y[L.MASS]
+    thrust, history_cl, bank = history_at(p, tables[L.PLAN], y[L.TIME])
+    lift_per_mass = q * p[L.P_AREA] * history_cl / mass
+    lift, cl, cd, drag = _lift_and_drag(mass, lift_per_mass, q, mach, p)
+    tangential = (thrust - drag) / mass
+    fuel_flow = fuel_flow_at(thrust, mach, y[L.ALTITUDE], p)
+    return tangential, lift_per_mass, bank, lift, cl, cd, drag, thrust, fuel_flow
+
+
 @njit(cache=True, error_model='numpy')
 def evaluate(y, p, tables, dydt, aux):
     """
@@ -95,11 +226,11 @@ def evaluate(y, p, tables, dydt, aux):
     Fills dydt (the state derivative) and aux (the controls and coefficients, see layout).
     """
     speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
-    altitude, mass = y[L.ALTITUDE], y[L.MASS]
+    altitude = y[L.ALTITUDE]
     cg, sg = math.cos(gamma), math.sin(gamma)
     cc, sc = math.cos(course), math.sin(course)
-    (temperature, pressure, density, sound_speed, wind_e, wind_n, temperature_rate,
-     wind_e_rate, wind_n_rate) = air_and_rates_at(y, p, tables)
+    air = air_and_rates_at(y, p, tables)
+    temperature, pressure, density, sound_speed, wind_e, wind_n, _, _, _ = air
 
     # Ground-velocity frame (east, north, up): along, normal-up, right.
     t_e, t_n, t_u = cg * sc, cg * cc, sg
@@ -115,99 +246,23 @@ def evaluate(y, p, tables, dydt, aux):
     ar_n = a_u * an_e - a_e * an_u
     ar_u = a_e * an_n - a_n * an_e
 
-    cross, along, path_course, path_rate = path_geometry(y, p, tables)
-    grav_t, grav_n, grav_l = model_accelerations(y, p)
+    path = path_geometry(y, p, tables)
+    cross, along, _, _ = path
+    gravity = model_accelerations(y, p)
 
     controls = int(p[L.P_CONTROLS])
     q = dynamic_pressure_pa(density, airspeed)
     mach = airspeed / sound_speed
     if controls == L.CONTROLS_GUIDANCE:
-        # Desired accelerations (first-order approach to the references).
-        altitude_ref, mach_ref = leg_references(y, p, tables)
-        airspeed_ref = mach_ref * sound_speed
-        wind_along = wind_e * sc + wind_n * cc
-        wind_cross = wind_e * cc - wind_n * sc
-        speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
-                                               - wind_cross * wind_cross))
-        acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]
-        course_cmd = path_course - math.atan(cross / p[L.P_TRACK_LENGTH])
-        course_rate = path_rate + wrap_angle_rad(course_cmd - course) / p[L.P_TAU_COURSE]
-        root = speed_ref - wind_along
-        if root > 0.0:
-            # Feed-forward of the change of the speed reference as the course turns in a
-            # cross wind (d speed_ref / d course = wind_cross speed_ref / root): turning at
-            # a constant TAS, the ground speed changes by the wind's projection, and without
-            # this the speed law would ask the engines for it (a thrust spike in every fly-by
-            # arc across a jet) instead of the banked lift, which provides it.
-            acc_t += wind_cross * speed_ref / root * course_rate
-        if p[L.P_WEATHER] != 0.0:
-            # Feed-forward of the change of the speed reference as the air changes along
-            # the flight, so that the TAS is held through the field (not lagging by tau).
-            airspeed_ref_rate = 0.5 * airspeed_ref * temperature_rate / temperature
-            acc_t += wind_e_rate * sc + wind_n_rate * cc
-            if root > 0.0:
-                acc_t += (airspeed_ref * airspeed_ref_rate
-                          - wind_cross * (wind_e_rate * cc - wind_n_rate * sc)) / root
-        # sin of the commanded flight-path angle: vertical speed (h_ref - h) / tau_h.
-        climb = (altitude_ref - altitude) / (p[L.P_TAU_ALTITUDE] * speed)
-        speeding_up = speed_ref - speed > SPEED_CHANGE_MPS
-        climbing = climb * speed > LEVEL_CHANGE_MPS
-        if speeding_up or climbing:
-            # What the thrust available (less the reserve) leaves above the drag of level
-            # flight: the speed is held first (constant Mach), the climb gets the rest.
-            lift_estimate = mass * max(0.0, -grav_n)
-            drag_estimate = q * p[L.P_AREA] * drag_coefficient_at(
-                lift_estimate / (q * p[L.P_AREA]), mach, p)
-            excess = ((1.0 - p[L.P_THRUST_RESERVE]) * thrust_available_at(
-                pressure, density, mach, altitude, p) - drag_estimate) / mass
-            if speeding_up:
-                acc_t = min(acc_t, excess + grav_t)
-            if climbing:
-                gravity = math.sqrt(grav_t * grav_t + grav_n * grav_n)
-                climb = min(climb, p[L.P_CLIMB_RATE] / speed,
-                            max(0.0, (excess - acc_t) / gravity))
-        elif climb * speed < -LEVEL_CHANGE_MPS:
-            climb = max(climb, -p[L.P_DESCENT_RATE] / speed)
-        limit = math.sin(p[L.P_GAMMA_LIMIT])
-        gamma_cmd = math.asin(min(limit, max(-limit, climb)))
-        acc_n = speed * (gamma_cmd - gamma) / p[L.P_TAU_GAMMA]
-        acc_l = speed * cg * course_rate
-        # Specific force the aircraft must produce (east, north, up).
-        f_t, f_n, f_l = acc_t - grav_t, acc_n - grav_n, acc_l - grav_l
-        fe = f_t * t_e + f_n * n_e + f_l * l_e
-        fn = f_t * t_n + f_n * n_n + f_l * l_n
-        fu = f_t * t_u + f_n * n_u + f_l * l_u
-        tangential = fe * a_e + fn * a_n + fu * a_u
-        pe, pn, pu = fe - tangential * a_e, fn - tangential * a_n, fu - tangential * a_u
-        lift_up = pe * an_e + pn * an_n + pu * an_u
-        lift_right = pe * ar_e + pn * ar_n + pu * ar_u
-        bank = math.atan2(lift_right, lift_up)
-        lift_per_mass = math.sqrt(lift_up * lift_up + lift_right * lift_right)
-        bank_limit = p[L.P_BANK_LIMIT]
-        if abs(bank) > bank_limit:
-            bank = math.copysign(bank_limit, bank)
-            lift_per_mass = lift_up / math.cos(bank_limit)
+        forces = _guidance_controls(
+            y, p, tables, cg, cc, sc, air, path, gravity,
+            (t_e, t_n, t_u, n_e, n_n, n_u, l_e, l_n, l_u),
+            (a_e, a_n, a_u, an_e, an_n, an_u, ar_e, ar_n, ar_u), q, mach)
     elif controls == L.CONTROLS_FIXED:
-        tangential = p[L.P_FIXED_TANGENTIAL]
-        lift_per_mass = p[L.P_FIXED_LIFT]
-        bank = p[L.P_FIXED_BANK]
+        forces = _fixed_controls(y, p, q, mach)
     else:
-        thrust, cl, bank = history_at(p, tables[L.PLAN], y[L.TIME])
-        lift_per_mass = q * p[L.P_AREA] * cl / mass
-
-    lift = mass * lift_per_mass
-    cl = lift / (q * p[L.P_AREA])
-    cd = drag_coefficient_at(cl, mach, p)
-    drag = q * p[L.P_AREA] * cd
-    if controls == L.CONTROLS_GUIDANCE:
-        thrust = mass * tangential + drag
-        fuel_flow = fuel_flow_at(thrust, mach, altitude, p)
-    elif controls == L.CONTROLS_HISTORY:
-        tangential = (thrust - drag) / mass
-        fuel_flow = fuel_flow_at(thrust, mach, altitude, p)
-    else:
-        thrust = math.nan
-        fuel_flow = 0.0
+        forces = _history_controls(y, p, tables, q, mach)
+    tangential, lift_per_mass, bank, lift, cl, cd, drag, thrust, fuel_flow = forces
     alpha, elevator = trim_at(cl, mach, p)
 
     # Force actually produced, back in the ground-velocity frame.
