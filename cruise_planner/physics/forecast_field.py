@@ -14,7 +14,7 @@ planner turns any sample outside into an error naming the point and the field's 
 """
 
 import math
-from typing import Optional
+from typing import Optional, Tuple
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import InvalidRequest
@@ -24,6 +24,7 @@ from cruise_planner.physics.field_interpolation import TIME_TOLERANCE_S
 from cruise_planner.physics.utc_time import format_time_utc
 from numba import njit
 import numpy as np
+from numpy.typing import ArrayLike
 
 _TWO_PI = 2.0 * math.pi
 #: Two longitudes closer than this (deg) are the same column (GRIB stores micro-degrees).
@@ -76,7 +77,7 @@ def _longitude_axis(name, longitude_deg):
     return longitude, order, columns, start_deg, step_deg, periodic
 
 
-def longitude_extent(longitude_deg, name='weather'):
+def longitude_extent(longitude_deg: ArrayLike, name: str = 'weather') -> Tuple[float, float, bool]:
     """Return (west_deg, east_deg, periodic) of a longitude axis, in [-180, 180)."""
     _, _, columns, start_deg, step_deg, periodic = _longitude_axis(name, longitude_deg)
     east = start_deg + step_deg * (columns - 1)
@@ -104,8 +105,9 @@ class WeatherField:
     Invalid input raises InvalidRequest naming ``weather_id`` and ``name``.
     """
 
-    def __init__(self, latitude_deg, longitude_deg, pressure_pa, unix_time_s, wind_east_mps,
-                 wind_north_mps, temperature_k=None, name: str = 'weather'):
+    def __init__(self, latitude_deg: ArrayLike, longitude_deg: ArrayLike, pressure_pa: ArrayLike,
+                 unix_time_s: ArrayLike, wind_east_mps: ArrayLike, wind_north_mps: ArrayLike,
+                 temperature_k: Optional[ArrayLike] = None, name: str = 'weather'):
         """Check the axes and data, orient them, and pack them into :attr:`tables`."""
         self.name = str(name)
         latitude, lat_order = _monotonic(name, 'latitudes', latitude_deg)
@@ -218,7 +220,7 @@ class WeatherField:
         """Whether the field has one time only (then it is valid at any time)."""
         return self.shape[0] == 1
 
-    def longitude_bounds_deg(self):
+    def longitude_bounds_deg(self) -> Tuple[float, float]:
         """Return (west, east) of the columns, deg in [-180, 180); west > east across 180."""
         west = self._longitude_start_deg
         east = west + self._longitude_step_deg * (self.shape[3] - 1)
@@ -267,7 +269,8 @@ class WeatherField:
         x = math.log(pressure_pa)
         return levels[0] - LOG_PRESSURE_TOLERANCE <= x <= levels[-1] + LOG_PRESSURE_TOLERANCE
 
-    def uncovered_reason(self, latitude_deg, longitude_deg, pressure_pa, unix_time_s):
+    def uncovered_reason(self, latitude_deg: float, longitude_deg: float, pressure_pa: float,
+                         unix_time_s: float) -> Optional[str]:
         """Return why the field does not cover a point (which bound it is past), or None."""
         problems = []
         if not self.covers_position(latitude_deg, longitude_deg):
@@ -284,7 +287,7 @@ class WeatherField:
 
     # --- the kernel's parameters ------------------------------------------------------------
 
-    def write_parameters(self, p, departure_unix_time_s: float) -> np.ndarray:
+    def write_parameters(self, p: np.ndarray, departure_unix_time_s: float) -> np.ndarray:
         """Fill the weather block of the parameter vector p; return the ``tables`` to pass."""
         p[L.P_WEATHER] = 1.0
         p[L.P_WEATHER_LATITUDE_OFFSET] = self._lat_offset
