@@ -27,6 +27,7 @@ from typing import List, Optional, Sequence
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.air import first_uncovered_sample
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import rk4_advance
 from cruise_planner.physics.outputs import checked_series_mask
 from cruise_planner.physics.outputs import FAILED_COVERAGE
@@ -44,7 +45,6 @@ from cruise_planner.physics.series import route_ends_rad
 from cruise_planner.physics.series import SERIES_SIZE
 from cruise_planner.physics.series import trajectory_series
 from cruise_planner.physics.settings import PlannerSettings
-from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 

@@ -4,7 +4,8 @@
 Integrators with the arrival event: the seed's fixed-step RK4 and scipy's adaptive DOP853.
 
 Both integrate the same right-hand side (``guidance.evaluate``) and stop where the distance
-to go along the model's own path crosses zero (an event, not a fixed end time).
+to go along the model's own path crosses zero (an event, not a fixed end time; the route's
+events are ``route_events``).
 
 - ``integrate_rk4``: classical 4th-order Runge-Kutta, as in the seed's ``rk.m``, compiled with
   numba. The step divides the sample interval, so samples are step points; the last step
@@ -17,12 +18,13 @@ to go along the model's own path crosses zero (an event, not a fixed end time).
 
 Each returns (times_s, states) with the arrival state last, and the number of steps taken.
 Both advance the route's leg index (``layout.LEG``) where the next leg's fly-by turn begins
-(the leg switch event, located like the arrival); a one-leg plan never switches.
+(the leg switch event, located like the arrival, then ``route_events.switch_leg``); a one-leg
+plan never switches.
 
 The compiled RK4 inlines ``guidance.evaluate`` and everything it calls. numba's on-disk cache
 checks only the source file of the function it compiled: after a change to a kernel in
-another file (air, weather, guidance, dynamics, ...), clear the cache (``make clean``) or a
-stale ``rk4_advance`` keeps running the old right-hand side.
+another file (air, field_interpolation, guidance, legs, route_events, dynamics, ...), clear
+the cache (``make clean``) or a stale ``rk4_advance`` keeps running the old right-hand side.
 """
 
 import math
@@ -30,18 +32,18 @@ import math
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import Infeasible
-from cruise_planner.physics.guidance import distance_to_arc_end_m
-from cruise_planner.physics.guidance import distance_to_go_m
-from cruise_planner.physics.guidance import distance_to_switch_m
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.guidance import leg_value
-from cruise_planner.physics.guidance import next_leg_phase
-from cruise_planner.physics.guidance import on_arc
-from cruise_planner.physics.guidance import passage_pending
-from cruise_planner.physics.guidance import passage_rate_m
-from cruise_planner.physics.guidance import path_geometry
-from cruise_planner.physics.guidance import record_passage
-from cruise_planner.physics.guidance import route_to_go_m
+from cruise_planner.physics.legs import leg_value
+from cruise_planner.physics.legs import on_arc
+from cruise_planner.physics.legs import path_geometry
+from cruise_planner.physics.legs import route_to_go_m
+from cruise_planner.physics.route_events import distance_to_arc_end_m
+from cruise_planner.physics.route_events import distance_to_go_m
+from cruise_planner.physics.route_events import distance_to_switch_m
+from cruise_planner.physics.route_events import passage_pending
+from cruise_planner.physics.route_events import passage_rate_m
+from cruise_planner.physics.route_events import record_passage
+from cruise_planner.physics.route_events import switch_leg
 from numba import njit
 import numpy as np
 
@@ -178,9 +180,7 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                                              _SWITCH, k1, k2, k3, k4, stage, aux, trial)
                         steps += located
                         y[:] = trial
-                        y[L.LEG] = next_leg_phase(y, p, tables)
-                        if passage_pending(y, p, tables) and passage_rate_m(y, p, tables) >= 0.0:
-                            record_passage(y, p, tables)     # no turn: the switch is the passage
+                        switch_leg(y, p, tables)
                         done_s += h
                         to_go_before = distance_to_go_m(y, p, tables)
                         continue
@@ -344,9 +344,7 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
         elif final:
             break
         else:
-            y[L.LEG] = next_leg_phase(y, params, tables)
-            if passage_pending(y, params, tables) and passage_rate_m(y, params, tables) >= 0.0:
-                record_passage(y, params, tables)      # no turn: the switch is the passage
+            switch_leg(y, params, tables)
     arrival_s = end_s
     count = int(np.floor(arrival_s / sample_interval_s + 1e-9)) + 1
     if count + 1 > max_samples:

@@ -30,8 +30,9 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.guidance import evaluate
-from cruise_planner.physics.guidance import path_geometry
+from cruise_planner.physics.legs import path_geometry
 from cruise_planner.physics.navlog import navigation_log
 from cruise_planner.physics.packing import KernelTables
 from cruise_planner.physics.request import RouteRequest
@@ -52,7 +53,6 @@ from cruise_planner.physics.series import SERIES_SIZE
 from cruise_planner.physics.series import SUMMARY_FIGURES
 from cruise_planner.physics.series import summary_figures
 from cruise_planner.physics.series import trajectory_series
-from cruise_planner.physics.weather import WeatherField
 from numba import njit
 import numpy as np
 

@@ -22,6 +22,7 @@ from cruise_planner.physics.earth import EARTH_RATE_RADPS
 from cruise_planner.physics.earth import WGS84_EARTH_RATE_RADPS
 from cruise_planner.physics.earth import WGS84_FLATTENING
 from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.request import RouteRequest
@@ -29,7 +30,6 @@ from cruise_planner.physics.route import model_legs
 from cruise_planner.physics.route import ModelLeg
 from cruise_planner.physics.route import pack_legs
 from cruise_planner.physics.settings import PlannerSettings
-from cruise_planner.physics.weather import WeatherField
 import numpy as np
 
 #: The kernels' tables: (plan table, field table), indexed by ``layout.PLAN``, ``layout.FIELD``.

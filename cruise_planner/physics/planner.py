@@ -9,9 +9,9 @@ The one public entry point of the physics core: a RouteRequest in, a RoutePlan o
 summary after the post-flight checks (``physics.outputs``); then it compares the models.
 When ``rotating_ellipsoid`` is among them, each other model's plan is also replayed in the
 rotating-ellipsoid world (``physics.replay``). A route objective searches the track first
-(``route_search``). A weather field (physics.weather.WeatherField) is an argument beside the
-aircraft: packed once when it is made, its table is shared by every plan through it
-(``tables[FIELD]``). Nothing here reads files or knows about ROS.
+(``route_search``). A weather field (``physics.forecast_field.WeatherField``) is an argument
+beside the aircraft: packed once when it is made, its table is shared by every plan through
+it (``tables[FIELD]``). Nothing here reads files or knows about ROS.
 """
 
 from dataclasses import replace
@@ -22,6 +22,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.outputs import check_coverage
 from cruise_planner.physics.outputs import compare
@@ -46,7 +47,6 @@ from cruise_planner.physics.route import true_airspeed_mps
 from cruise_planner.physics.route_search import optimal_track
 from cruise_planner.physics.route_search import waypoint_name
 from cruise_planner.physics.settings import PlannerSettings
-from cruise_planner.physics.weather import WeatherField
 import numpy as np
 
 #: Lower bound of the slowest ground speed the time limit assumes, as a fraction of the TAS.

@@ -14,6 +14,7 @@ from typing import Optional
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.outputs import build_trajectory
 from cruise_planner.physics.outputs import evaluate_states
@@ -23,7 +24,6 @@ from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.results import ModelResult
 from cruise_planner.physics.results import Replay
 from cruise_planner.physics.settings import PlannerSettings
-from cruise_planner.physics.weather import WeatherField
 import numpy as np
 
 

@@ -32,7 +32,7 @@ from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.route import model_legs
-from cruise_planner.physics.weather import format_time_utc
+from cruise_planner.physics.utc_time import format_time_utc
 import numpy as np
 
 #: The route objectives: the great circle (no search), least time, least fuel.

@@ -29,6 +29,7 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import GAS_CONSTANT_JPKGK
 from cruise_planner.physics.atmosphere import HEAT_CAPACITY_RATIO
 from cruise_planner.physics.dynamics import model_accelerations
+from cruise_planner.physics.field_interpolation import level_weather_at
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.route_search.geometry import edge_frame
@@ -37,7 +38,6 @@ from cruise_planner.physics.route_search.geometry import G_ISA_TEMPERATURE
 from cruise_planner.physics.route_search.geometry import G_PRESSURE
 from cruise_planner.physics.route_search.geometry import node
 from cruise_planner.physics.route_search.geometry import point_on_edge
-from cruise_planner.physics.weather import level_weather_at
 from numba import njit
 import numpy as np
 

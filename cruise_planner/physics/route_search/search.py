@@ -27,6 +27,7 @@ from typing import Callable, Optional, Sequence, Tuple
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import InvalidRequest
+from cruise_planner.physics.field_interpolation import level_table
 from cruise_planner.physics.request import SEARCH_OBJECTIVES
 from cruise_planner.physics.route_search.cost import edge_parts
 from cruise_planner.physics.route_search.cost import field_cell_m
@@ -44,7 +45,6 @@ from cruise_planner.physics.route_search.geometry import track_nodes
 from cruise_planner.physics.route_search.graph import corridor_search
 from cruise_planner.physics.route_search.graph import distinct_candidates
 from cruise_planner.physics.route_search.refine import refine
-from cruise_planner.physics.weather import level_table
 import numpy as np
 
 
