@@ -24,10 +24,10 @@ def run(profile=False):
     import contextlib
     import time
 
-    from cruise_planner.testing.client import PlanRouteClient
-    from cruise_planner.testing.domains import claim_domain_id
-    from cruise_planner.testing.environment import ros_environment
-    from cruise_planner.testing.processes import start_planner, wait_until
+    from cruise_planner.nodes.planner_client import PlanRouteClient
+    from cruise_planner.nodes.domains import claim_domain_id
+    from cruise_planner.nodes.environment import ros_environment
+    from cruise_planner.nodes.processes import start_planner, wait_until
     from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
     from cruise_planner_msgs.srv import PlanRoute
     domain_id, lock = claim_domain_id()

@@ -191,10 +191,10 @@ def planner_session(log_name, client_name='bench_client', extra_env=None):
     Yields (node process, PlanRouteClient, domain id); the node's log is
     out/bench/logs/<log_name>. Everything is stopped and the domain released on leaving.
     """
-    from cruise_planner.testing.client import PlanRouteClient
-    from cruise_planner.testing.domains import claim_domain_id
-    from cruise_planner.testing.environment import ros_environment
-    from cruise_planner.testing.processes import start_planner
+    from cruise_planner.nodes.planner_client import PlanRouteClient
+    from cruise_planner.nodes.domains import claim_domain_id
+    from cruise_planner.nodes.environment import ros_environment
+    from cruise_planner.nodes.processes import start_planner
     domain_id, lock = claim_domain_id()
     with contextlib.ExitStack() as stack:
         stack.enter_context(lock)

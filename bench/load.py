@@ -21,10 +21,10 @@ import pathlib
 import signal
 import sys
 
+from cruise_planner.nodes.domains import claim_domain_id
+from cruise_planner.nodes.environment import process_environment, ros_environment
+from cruise_planner.nodes.processes import start_planner
 from cruise_planner.testing import load_clients
-from cruise_planner.testing.domains import claim_domain_id
-from cruise_planner.testing.environment import process_environment, ros_environment
-from cruise_planner.testing.processes import start_planner
 
 LOG_PATH = pathlib.Path(__file__).resolve().parents[1] / 'out' / 'bench' / 'logs' / 'load.log'
 

@@ -13,10 +13,10 @@ from cruise_planner import fleet
 from cruise_planner import plots
 from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.conversion.nav_log_table import format_nav_log
+from cruise_planner.nodes.environment import console_script
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner.physics.request import Waypoint
 from cruise_planner.recording.bag_reader import read_plan_messages
-from cruise_planner.testing.environment import console_script
 from cruise_planner.weather.reader import read_weather
 import numpy as np
 import pytest

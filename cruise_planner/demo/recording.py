@@ -10,7 +10,7 @@ The demo's checks of the logger's recording: everything answered is recorded, ex
 from pathlib import Path
 
 from cruise_planner.demo import DemoError
-from cruise_planner.testing.processes import wait_until
+from cruise_planner.nodes.processes import wait_until
 
 
 def expected_csvs(responses):

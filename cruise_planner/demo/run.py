@@ -4,8 +4,9 @@
 Running the demo: its options, the nodes, the service calls and the outputs, step by step.
 
 :func:`add_arguments` declares the options of ``cruise-planner demo``; :func:`main` runs
-every step (see :mod:`cruise_planner.demo`) and returns the exit code. The nodes, the client,
-the environment and the domain id come from the harness (:mod:`cruise_planner.testing`).
+every step (see :mod:`cruise_planner.demo`) and returns the exit code. The node processes,
+their environment and domain id and the client come from :mod:`cruise_planner.nodes`
+(``processes``, ``environment``, ``domains``, ``planner_client``), as for the tests.
 """
 
 import argparse
@@ -21,7 +22,7 @@ from cruise_planner import interface
 from cruise_planner.demo import DemoError
 from cruise_planner.demo.cases import CASES, WEATHER_ID
 from cruise_planner.demo.progress import Progress, say
-from cruise_planner.testing.processes import ProcessExited, wait_until
+from cruise_planner.nodes.processes import ProcessExited, wait_until
 
 #: Time for the nodes to come up: a fresh clone compiles the numba kernels first.
 STARTUP_TIMEOUT_S = 90.0
@@ -90,8 +91,8 @@ def write_weather(weather_dir):
 
 def start_nodes(processes, domain_id, params_file, bag_dir, log_dir, weather_dir):
     """Start planner_node and logger_node, appending each to processes as it starts."""
-    from cruise_planner.testing.environment import ros_environment
-    from cruise_planner.testing.processes import start_logger, start_planner
+    from cruise_planner.nodes.environment import ros_environment
+    from cruise_planner.nodes.processes import start_logger, start_planner
     env = ros_environment(domain_id, log_dir)
     # The logger is seen subscribed before its subscriptions are matched to the planner's
     # publishers; a transient-local history that holds every plan message of the demo gives
@@ -178,8 +179,8 @@ def stop_nodes(processes, progress, ready):
 def run(arguments, domain_id):
     """Run every step; return the summary data. Raises DemoError naming a failed step."""
     from cruise_planner.demo import optimal, recording, replays, summary
-    from cruise_planner.testing.client import PlanRouteClient
-    from cruise_planner.testing.processes import planner_params_file
+    from cruise_planner.nodes.planner_client import PlanRouteClient
+    from cruise_planner.nodes.processes import planner_params_file
     progress = Progress()
     out_dir = Path(arguments.out).resolve()
     bag_dir, figure_dir, log_dir = out_dir / 'bag', out_dir / 'figures', out_dir / 'logs'
@@ -261,7 +262,7 @@ def _interrupt(signum, frame):
 
 def main(arguments):
     """Run the demo with parsed options; return 0 on success, 1 (with a message) on failure."""
-    from cruise_planner.testing.domains import claim_domain_id
+    from cruise_planner.nodes.domains import claim_domain_id
     for signum in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(signum, _interrupt)
     lock = None

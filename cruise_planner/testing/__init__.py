@@ -1,15 +1,13 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The one harness of the demo, the tests, the benchmarks and the load tool.
+The harness of the tests, the benchmarks and the load tool (the product never imports it).
 
-- :mod:`~cruise_planner.testing.domains`: claim a free ROS_DOMAIN_ID under a file lock;
-- :mod:`~cruise_planner.testing.environment`: the environment of a node process (domain,
-  localhost discovery, RMW, this venv on AMENT_PREFIX_PATH and PATH, log folder);
-- :mod:`~cruise_planner.testing.processes`: a node process (start a console script, wait
-  until ready, stop by signal, exit code, its log);
-- :mod:`~cruise_planner.testing.client`: a PlanRoute client (service and action) with the one
-  handshake, and the lifecycle calls (change_state, get_state) of a managed planner;
+The node processes, their environment and domain ids, and the PlanRoute client are product
+code the demo runs too: :mod:`cruise_planner.nodes.processes`,
+:mod:`cruise_planner.nodes.environment`, :mod:`cruise_planner.nodes.domains` and
+:mod:`cruise_planner.nodes.planner_client`. Here:
+
 - :mod:`~cruise_planner.testing.diagnostics`: a /diagnostics subscriber (statuses by name, with
   their stamps);
 - :mod:`~cruise_planner.testing.load_clients`: load-test clients in spawned processes;
@@ -21,7 +19,6 @@ The one harness of the demo, the tests, the benchmarks and the load tool.
 - :mod:`~cruise_planner.testing.interpreted`: run a script with the kernels compiled and
   interpreted (the kernels' equality tests).
 
-Importing this package, ``domains``, ``environment``, ``processes``, ``reference``, ``modules``,
-``dask_cluster`` or ``flights`` loads no ROS library; ``client`` and ``diagnostics`` import
-rclpy and the messages.
+Importing this package, ``reference``, ``modules``, ``dask_cluster`` or ``flights`` loads no
+ROS library; ``diagnostics`` imports rclpy and the messages.
 """

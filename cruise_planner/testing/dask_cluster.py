@@ -6,7 +6,7 @@ A real Dask cluster on this machine for tests and benchmarks: ``dask scheduler``
 :class:`DaskCluster` starts ``dask scheduler`` on the loopback interface on a free port (the
 port 0 it is given picks one; its scheduler file says which) and single-threaded ``dask
 worker`` processes without a nanny (a worker that is killed stays dead, as a lost machine
-would), each a :class:`~cruise_planner.testing.processes.NodeProcess` with its own log. It is
+would), each a :class:`~cruise_planner.nodes.processes.NodeProcess` with its own log. It is
 a context manager that stops them all; :meth:`DaskCluster.kill_worker` kills one. Imports
 only the standard library and the harness; the ``dask`` console script of this venv runs
 the processes.
@@ -18,7 +18,7 @@ import re
 import socket
 import time
 
-from cruise_planner.testing.processes import NodeProcess
+from cruise_planner.nodes.processes import NodeProcess
 
 LOOPBACK = '127.0.0.1'
 START_TIMEOUT_S = 60.0

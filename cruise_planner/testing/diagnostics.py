@@ -3,17 +3,18 @@
 """
 A /diagnostics subscriber for tests and tools: every status received, by name, with its stamp.
 
-:class:`DiagnosticsMonitor` subscribes on the node of a :class:`~cruise_planner.testing.client.
-PlanRouteClient` (spun by its thread). A status's figures are taken after its header stamp
-(the nodes stamp first), so :meth:`DiagnosticsMonitor.wait_for` with ``stamped_after`` (a
-``time.time()`` taken once an answer was received) returns a status that counts that answer.
+:class:`DiagnosticsMonitor` subscribes on the node of a
+:class:`~cruise_planner.nodes.planner_client.PlanRouteClient` (spun by its thread). A status's
+figures are taken after its header stamp (the nodes stamp first), so
+:meth:`DiagnosticsMonitor.wait_for` with ``stamped_after`` (a ``time.time()`` taken once an
+answer was received) returns a status that counts that answer.
 """
 
 import threading
 import time
 
 from cruise_planner import interface
-from cruise_planner.testing.processes import wait_until
+from cruise_planner.nodes.processes import wait_until
 from diagnostic_msgs.msg import DiagnosticArray
 
 NANOSECONDS_PER_SECOND = 1_000_000_000

@@ -6,7 +6,7 @@ Load-test clients of the planner, each in its own process (multiprocessing, spaw
 Used by test/nodes/test_load_and_faults.py and bench/load.py; a spawned child imports
 :func:`run_client` from this module by its name, so it lives in the package.
 
-Each client is a :class:`~cruise_planner.testing.client.PlanRouteClient` on the ROS_DOMAIN_ID
+Each client is a :class:`~cruise_planner.nodes.planner_client.PlanRouteClient` on the ROS_DOMAIN_ID
 of its environment: it waits for the planner's service and the handshake, waits at a barrier
 shared with all clients, then sends its requests one after another (each with a timeout) and
 checks every response itself. It puts one ``(index, records, error)`` tuple on the queue; a
@@ -71,7 +71,7 @@ def run_client(index, count, timeout_s, barrier, queue):
     error = None
     client = None
     try:
-        from cruise_planner.testing.client import PlanRouteClient
+        from cruise_planner.nodes.planner_client import PlanRouteClient
         client = PlanRouteClient(name=f'load_client_{index}', action=False)
         client.wait_ready(60.0)
         barrier.wait(timeout=120.0)

@@ -18,12 +18,12 @@ import signal
 from cruise_planner import cli
 from cruise_planner.batch import runner
 from cruise_planner.batch.output import read_results
+from cruise_planner.nodes.processes import NodeProcess
+from cruise_planner.nodes.processes import wait_until
 from cruise_planner.testing.dask_cluster import DaskCluster
 from cruise_planner.testing.dask_cluster import free_port
 from cruise_planner.testing.flights import random_flights
 from cruise_planner.testing.flights import write_flights
-from cruise_planner.testing.processes import NodeProcess
-from cruise_planner.testing.processes import wait_until
 import pytest
 
 pytestmark = pytest.mark.timeout(300)

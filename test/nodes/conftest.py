@@ -14,10 +14,10 @@ import itertools
 import signal
 import time
 
-from cruise_planner.testing.client import PlanRouteClient
-from cruise_planner.testing.domains import claim_domain_id
-from cruise_planner.testing.environment import process_environment, ros_environment
-from cruise_planner.testing.processes import planner_params_file, start_planner as start
+from cruise_planner.nodes.domains import claim_domain_id
+from cruise_planner.nodes.environment import process_environment, ros_environment
+from cruise_planner.nodes.planner_client import PlanRouteClient
+from cruise_planner.nodes.processes import planner_params_file, start_planner as start
 from cruise_planner.testing.reference import haversine_m
 from cruise_planner_msgs.srv import PlanRoute
 import pytest

@@ -18,7 +18,7 @@ import signal
 import subprocess
 import sys
 
-from cruise_planner.testing.processes import NodeProcess
+from cruise_planner.nodes.processes import NodeProcess
 import logger_fixtures as lf
 
 

@@ -19,8 +19,8 @@ import threading
 import time
 
 from cruise_planner import interface
-from cruise_planner.testing.environment import ros_environment
-from cruise_planner.testing.processes import NodeProcess, start_logger, start_planner
+from cruise_planner.nodes.environment import ros_environment
+from cruise_planner.nodes.processes import NodeProcess, start_logger, start_planner
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -195,7 +195,7 @@ class PlanClient:
 
     def __init__(self, domain_id, planner_node=interface.PLANNER_NODE):
         """Start the harness's client on domain_id, subscribed to planner_node's plan topics."""
-        from cruise_planner.testing.client import PlanRouteClient
+        from cruise_planner.nodes.planner_client import PlanRouteClient
         from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
         from cruise_planner_msgs.srv import PlanRoute
         self.PlanRoute = PlanRoute

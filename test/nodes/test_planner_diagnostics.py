@@ -17,8 +17,8 @@ import time
 
 from cruise_planner import interface
 from cruise_planner.interface import ErrorCode, PlannerDiagnosticKey as Key
+from cruise_planner.nodes.processes import wait_until
 from cruise_planner.testing.diagnostics import DiagnosticsMonitor, planner_status_name
-from cruise_planner.testing.processes import wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 from diagnostic_msgs.msg import DiagnosticStatus

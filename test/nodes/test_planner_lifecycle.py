@@ -18,9 +18,9 @@ import time
 
 from action_msgs.msg import GoalStatus
 from cruise_planner import interface
+from cruise_planner.nodes.environment import ros_environment
+from cruise_planner.nodes.processes import start_planner, wait_until
 from cruise_planner.testing.diagnostics import DiagnosticsMonitor, planner_status_name
-from cruise_planner.testing.environment import ros_environment
-from cruise_planner.testing.processes import start_planner, wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary
 from cruise_planner_msgs.srv import PlanRoute

@@ -4,12 +4,14 @@
 
 import math
 
-from cruise_planner.physics import frames
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.dynamics import rotating_sphere_accelerations
 from cruise_planner.physics.dynamics import sphere_accelerations
+from cruise_planner.testing.modules import import_beside
 import numpy as np
 import pytest
+
+frames = import_beside(__file__, 'frames')
 
 ANGLES = [(0.28, 0.80, 0.02, 5.3), (-2.0, -0.6, -0.05, 1.1), (1.0, 1.2, 0.0, 3.0)]
 

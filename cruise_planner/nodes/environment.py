@@ -13,6 +13,7 @@ import os
 from pathlib import Path
 import shutil
 import sys
+from typing import Dict, Iterator, Mapping, Optional, Union
 
 #: Fast DDS, the only RMW the venv installs (also its default; named to be explicit).
 RMW_IMPLEMENTATION = 'rmw_fastrtps_cpp'
@@ -20,12 +21,12 @@ RMW_IMPLEMENTATION = 'rmw_fastrtps_cpp'
 DISCOVERY_RANGE = 'LOCALHOST'
 
 
-def venv_prefix():
+def venv_prefix() -> Optional[Path]:
     """Return the prefix of the running Python's venv (``.venv``), or None outside a venv."""
     return Path(sys.prefix) if sys.prefix != sys.base_prefix else None
 
 
-def console_script(name):
+def console_script(name: str) -> str:
     """Return the path of a console script of this venv (or found on PATH)."""
     candidate = Path(sys.executable).parent / name
     if candidate.exists():
@@ -43,7 +44,8 @@ def _prepend(env, name, entry):
         env[name] = os.pathsep.join([entry, *entries])
 
 
-def ros_environment(domain_id, log_dir=None, base=None):
+def ros_environment(domain_id: int, log_dir: Optional[Union[str, Path]] = None,
+                    base: Optional[Mapping[str, str]] = None) -> Dict[str, str]:
     """
     Return the environment of a node process on domain_id (a new dict).
 
@@ -67,7 +69,7 @@ def ros_environment(domain_id, log_dir=None, base=None):
 
 
 @contextlib.contextmanager
-def process_environment(domain_id):
+def process_environment(domain_id: int) -> Iterator[int]:
     """
     Set this process's ROS_DOMAIN_ID and localhost discovery while the block runs.
 

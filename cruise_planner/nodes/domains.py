@@ -13,12 +13,13 @@ import fcntl
 import os
 import pathlib
 import tempfile
+from typing import IO, Tuple
 
 DOMAIN_IDS = range(1, 102)
 LOCK_DIR = pathlib.Path(tempfile.gettempdir()) / 'cruise_planner_ros_domains'
 
 
-def claim_domain_id(salt=0):
+def claim_domain_id(salt: int = 0) -> Tuple[int, IO[str]]:
     """
     Lock a free domain id; return (domain_id, open lock file). Close the file to release it.
 

@@ -26,18 +26,22 @@ import contextlib
 import os
 import threading
 import time
+from typing import Any, Callable, Iterator, List, Optional, Sequence, Tuple, Union
 
 from cruise_planner import interface
-from cruise_planner.testing.environment import DISCOVERY_RANGE
-from cruise_planner.testing.processes import wait_until
+from cruise_planner.nodes.environment import DISCOVERY_RANGE
+from cruise_planner.nodes.processes import NodeProcess
+from cruise_planner.nodes.processes import wait_until
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 from lifecycle_msgs.msg import Transition
 from lifecycle_msgs.srv import ChangeState, GetState
 import rclpy
 from rclpy.action import ActionClient
+from rclpy.action.client import ClientGoalHandle
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
+from rclpy.task import Future
 
 #: route_id prefix of the handshake's probe requests.
 HANDSHAKE_ROUTE_ID = 'handshake'
@@ -48,8 +52,9 @@ HANDSHAKE_MACH = -1.0
 class PlanRouteClient:
     """Service and action clients of the planner on a node spun in a background thread."""
 
-    def __init__(self, domain_id=None, name='plan_route_client', context=None,
-                 planner_node=interface.PLANNER_NODE, action=True):
+    def __init__(self, domain_id: Optional[int] = None, name: str = 'plan_route_client',
+                 context: Optional[rclpy.Context] = None,
+                 planner_node: str = interface.PLANNER_NODE, action: bool = True):
         """
         Create the node and its clients and start spinning.
 
@@ -101,7 +106,7 @@ class PlanRouteClient:
             time.sleep(0.0002)     # let a sender take the lock
 
     @contextlib.contextmanager
-    def holding_lock(self):
+    def holding_lock(self) -> Iterator[None]:
         """Hold the spin lock (the spinning thread is woken, so it is released at once)."""
         self._wake.trigger()
         with self.lock:
@@ -109,12 +114,12 @@ class PlanRouteClient:
 
     # --- readiness ------------------------------------------------------------------------
 
-    def ready(self):
+    def ready(self) -> bool:
         """Whether the service (and the action server, if any) has been discovered."""
         return self.service.service_is_ready() and (
             self.action is None or self.action.server_is_ready())
 
-    def wait_ready(self, timeout_s=60.0, processes=()):
+    def wait_ready(self, timeout_s: float = 60.0, processes: Sequence[NodeProcess] = ()) -> None:
         """
         Wait for the planner's endpoints, then run the handshake.
 
@@ -126,7 +131,7 @@ class PlanRouteClient:
                    + ('' if self.action is None else ' and its action server'))
         self.handshake(timeout_s)
 
-    def handshake(self, timeout_s=60.0, attempt_s=2.0):
+    def handshake(self, timeout_s: float = 60.0, attempt_s: float = 2.0) -> int:
         """Send probe requests until one is answered; return the attempts (TimeoutError)."""
         deadline = time.monotonic() + timeout_s
         attempts = 0
@@ -144,7 +149,7 @@ class PlanRouteClient:
     # --- futures --------------------------------------------------------------------------
 
     @staticmethod
-    def wait_for_future(future, timeout_s):
+    def wait_for_future(future: Future, timeout_s: float) -> bool:
         """Return whether an rclpy future is done within timeout_s (spun by the thread)."""
         if future.done():
             return True
@@ -152,7 +157,7 @@ class PlanRouteClient:
         future.add_done_callback(lambda _: done.set())
         return done.wait(timeout_s) or future.done()
 
-    def result(self, future, timeout_s=60.0, what='answer'):
+    def result(self, future: Future, timeout_s: float = 60.0, what: str = 'answer') -> Any:
         """Wait for a future and return what it holds; TimeoutError names what was awaited."""
         if not self.wait_for_future(future, timeout_s):
             raise TimeoutError(f'no {what} within {timeout_s:g} s')
@@ -160,11 +165,11 @@ class PlanRouteClient:
 
     # --- the service ----------------------------------------------------------------------
 
-    def call_async(self, request):
+    def call_async(self, request: PlanRoute.Request) -> Future:
         """Send a PlanRoute service request; return its future."""
         return self.service.call_async(request)
 
-    def call(self, request, timeout_s=60.0):
+    def call(self, request: PlanRoute.Request, timeout_s: float = 60.0) -> PlanRoute.Response:
         """Call the PlanRoute service; return the response (TimeoutError if none came)."""
         future = self.service.call_async(request)
         if not self.wait_for_future(future, timeout_s):
@@ -174,7 +179,8 @@ class PlanRouteClient:
 
     # --- the planner's other services (list_aircraft, ...) ---------------------------------
 
-    def call_service(self, srv_type, name, request, timeout_s=60.0, attempt_s=3.0):
+    def call_service(self, srv_type: Any, name: str, request: Any, timeout_s: float = 60.0,
+                     attempt_s: float = 3.0) -> Any:
         """
         Call another service of the planner (``name`` relative to it, e.g. list_aircraft).
 
@@ -200,12 +206,15 @@ class PlanRouteClient:
 
     # --- the action -----------------------------------------------------------------------
 
-    def send_goal_async(self, goal, feedback_callback=None):
+    def send_goal_async(self, goal: PlanRouteAction.Goal,
+                        feedback_callback: Optional[Callable[[Any], None]] = None) -> Future:
         """Send an action goal (holding the lock); return the future of its goal handle."""
         with self.holding_lock():
             return self.action.send_goal_async(goal, feedback_callback=feedback_callback)
 
-    def send_goal(self, goal, feedback=None, timeout_s=10.0):
+    def send_goal(self, goal: PlanRouteAction.Goal,
+                  feedback: Optional[List[Tuple[float, Any]]] = None,
+                  timeout_s: float = 10.0) -> ClientGoalHandle:
         """
         Send an action goal; return its goal handle once accepted (RuntimeError if rejected).
 
@@ -218,17 +227,17 @@ class PlanRouteClient:
             raise RuntimeError(f'{self.action_name}: goal rejected')
         return handle
 
-    def result_async(self, handle):
+    def result_async(self, handle: ClientGoalHandle) -> Future:
         """Ask for a goal's result (holding the lock); return the future of the answer."""
         with self.holding_lock():
             return handle.get_result_async()
 
-    def cancel_async(self, handle):
+    def cancel_async(self, handle: ClientGoalHandle) -> Future:
         """Ask to cancel a goal (holding the lock); return the future of the answer."""
         with self.holding_lock():
             return handle.cancel_goal_async()
 
-    def cancel(self, handle, timeout_s=10.0):
+    def cancel(self, handle: ClientGoalHandle, timeout_s: float = 10.0) -> Any:
         """Cancel a goal; return the cancel response."""
         return self.result(self.cancel_async(handle), timeout_s, 'cancel response')
 
@@ -245,11 +254,13 @@ class PlanRouteClient:
                                            (GetState, 'get_state')))
         return self._lifecycle
 
-    def lifecycle_ready(self):
+    def lifecycle_ready(self) -> bool:
         """Whether the planner's ~/change_state and ~/get_state have been discovered."""
         return all(client.service_is_ready() for client in self._lifecycle_clients())
 
-    def wait_lifecycle_ready(self, timeout_s=60.0, processes=(), attempt_s=2.0):
+    def wait_lifecycle_ready(self, timeout_s: float = 60.0,
+                             processes: Sequence[NodeProcess] = (),
+                             attempt_s: float = 2.0) -> None:
         """
         Wait for the planner's ~/change_state and ~/get_state, then for a get_state answer.
 
@@ -270,7 +281,7 @@ class PlanRouteClient:
             get_state.remove_pending_request(future)
         raise TimeoutError(f'no answer from {get_state.srv_name} within {timeout_s:g} s')
 
-    def change_state_async(self, transition):
+    def change_state_async(self, transition: Union[int, str]) -> Future:
         """Request a transition (a Transition id, or its label like 'configure'); a future."""
         request = ChangeState.Request()
         if isinstance(transition, str):
@@ -279,19 +290,19 @@ class PlanRouteClient:
             request.transition = Transition(id=int(transition))
         return self._lifecycle_clients()[0].call_async(request)
 
-    def change_state(self, transition, timeout_s=60.0):
+    def change_state(self, transition: Union[int, str], timeout_s: float = 60.0) -> bool:
         """Request a transition; return whether the planner answered success."""
         future = self.change_state_async(transition)
         return self.result(future, timeout_s, f'change_state {transition!r} answer').success
 
-    def get_state(self, timeout_s=10.0):
+    def get_state(self, timeout_s: float = 10.0) -> str:
         """Return the planner's lifecycle state label (unconfigured, inactive, active, ...)."""
         future = self._lifecycle_clients()[1].call_async(GetState.Request())
         return self.result(future, timeout_s, 'get_state answer').current_state.label
 
     # --- the end --------------------------------------------------------------------------
 
-    def close(self):
+    def close(self) -> None:
         """Stop spinning, destroy the clients and the node; shut down an own context."""
         self._running = False
         self._thread.join(timeout=5.0)
@@ -302,11 +313,11 @@ class PlanRouteClient:
         if self._owns_context:
             self.context.try_shutdown()
 
-    def __enter__(self):
+    def __enter__(self) -> 'PlanRouteClient':
         """Use as a context manager: closed on leaving."""
         return self
 
-    def __exit__(self, *exc_info):
+    def __exit__(self, *exc_info: Any) -> bool:
         """Close the client."""
         self.close()
         return False

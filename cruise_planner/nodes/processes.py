@@ -22,8 +22,9 @@ import signal
 import subprocess
 import tempfile
 import time
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
 
-from cruise_planner.testing.environment import console_script
+from cruise_planner.nodes.environment import console_script
 
 #: prctl option of Linux: the signal the child gets when its parent thread dies.
 _PR_SET_PDEATHSIG = 1
@@ -48,8 +49,10 @@ def _parent_death_signal(signum):
     return set_parent_death_signal
 
 
-def wait_until(predicate, timeout_s, processes=(), what='the condition', period_s=0.05,
-               tick=None):
+def wait_until(predicate: Callable[[], Any], timeout_s: float,
+               processes: Sequence['NodeProcess'] = (),
+               what: Union[str, Callable[[], str]] = 'the condition', period_s: float = 0.05,
+               tick: Optional[Callable[[], None]] = None) -> Any:
     """
     Poll predicate() until it returns a true value; return that value.
 
@@ -75,8 +78,10 @@ def wait_until(predicate, timeout_s, processes=(), what='the condition', period_
 class NodeProcess:
     """One node (or any console script) run as a child process, its output in a log file."""
 
-    def __init__(self, command, env=None, log_path=None, name=None, cwd=None,
-                 die_with_parent=True):
+    def __init__(self, command: Sequence[Union[str, Path]],
+                 env: Optional[Mapping[str, str]] = None,
+                 log_path: Optional[Union[str, Path]] = None, name: Optional[str] = None,
+                 cwd: Optional[Union[str, Path]] = None, die_with_parent: bool = True):
         """
         Start command (a console script name or path, then its arguments).
 
@@ -109,26 +114,28 @@ class NodeProcess:
     # --- state --------------------------------------------------------------------------
 
     @property
-    def exit_code(self):
+    def exit_code(self) -> Optional[int]:
         """Return the exit code (negative: killed by that signal), or None while running."""
         return self.popen.poll()
 
-    def alive(self):
+    def alive(self) -> bool:
         """Whether the process is still running."""
         return self.popen.poll() is None
 
-    def check_alive(self):
+    def check_alive(self) -> None:
         """Raise ProcessExited (with the end of the log) if the process has exited."""
         code = self.popen.poll()
         if code is not None:
             raise ProcessExited(f'{self.name} exited early with code {code}:\n'
                                 f'{self.output_tail()}')
 
-    def wait_until(self, predicate, timeout_s, what='the condition', period_s=0.05):
+    def wait_until(self, predicate: Callable[[], Any], timeout_s: float,
+                   what: Union[str, Callable[[], str]] = 'the condition',
+                   period_s: float = 0.05) -> Any:
         """Poll predicate() until true (see :func:`wait_until`), failing early if this exits."""
         return wait_until(predicate, timeout_s, (self,), what, period_s)
 
-    def wait(self, timeout_s):
+    def wait(self, timeout_s: Optional[float]) -> int:
         """Wait for the process to exit; return its exit code (TimeoutError if it runs on)."""
         try:
             return self.popen.wait(timeout_s)
@@ -137,25 +144,25 @@ class NodeProcess:
 
     # --- output -------------------------------------------------------------------------
 
-    def output(self):
+    def output(self) -> str:
         """Return what the process has printed so far (stdout and stderr, as text)."""
         try:
             return self.log_path.read_text(encoding='utf-8', errors='replace')
         except OSError:
             return ''
 
-    def output_tail(self, lines=15, indent='    '):
+    def output_tail(self, lines: int = 15, indent: str = '    ') -> str:
         """Return the last lines of the output, indented (for error messages)."""
         return '\n'.join(indent + line for line in self.output().splitlines()[-lines:])
 
     # --- ending ---------------------------------------------------------------------------
 
-    def send_signal(self, signum):
+    def send_signal(self, signum: int) -> None:
         """Send signum to the process if it still runs."""
         if self.popen.poll() is None:
             self.popen.send_signal(signum)
 
-    def stop(self, signum=signal.SIGINT, timeout_s=15.0):
+    def stop(self, signum: int = signal.SIGINT, timeout_s: float = 15.0) -> int:
         """
         Send signum and wait up to timeout_s; then SIGTERM, then SIGKILL. Return the exit code.
 
@@ -187,7 +194,7 @@ class NodeProcess:
         self._log.close()
         return self.popen.returncode
 
-    def kill(self):
+    def kill(self) -> int:
         """SIGKILL the process (if it runs) and reap it; return the exit code."""
         if self.popen.poll() is None:
             self.popen.kill()
@@ -196,30 +203,35 @@ class NodeProcess:
         self._log.close()
         return self.popen.returncode
 
-    def __enter__(self):
+    def __enter__(self) -> 'NodeProcess':
         """Use as a context manager: the process is stopped (SIGINT) on leaving."""
         return self
 
-    def __exit__(self, *exc_info):
+    def __exit__(self, *exc_info: Any) -> bool:
         """Stop the process."""
         self.stop()
         return False
 
 
-def planner_params_file():
+def planner_params_file() -> Path:
     """Return the path of the planner's parameters file (config/planner.yaml)."""
     from cruise_planner import config
     return Path(config.config_dir()) / 'planner.yaml'
 
 
-def start_planner(env, log_path, *ros_args, params_file=None, name='planner_node'):
+def start_planner(env: Mapping[str, str], log_path: Union[str, Path], *ros_args: str,
+                  params_file: Optional[Union[str, Path]] = None,
+                  name: str = 'planner_node') -> NodeProcess:
     """Start ``planner_node`` with its parameters file (default config/planner.yaml)."""
     params_file = planner_params_file() if params_file is None else params_file
     return NodeProcess(['planner_node', '--ros-args', '--params-file', params_file, *ros_args],
                        env, log_path, name)
 
 
-def start_logger(env, log_path, output_dir, *ros_args, params_file=None, name='logger_node'):
+def start_logger(env: Mapping[str, str], log_path: Union[str, Path],
+                 output_dir: Union[str, Path], *ros_args: str,
+                 params_file: Optional[Union[str, Path]] = None,
+                 name: str = 'logger_node') -> NodeProcess:
     """Start ``logger_node`` recording into output_dir (with a parameters file if given)."""
     files = [] if params_file is None else ['--params-file', params_file]
     return NodeProcess(['logger_node', '--ros-args', *files, '-p', f'output_dir:={output_dir}',
