@@ -6,29 +6,52 @@ Physics core of cruise_planner: point-mass cruise over flat, spherical and rotat
 Plain functions and dataclasses on floats and numpy arrays in SI units; no ROS, no files.
 The public entry point is :func:`plan`; a weather field to plan through is a
 :class:`WeatherField` (read from files by ``cruise_planner.weather``).
+
+The package itself imports nothing: each public name below loads its module on first use
+(a module ``__getattr__``), so importing a light module such as ``physics.errors`` does not
+load numpy, numba and the compiled kernels.
 """
 
-from cruise_planner.physics.aircraft import Aircraft
-from cruise_planner.physics.aircraft import aircraft_from_mapping
-from cruise_planner.physics.errors import Canceled
-from cruise_planner.physics.errors import Infeasible
-from cruise_planner.physics.errors import InvalidRequest
-from cruise_planner.physics.errors import PlanningError
-from cruise_planner.physics.layout import MODEL_NAMES
-from cruise_planner.physics.planner import plan
-from cruise_planner.physics.planner import PlannerSettings
-from cruise_planner.physics.request import RouteRequest
-from cruise_planner.physics.request import validate_request
-from cruise_planner.physics.request import Waypoint
-from cruise_planner.physics.results import Comparison
-from cruise_planner.physics.results import ModelResult
-from cruise_planner.physics.results import RoutePlan
-from cruise_planner.physics.results import Summary
-from cruise_planner.physics.results import Trajectory
-from cruise_planner.physics.results import TRAJECTORY_FIELDS
-from cruise_planner.physics.weather import WeatherField
+import importlib
+from typing import Any, List
 
-__all__ = ['Aircraft', 'Canceled', 'Comparison', 'Infeasible', 'InvalidRequest', 'MODEL_NAMES',
-           'ModelResult', 'PlannerSettings', 'PlanningError', 'RoutePlan', 'RouteRequest',
-           'Summary', 'TRAJECTORY_FIELDS', 'Trajectory', 'Waypoint', 'WeatherField',
-           'aircraft_from_mapping', 'plan', 'validate_request']
+#: The public names of the package and the module of it that defines each.
+_MODULE_OF = {
+    'Aircraft': 'aircraft',
+    'aircraft_from_mapping': 'aircraft',
+    'Canceled': 'errors',
+    'Infeasible': 'errors',
+    'InvalidRequest': 'errors',
+    'PlanningError': 'errors',
+    'MODEL_NAMES': 'layout',
+    'plan': 'planner',
+    'PlannerSettings': 'planner',
+    'RouteRequest': 'request',
+    'validate_request': 'request',
+    'Waypoint': 'request',
+    'Comparison': 'results',
+    'ModelResult': 'results',
+    'RoutePlan': 'results',
+    'Summary': 'results',
+    'Trajectory': 'results',
+    'TRAJECTORY_FIELDS': 'results',
+    'WeatherField': 'weather',
+}
+
+__all__ = list(_MODULE_OF)
+
+
+def __getattr__(name: str) -> Any:
+    """Return a public name, importing its module the first time (PEP 562)."""
+    module = _MODULE_OF.get(name)
+    if module is None:
+        # Not a public name: a submodule not imported yet is found by the import system.
+        raise AttributeError(f'module {__name__!r} has no attribute {name!r}')
+    value = getattr(importlib.import_module(f'{__name__}.{module}'), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> List[str]:
+    """List the module's names with the public ones not loaded yet."""
+    return sorted(set(globals()) | set(__all__))
