@@ -136,8 +136,7 @@ def _resolve(flight, row, context, aircraft_named, groups):
     flight.resolved = resolved
     request, aircraft = resolved.request, resolved.aircraft
     flight.models = tuple(request.earth_models)
-    validate_request(request, aircraft, context.settings.max_samples, context.settings,
-                     resolved.weather)
+    validate_request(request, aircraft, context.settings.max_samples, resolved.weather)
     if (request.integrator != BATCH_INTEGRATOR or request.waypoints
             or request.route_objective != GREAT_CIRCLE):
         # The compiled batch flies direct routes with rk4; a route through waypoints (its

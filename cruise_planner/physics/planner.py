@@ -56,6 +56,7 @@ from cruise_planner.physics.results import TRAJECTORY_FIELDS
 from cruise_planner.physics.route import leg_levels
 from cruise_planner.physics.route import model_legs
 from cruise_planner.physics.route import pack_legs
+from cruise_planner.physics.route import request_legs
 from cruise_planner.physics.route import route_points
 from cruise_planner.physics.route import true_airspeed_mps
 from cruise_planner.physics.route_search import GREAT_CIRCLE
@@ -138,7 +139,7 @@ def kernel_arrays(request, aircraft, model, settings, earth_rate_radps=None,
     ellipsoid), ``gravity_model`` (``layout.GRAVITY_*``; default the model's normal gravity),
     ``centripetal``, ``radius_m`` (the sphere's radius, the ellipsoid's semi-major axis),
     ``flattening`` and ``j2`` (ellipsoid only); ``legs`` the model's legs when already made
-    (``validate_request``).
+    (``route.request_legs``).
     """
     p = np.zeros(L.PARAMETER_SIZE)
     model_index = L.MODEL_NAMES.index(model)
@@ -462,7 +463,8 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     then hears ``SEARCH_STAGE`` during the search and ``COMPARISON_STAGE`` during the
     great circle's flight besides the models.
     """
-    checked_legs = validate_request(request, aircraft, settings.max_samples, settings, weather)
+    validate_request(request, aircraft, settings.max_samples, weather)
+    checked_legs = request_legs(request, settings)
     if request.route_objective != GREAT_CIRCLE:
         return _plan_optimized(request, aircraft, settings, weather, progress, replays)
     distances_m = route_distances_m(request)

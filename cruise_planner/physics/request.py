@@ -3,25 +3,27 @@
 """
 The route request as plain values (SI units, degrees for positions) and its validation.
 
-Every range check of the project lives in :func:`validate_request`; the ROS node and the
-command line only convert their inputs into a RouteRequest. Field names in messages are the
+Every range check of the project lives in :func:`validate_request` (the named checks of
+``CHECKS``, run in order), but for the fly-by turns of a route, checked where its legs are
+made (``route.request_legs``); the ROS node and the command line only convert their inputs
+into a RouteRequest. Field names in messages are the
 ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the culprit.
 """
 
 from dataclasses import dataclass
+import functools
 import math
-from typing import Optional, Tuple
+from typing import List, Optional, Tuple
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
 from cruise_planner.physics.air import air_at_start
 from cruise_planner.physics.air import departure_time_s
+from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.atmosphere import MIN_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
-from cruise_planner.physics.earth import WGS84_FLATTENING
-from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.gravity import normal_gravity_mps2
@@ -31,10 +33,10 @@ from cruise_planner.physics.layout import PARAMETER_SIZE
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import pack_aircraft
 from cruise_planner.physics.performance import thrust_available_at
-from cruise_planner.physics.route import model_legs
 from cruise_planner.physics.route_search import GREAT_CIRCLE
 from cruise_planner.physics.route_search import OBJECTIVES
 from cruise_planner.physics.weather import format_time_utc
+from cruise_planner.physics.weather import WeatherField
 import numpy as np
 
 MAX_ROUTE_ID_LENGTH = 256
@@ -122,13 +124,165 @@ def _shorten(text, limit=40):
     return text if len(text) <= limit else text[:limit] + f'... ({len(text)} characters)'
 
 
+@dataclass
+class _Checked:
+    """The request under check and what the checks derive from it, each computed once."""
+
+    # A check reads only what those before it vouch for: ``number`` once the numbers are
+    # known finite, ``waypoints`` and what derives from them after the waypoints' check.
+    request: RouteRequest
+    aircraft: Aircraft
+    max_samples: int
+    weather: Optional[WeatherField]
+
+    def number(self, attribute: str) -> float:
+        """Return a numeric field of the request as a float."""
+        return float(getattr(self.request, attribute))
+
+    @functools.cached_property
+    def waypoints(self) -> List[Waypoint]:
+        """Return the waypoints as Waypoint objects (a mapping is one written out)."""
+        return [w if isinstance(w, Waypoint) else Waypoint(**w) for w in self.request.waypoints]
+
+    @functools.cached_property
+    def points(self) -> List[Tuple[float, float, str]]:
+        """Return (latitude, longitude, field) of the origin, the waypoints, the destination."""
+        n = self.number
+        return [(n('origin_latitude_deg'), n('origin_longitude_deg'), 'origin')] + [
+            (w.latitude_deg, w.longitude_deg, f'via[{i}]') for i, w in enumerate(self.waypoints)
+        ] + [(n('destination_latitude_deg'), n('destination_longitude_deg'), 'destination')]
+
+    @functools.cached_property
+    def levels(self) -> List[Tuple[float, float]]:
+        """Return (altitude_m, mach) of every leg: the cruise level, changed at waypoints."""
+        levels = [(self.number('cruise_altitude_m'), self.number('mach'))]
+        for w in self.waypoints:
+            levels.append((levels[-1][0] if w.altitude_m is None else w.altitude_m,
+                           levels[-1][1] if w.mach is None else w.mach))
+        return levels
+
+    @functools.cached_property
+    def start_air(self) -> Tuple[float, ...]:
+        """Return the air at the start as the equations of motion see it (``air_at_start``)."""
+        return air_at_start(self.request, self.weather)
+
+    @functools.cached_property
+    def wind_mps(self) -> float:
+        """Return the wind speed at the start, m/s."""
+        return math.hypot(self.start_air[4], self.start_air[5])
+
+    @functools.cached_property
+    def level_airspeeds_mps(self) -> List[float]:
+        """Return each level's true airspeed: at the start, then in the ISA with the deviation."""
+        deviation_k = self.number('isa_deviation_k')
+        speeds = [self.number('mach') * self.start_air[3]]
+        for altitude_m, mach in self.levels[1:]:
+            temperature_k = isa_state(altitude_m)[0]
+            speeds.append(mach * isa_state(altitude_m)[3]
+                          * math.sqrt((temperature_k + deviation_k) / temperature_k))
+        return speeds
+
+
+def _check_route_id(c: _Checked) -> None:
+    route_id = c.request.route_id
+    if not isinstance(route_id, str) or len(route_id) > MAX_ROUTE_ID_LENGTH:
+        raise InvalidRequest('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
+                             f'characters, got {len(str(route_id))}')
+    if not route_id.isprintable():
+        raise InvalidRequest('route_id', 'must contain printable characters only')
+
+
+#: (request field in messages, RouteRequest attribute) of every number, in the order checked.
+_NUMBER_FIELDS = (
+    ('origin.latitude', 'origin_latitude_deg'), ('origin.longitude', 'origin_longitude_deg'),
+    ('destination.latitude', 'destination_latitude_deg'),
+    ('destination.longitude', 'destination_longitude_deg'),
+    ('cruise_altitude_m', 'cruise_altitude_m'), ('mach', 'mach'), ('mass_kg', 'mass_kg'),
+    ('wind_mps.x', 'wind_east_mps'), ('wind_mps.y', 'wind_north_mps'),
+    ('sample_interval_s', 'sample_interval_s'), ('isa_deviation_k', 'isa_deviation_k'))
+
+
+def _check_numbers_finite(c: _Checked) -> None:
+    for field, attribute in _NUMBER_FIELDS:
+        _finite(field, getattr(c.request, attribute))
+
+
+def _check_isa_deviation(c: _Checked) -> None:
+    _within('isa_deviation_k', c.number('isa_deviation_k'), -MAX_ISA_DEVIATION_K,
+            MAX_ISA_DEVIATION_K, 'K')
+
+
+def _check_departure_time(c: _Checked) -> None:
+    if c.request.departure_unix_time_s is not None:
+        _finite('departure_time', c.request.departure_unix_time_s)
+
+
+def _check_weather_id(c: _Checked) -> None:
+    weather_id = c.request.weather_id
+    if not isinstance(weather_id, str) or len(weather_id) > MAX_WEATHER_ID_LENGTH:
+        raise InvalidRequest('weather_id', f'must be a string of at most '
+                             f'{MAX_WEATHER_ID_LENGTH} characters')
+
+
+def _check_route_objective(c: _Checked) -> None:
+    objective = c.request.route_objective
+    if objective not in OBJECTIVES:
+        raise InvalidRequest('route_objective', f'unknown objective '
+                             f'{_shorten(str(objective))!r}; known: {", ".join(OBJECTIVES)}')
+    if objective != GREAT_CIRCLE and c.request.waypoints:
+        raise InvalidRequest('route_objective', f'{objective}: the search places the '
+                             'waypoints itself; give no via waypoints with it (or '
+                             'great_circle)')
+
+
+def _check_ends(c: _Checked) -> None:
+    for end in ('origin', 'destination'):
+        _within(f'{end}.latitude', c.number(f'{end}_latitude_deg'), -90.0, 90.0, 'deg')
+        _within(f'{end}.longitude', c.number(f'{end}_longitude_deg'), -180.0, 180.0, 'deg')
+
+
+def _check_earth_models(c: _Checked) -> None:
+    models = tuple(c.request.earth_models)
+    if not models:
+        raise InvalidRequest('earth_models', f'must name at least one of {", ".join(MODEL_NAMES)}')
+    for name in models:
+        if name not in MODEL_NAMES:
+            raise InvalidRequest('earth_models', f'unknown model {_shorten(str(name))!r}; '
+                                 f'known: {", ".join(MODEL_NAMES)}')
+    if len(set(models)) != len(models):
+        raise InvalidRequest('earth_models', f'each model at most once, got {", ".join(models)}')
+
+
+def _check_integrator(c: _Checked) -> None:
+    if c.request.integrator not in INTEGRATORS:
+        raise InvalidRequest('integrator', f'unknown integrator '
+                             f'{_shorten(str(c.request.integrator))!r}; known: '
+                             f'{", ".join(INTEGRATORS)}')
+
+
+def _check_ranges(c: _Checked) -> None:
+    # Outside the modelled ranges the request is malformed; inside them but beyond this
+    # aircraft's limits it is well formed but not flyable by it (_check_aircraft_limits).
+    _within('cruise_altitude_m', c.number('cruise_altitude_m'), MIN_ALTITUDE_M, MAX_ALTITUDE_M,
+            'm (ISA range)')
+    mach, aircraft = c.number('mach'), c.aircraft
+    if not 0.0 < mach <= MAX_MACH:
+        raise InvalidRequest('mach', f'must be within (0, {MAX_MACH:g}] (subsonic cruise), '
+                             f'got {mach:g}')
+    _within('mass_kg', c.number('mass_kg'), aircraft.operating_empty_mass_kg,
+            aircraft.maximum_takeoff_mass_kg,
+            f'kg (operating empty to maximum take-off mass of {aircraft.name})')
+    _within('sample_interval_s', c.number('sample_interval_s'), MIN_SAMPLE_INTERVAL_S,
+            MAX_SAMPLE_INTERVAL_S, 's')
+
+
 #: Waypoints a request may give.
 MAX_WAYPOINTS = 100
 
 
-def _checked_waypoints(waypoints):
-    """Check each waypoint's fields (via[i]...); return them as Waypoint objects."""
-    waypoints = [w if isinstance(w, Waypoint) else Waypoint(**w) for w in waypoints]
+def _check_waypoints(c: _Checked) -> None:
+    """Check each waypoint's fields (via[i]...)."""
+    waypoints = c.waypoints
     if len(waypoints) > MAX_WAYPOINTS:
         raise InvalidRequest('via', f'at most {MAX_WAYPOINTS} waypoints, got {len(waypoints)}')
     for index, waypoint in enumerate(waypoints):
@@ -149,13 +303,16 @@ def _checked_waypoints(waypoints):
             if not 0.0 < value <= MAX_MACH:
                 raise InvalidRequest(f'{field}.mach', f'must be within (0, {MAX_MACH:g}] '
                                      f'(subsonic cruise), got {value:g}')
-    return waypoints
 
 
-def _checked_leg_m(lat_a, lon_a, lat_b, lon_b, field, start_field):
-    """Check one leg's ends (field names it); return its great-circle length (m)."""
+def _great_circle_m(lat_a, lon_a, lat_b, lon_b):
     phi_a, lam_a, phi_b, lam_b = map(math.radians, (lat_a, lon_a, lat_b, lon_b))
-    length_m = EARTH_RADIUS_M * float(geodesy.central_angle_rad(phi_a, lam_a, phi_b, lam_b))
+    return EARTH_RADIUS_M * float(geodesy.central_angle_rad(phi_a, lam_a, phi_b, lam_b))
+
+
+def _check_leg(lat_a, lon_a, lat_b, lon_b, field, start_field):
+    """Check one leg's ends (field names it): apart, not antipodal, away from the poles."""
+    length_m = _great_circle_m(lat_a, lon_a, lat_b, lon_b)
     if length_m < MIN_ROUTE_LENGTH_M:
         if field == 'destination':
             raise InvalidRequest('destination', f'must be at least {MIN_ROUTE_LENGTH_M:g} m from '
@@ -168,196 +325,54 @@ def _checked_leg_m(lat_a, lon_a, lat_b, lon_b, field, start_field):
         raise InvalidRequest(field, f'must not be (nearly) antipodal to the {start_field}: no '
                              'unique great circle; keep it more than '
                              f'{MIN_ANTIPODE_CLEARANCE_M / 1000:g} km from the antipode')
+    phi_a, lam_a, phi_b, lam_b = map(math.radians, (lat_a, lon_a, lat_b, lon_b))
     top_deg = math.degrees(geodesy.highest_latitude_rad(phi_a, lam_a, phi_b, lam_b))
     if top_deg > MAX_ROUTE_LATITUDE_DEG:
         raise InvalidRequest(field, f'the great circle reaches latitude {top_deg:.2f} deg;'
                              f' routes must stay within +/-{MAX_ROUTE_LATITUDE_DEG:g} deg, where '
                              'geocentric longitude/latitude are regular')
-    return length_m
 
 
-def validate_request(request, aircraft, max_samples, settings=None, weather=None):
-    """
-    Check every field of a RouteRequest; raise InvalidRequest or Infeasible naming the culprit.
-
-    ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
-    unknown name); ``max_samples`` the cap on samples per trajectory. With the planner's
-    ``settings`` the fly-by turns are checked too, in every requested model's geometry
-    (course changes, legs long enough for their turns: ``route.model_legs``); those legs are
-    returned, ``{model: [ModelLeg]}`` (empty for a direct route or without settings), for the
-    planner to use. ``weather`` is the WeatherField the plan flies through (None: the ISA and
-    the constant wind), which must cover the departure, both ends and the cruise level.
-    """
-    if not isinstance(request.route_id, str) or len(request.route_id) > MAX_ROUTE_ID_LENGTH:
-        raise InvalidRequest('route_id', f'must be a string of at most {MAX_ROUTE_ID_LENGTH} '
-                             f'characters, got {len(str(request.route_id))}')
-    if not request.route_id.isprintable():
-        raise InvalidRequest('route_id', 'must contain printable characters only')
-    lat1 = _finite('origin.latitude', request.origin_latitude_deg)
-    lon1 = _finite('origin.longitude', request.origin_longitude_deg)
-    lat2 = _finite('destination.latitude', request.destination_latitude_deg)
-    lon2 = _finite('destination.longitude', request.destination_longitude_deg)
-    altitude_m = _finite('cruise_altitude_m', request.cruise_altitude_m)
-    mach = _finite('mach', request.mach)
-    mass_kg = _finite('mass_kg', request.mass_kg)
-    wind_e = _finite('wind_mps.x', request.wind_east_mps)
-    wind_n = _finite('wind_mps.y', request.wind_north_mps)
-    interval_s = _finite('sample_interval_s', request.sample_interval_s)
-    deviation_k = _finite('isa_deviation_k', request.isa_deviation_k)
-    _within('isa_deviation_k', deviation_k, -MAX_ISA_DEVIATION_K, MAX_ISA_DEVIATION_K, 'K')
-    if request.departure_unix_time_s is not None:
-        _finite('departure_time', request.departure_unix_time_s)
-    if (not isinstance(request.weather_id, str)
-            or len(request.weather_id) > MAX_WEATHER_ID_LENGTH):
-        raise InvalidRequest('weather_id', f'must be a string of at most '
-                             f'{MAX_WEATHER_ID_LENGTH} characters')
-    if request.route_objective not in OBJECTIVES:
-        raise InvalidRequest('route_objective', f'unknown objective '
-                             f'{_shorten(str(request.route_objective))!r}; known: '
-                             f'{", ".join(OBJECTIVES)}')
-    if request.route_objective != GREAT_CIRCLE and request.waypoints:
-        raise InvalidRequest('route_objective', f'{request.route_objective}: the search '
-                             'places the waypoints itself; give no via waypoints with it '
-                             '(or great_circle)')
-    _within('origin.latitude', lat1, -90.0, 90.0, 'deg')
-    _within('origin.longitude', lon1, -180.0, 180.0, 'deg')
-    _within('destination.latitude', lat2, -90.0, 90.0, 'deg')
-    _within('destination.longitude', lon2, -180.0, 180.0, 'deg')
-
-    models = tuple(request.earth_models)
-    if not models:
-        raise InvalidRequest('earth_models', f'must name at least one of {", ".join(MODEL_NAMES)}')
-    for name in models:
-        if name not in MODEL_NAMES:
-            raise InvalidRequest('earth_models', f'unknown model {_shorten(str(name))!r}; '
-                                 f'known: {", ".join(MODEL_NAMES)}')
-    if len(set(models)) != len(models):
-        raise InvalidRequest('earth_models', f'each model at most once, got {", ".join(models)}')
-    if request.integrator not in INTEGRATORS:
-        raise InvalidRequest('integrator', f'unknown integrator '
-                             f'{_shorten(str(request.integrator))!r}; known: '
-                             f'{", ".join(INTEGRATORS)}')
-
-    # Outside the modelled ranges the request is malformed; inside them but beyond this
-    # aircraft's limits it is well formed but not flyable by it (Infeasible, checked below).
-    _within('cruise_altitude_m', altitude_m, MIN_ALTITUDE_M, MAX_ALTITUDE_M, 'm (ISA range)')
-    if not 0.0 < mach <= MAX_MACH:
-        raise InvalidRequest('mach', f'must be within (0, {MAX_MACH:g}] (subsonic cruise), '
-                             f'got {mach:g}')
-    _within('mass_kg', mass_kg, aircraft.operating_empty_mass_kg,
-            aircraft.maximum_takeoff_mass_kg,
-            f'kg (operating empty to maximum take-off mass of {aircraft.name})')
-    _within('sample_interval_s', interval_s, MIN_SAMPLE_INTERVAL_S, MAX_SAMPLE_INTERVAL_S, 's')
-
-    waypoints = _checked_waypoints(request.waypoints)
-    points = [(lat1, lon1, 'origin')] + [
-        (w.latitude_deg, w.longitude_deg, f'via[{i}]') for i, w in enumerate(waypoints)] + [
-        (lat2, lon2, 'destination')]
-    phi1, lam1 = math.radians(lat1), math.radians(lon1)
-    length_m = 0.0
-    for (la, lo, field_a), (lb, lob, field_b) in zip(points[:-1], points[1:]):
+def _check_legs(c: _Checked) -> None:
+    for (lat_a, lon_a, field_a), (lat_b, lon_b, field_b) in zip(c.points[:-1], c.points[1:]):
         # A leg is named by its waypoint: the one it ends at, or the last one.
-        field = field_a if field_b == 'destination' and waypoints else field_b
-        length_m += _checked_leg_m(la, lo, lb, lob, field, field_a)
-    levels = [(altitude_m, mach)]
-    for w in waypoints:
-        levels.append((levels[-1][0] if w.altitude_m is None else w.altitude_m,
-                       levels[-1][1] if w.mach is None else w.mach))
-
-    if 'flat' in models:
-        # The flat plan flown on the sphere is dead reckoning of its plane path: latitude
-        # phi = phi1 + north / r, with north the plane coordinate (for one leg the rhumb line
-        # at the initial course, phi1 + s cos(psi0) / r). It must not reach the pole region
-        # where dead reckoning in longitude is singular. The legs are straight in the plane,
-        # so the extremes are at the points.
-        lowest_m = min(level[0] for level in levels)
-        _, north = geodesy.azimuthal_equidistant_m(
-            np.radians([p[0] for p in points]), np.radians([p[1] for p in points]), phi1, lam1)
-        end_deg = max(abs(lat1 + math.degrees(n / (EARTH_RADIUS_M + lowest_m))) for n in north)
-        if end_deg > MAX_ROUTE_LATITUDE_DEG:
-            course = float(geodesy.initial_course_rad(phi1, lam1, *np.radians(points[1][:2])))
-            raise Infeasible(
-                'earth_models', 'flat: its plan (a rhumb line at a constant course of '
-                f'{math.degrees(course):.1f} deg) flown on the sphere would reach latitude '
-                f'{end_deg:.1f} deg, beyond +/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route '
-                'without the flat model')
-
-    if weather is not None:
-        _check_weather(request, weather, (wind_e, wind_n), deviation_k)
-    # The air at the start, as the equations of motion will see it; the other levels in
-    # the ISA with its deviation (a field's wind is checked at the start, where it is known).
-    _, pressure, density, sound_speed, start_wind_e, start_wind_n = air_at_start(request,
-                                                                                 weather)
-    airspeed = mach * sound_speed
-    wind = math.hypot(start_wind_e, start_wind_n)
-    where = 'wind_mps' if weather is None else 'weather_id'
-    slowest = airspeed
-    for index, (level_altitude_m, level_mach) in enumerate(levels):
-        level_temperature_k = isa_state(level_altitude_m)[0]
-        level_airspeed = (airspeed if index == 0 else level_mach * isa_state(level_altitude_m)[3]
-                          * math.sqrt((level_temperature_k + deviation_k) / level_temperature_k))
-        slowest = min(slowest, level_airspeed)
-        if wind >= level_airspeed:
-            raise InvalidRequest(where, f'wind speed must be below the airspeed '
-                                 f'{level_airspeed:.1f} m/s (Mach {level_mach:g} at '
-                                 f'{level_altitude_m:g} m), got {wind:.1f} m/s')
-    expected_samples = int(length_m / (slowest - wind) * 1.05 / interval_s) + 2
-    if expected_samples > max_samples:
-        shortest = length_m / (slowest - wind) * 1.05 / (max_samples - 2)
-        raise InvalidRequest('sample_interval_s', f'gives about {expected_samples} samples, more '
-                             f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
-                             'for this route')
-
-    if altitude_m > aircraft.ceiling_m:
-        raise Infeasible('cruise_altitude_m', f'{altitude_m:g} m is above the ceiling of '
-                         f'{aircraft.name}, {aircraft.ceiling_m:g} m; must be within '
-                         f'[0, {aircraft.ceiling_m:g}] m')
-    if mach > aircraft.maximum_operating_mach:
-        raise Infeasible('mach', f'{mach:g} is above the maximum operating Mach of '
-                         f'{aircraft.name}; must be within (0, '
-                         f'{aircraft.maximum_operating_mach:g}]')
-    for index, waypoint in enumerate(waypoints):
-        field = f'via[{index}]'
-        if waypoint.altitude_m is not None and waypoint.altitude_m > aircraft.ceiling_m:
-            raise Infeasible(f'{field}.altitude_m', f'the climb to {waypoint.altitude_m:g} m at '
-                             f'{waypoint.name} is above the ceiling of {aircraft.name}, '
-                             f'{aircraft.ceiling_m:g} m; must be within '
-                             f'[0, {aircraft.ceiling_m:g}] m')
-        if waypoint.mach is not None and waypoint.mach > aircraft.maximum_operating_mach:
-            raise Infeasible(f'{field}.mach', f'{waypoint.mach:g} at {waypoint.name} is above '
-                             f'the maximum operating Mach of {aircraft.name}; must be within '
-                             f'(0, {aircraft.maximum_operating_mach:g}]')
-    legs = {}
-    if settings is not None and waypoints:
-        for model in models:
-            ellipsoid = model == 'rotating_ellipsoid'
-            legs[model] = model_legs(request, model, settings,
-                                     WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M,
-                                     WGS84_FLATTENING if ellipsoid else 0.0)
-
-    # Level-flight thrust required at the start against thrust available, both from the
-    # aircraft's own performance model (the kernels the integration uses).
-    params = pack_aircraft(np.zeros(PARAMETER_SIZE), aircraft)
-    weight_n = mass_kg * normal_gravity_mps2(phi1, altitude_m)
-    q = dynamic_pressure_pa(density, airspeed)
-    cl = weight_n / (q * aircraft.reference_area_m2)
-    required_n = q * aircraft.reference_area_m2 * drag_coefficient_at(cl, mach, params)
-    available_n = thrust_available_at(pressure, density, mach, altitude_m, params)
-    if required_n > available_n:
-        raise Infeasible('cruise_altitude_m, mach, mass_kg',
-                         f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
-                         f'available {available_n / 1000:.1f} kN ({aircraft.engine_count} x '
-                         f'{aircraft.engine_name or "engine"}) at {altitude_m:g} m, '
-                         f'Mach {mach:g}, {mass_kg:g} kg')
-    return legs
+        field = field_a if field_b == 'destination' and c.waypoints else field_b
+        _check_leg(lat_a, lon_a, lat_b, lon_b, field, field_a)
 
 
-def _check_weather(request, weather, constant_wind, deviation_k):
+def _check_flat_latitude(c: _Checked) -> None:
+    # The flat plan flown on the sphere is dead reckoning of its plane path: latitude
+    # phi = phi1 + north / r, with north the plane coordinate (for one leg the rhumb line
+    # at the initial course, phi1 + s cos(psi0) / r). It must not reach the pole region
+    # where dead reckoning in longitude is singular. The legs are straight in the plane,
+    # so the extremes are at the points.
+    if 'flat' not in tuple(c.request.earth_models):
+        return
+    points = c.points
+    lat1 = c.number('origin_latitude_deg')
+    phi1, lam1 = math.radians(lat1), math.radians(c.number('origin_longitude_deg'))
+    lowest_m = min(level[0] for level in c.levels)
+    _, north = geodesy.azimuthal_equidistant_m(
+        np.radians([p[0] for p in points]), np.radians([p[1] for p in points]), phi1, lam1)
+    end_deg = max(abs(lat1 + math.degrees(n / (EARTH_RADIUS_M + lowest_m))) for n in north)
+    if end_deg > MAX_ROUTE_LATITUDE_DEG:
+        course = float(geodesy.initial_course_rad(phi1, lam1, *np.radians(points[1][:2])))
+        raise Infeasible(
+            'earth_models', 'flat: its plan (a rhumb line at a constant course of '
+            f'{math.degrees(course):.1f} deg) flown on the sphere would reach latitude '
+            f'{end_deg:.1f} deg, beyond +/-{MAX_ROUTE_LATITUDE_DEG:g}; plan this route '
+            'without the flat model')
+
+
+def _check_weather(c: _Checked) -> None:
     """Check that a weather field can serve the request: coverage of its start and ends."""
-    if constant_wind != (0.0, 0.0):
+    request, weather = c.request, c.weather
+    if weather is None:
+        return
+    if (c.number('wind_east_mps'), c.number('wind_north_mps')) != (0.0, 0.0):
         raise InvalidRequest('wind_mps', 'must be zero with a weather field (weather_id '
                              f'{_shorten(request.weather_id)!r}): the field gives the wind')
-    if weather.has_temperature and deviation_k != 0.0:
+    if weather.has_temperature and c.number('isa_deviation_k') != 0.0:
         raise InvalidRequest('isa_deviation_k', 'must be 0 with a weather field that has its '
                              f'own temperature ({weather.name}); the deviation applies to '
                              'the ISA only')
@@ -377,3 +392,98 @@ def _check_weather(request, weather, constant_wind, deviation_k):
         raise InvalidRequest('cruise_altitude_m', f'{request.cruise_altitude_m:g} m (pressure '
                              f'altitude, {pressure_pa / 100:.1f} hPa) is outside the levels of '
                              f'{weather.name}: {weather.bounds_text()}')
+
+
+def _check_wind(c: _Checked) -> None:
+    # The air at the start, as the equations of motion will see it; the other levels in
+    # the ISA with its deviation (a field's wind is checked at the start, where it is known).
+    where = 'wind_mps' if c.weather is None else 'weather_id'
+    for (altitude_m, mach), airspeed_mps in zip(c.levels, c.level_airspeeds_mps):
+        if c.wind_mps >= airspeed_mps:
+            raise InvalidRequest(where, f'wind speed must be below the airspeed '
+                                 f'{airspeed_mps:.1f} m/s (Mach {mach:g} at '
+                                 f'{altitude_m:g} m), got {c.wind_mps:.1f} m/s')
+
+
+def _check_sample_count(c: _Checked) -> None:
+    interval_s, max_samples = c.number('sample_interval_s'), c.max_samples
+    length_m = 0.0
+    for (lat_a, lon_a, _), (lat_b, lon_b, _) in zip(c.points[:-1], c.points[1:]):
+        length_m += _great_circle_m(lat_a, lon_a, lat_b, lon_b)
+    ground_mps = min(c.level_airspeeds_mps) - c.wind_mps
+    expected_samples = int(length_m / ground_mps * 1.05 / interval_s) + 2
+    if expected_samples > max_samples:
+        shortest = length_m / ground_mps * 1.05 / (max_samples - 2)
+        raise InvalidRequest('sample_interval_s', f'gives about {expected_samples} samples, more '
+                             f'than the cap of {max_samples}; must be at least {shortest:.3g} s '
+                             'for this route')
+
+
+def _check_aircraft_limits(c: _Checked) -> None:
+    altitude_m, mach, aircraft = c.number('cruise_altitude_m'), c.number('mach'), c.aircraft
+    if altitude_m > aircraft.ceiling_m:
+        raise Infeasible('cruise_altitude_m', f'{altitude_m:g} m is above the ceiling of '
+                         f'{aircraft.name}, {aircraft.ceiling_m:g} m; must be within '
+                         f'[0, {aircraft.ceiling_m:g}] m')
+    if mach > aircraft.maximum_operating_mach:
+        raise Infeasible('mach', f'{mach:g} is above the maximum operating Mach of '
+                         f'{aircraft.name}; must be within (0, '
+                         f'{aircraft.maximum_operating_mach:g}]')
+    for index, waypoint in enumerate(c.waypoints):
+        field = f'via[{index}]'
+        if waypoint.altitude_m is not None and waypoint.altitude_m > aircraft.ceiling_m:
+            raise Infeasible(f'{field}.altitude_m', f'the climb to {waypoint.altitude_m:g} m at '
+                             f'{waypoint.name} is above the ceiling of {aircraft.name}, '
+                             f'{aircraft.ceiling_m:g} m; must be within '
+                             f'[0, {aircraft.ceiling_m:g}] m')
+        if waypoint.mach is not None and waypoint.mach > aircraft.maximum_operating_mach:
+            raise Infeasible(f'{field}.mach', f'{waypoint.mach:g} at {waypoint.name} is above '
+                             f'the maximum operating Mach of {aircraft.name}; must be within '
+                             f'(0, {aircraft.maximum_operating_mach:g}]')
+
+
+def _check_start_thrust(c: _Checked) -> None:
+    # Level-flight thrust required at the start against thrust available, both from the
+    # aircraft's own performance model (the kernels the integration uses).
+    aircraft, altitude_m = c.aircraft, c.number('cruise_altitude_m')
+    mach, mass_kg = c.number('mach'), c.number('mass_kg')
+    _, pressure, density = c.start_air[:3]
+    params = pack_aircraft(np.zeros(PARAMETER_SIZE), aircraft)
+    weight_n = mass_kg * normal_gravity_mps2(math.radians(c.number('origin_latitude_deg')),
+                                             altitude_m)
+    q = dynamic_pressure_pa(density, c.level_airspeeds_mps[0])
+    cl = weight_n / (q * aircraft.reference_area_m2)
+    required_n = q * aircraft.reference_area_m2 * drag_coefficient_at(cl, mach, params)
+    available_n = thrust_available_at(pressure, density, mach, altitude_m, params)
+    if required_n > available_n:
+        raise Infeasible('cruise_altitude_m, mach, mass_kg',
+                         f'thrust required {required_n / 1000:.1f} kN exceeds thrust '
+                         f'available {available_n / 1000:.1f} kN ({aircraft.engine_count} x '
+                         f'{aircraft.engine_name or "engine"}) at {altitude_m:g} m, '
+                         f'Mach {mach:g}, {mass_kg:g} kg')
+
+
+#: The checks of a request, run in this order: each raises InvalidRequest or Infeasible
+#: naming the field at fault; the first to fail is the answer.
+CHECKS = (
+    _check_route_id, _check_numbers_finite, _check_isa_deviation, _check_departure_time,
+    _check_weather_id, _check_route_objective, _check_ends, _check_earth_models,
+    _check_integrator, _check_ranges, _check_waypoints, _check_legs, _check_flat_latitude,
+    _check_weather, _check_wind, _check_sample_count, _check_aircraft_limits,
+    _check_start_thrust)
+
+
+def validate_request(request: RouteRequest, aircraft: Aircraft, max_samples: int,
+                     weather: Optional[WeatherField] = None) -> None:
+    """
+    Check every field of a RouteRequest; raise InvalidRequest or Infeasible naming the culprit.
+
+    ``aircraft`` is the Aircraft the request names (the caller looks it up and reports an
+    unknown name); ``max_samples`` the cap on samples per trajectory. ``weather`` is the
+    WeatherField the plan flies through (None: the ISA and the constant wind), which must
+    cover the departure, both ends and the cruise level. The fly-by turns of a route through
+    waypoints are checked where its legs are made (``route.request_legs``).
+    """
+    checked = _Checked(request, aircraft, max_samples, weather)
+    for check in CHECKS:
+        check(checked)

@@ -27,11 +27,14 @@ the turns at its two ends need.
 
 from dataclasses import dataclass
 import math
-from typing import List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.earth import WGS84_FLATTENING
+from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.geodesic_path import course_at_height_rad
 from cruise_planner.physics.geodesic_path import geodesic_table
@@ -256,6 +259,25 @@ def model_legs(request, model: str, settings, radius_m: float,
                                  f'{leg.length_m / 1000:.1f} km long ({model}), shorter than '
                                  'the fly-by turns at its ends need '
                                  f'({(leg.turn.anticipation_m + after) / 1000:.1f} km)')
+    return legs
+
+
+def request_legs(request, settings) -> Dict[str, List[ModelLeg]]:
+    """
+    Return the legs of a route through waypoints in every requested model's geometry.
+
+    ``{model: [ModelLeg]}`` (:func:`model_legs` on the model's sphere or the WGS-84
+    ellipsoid), empty for a direct route (each model makes its one leg when packed). Checks
+    the fly-by turns: raises InvalidRequest naming ``via[i]`` as :func:`model_legs` does.
+    The request must be valid otherwise (``request.validate_request``).
+    """
+    legs = {}
+    if request.waypoints:
+        for model in request.earth_models:
+            ellipsoid = model == 'rotating_ellipsoid'
+            legs[model] = model_legs(request, model, settings,
+                                     WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M,
+                                     WGS84_FLATTENING if ellipsoid else 0.0)
     return legs
 
 
