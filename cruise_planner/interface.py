@@ -119,6 +119,14 @@ def error_code_of(error):
     return ErrorCode[name] if name in ErrorCode.__members__ else ErrorCode.INTERNAL
 
 
+def error_code_name(code: int) -> str:
+    """Return the name of an error_code number (the number itself if it is none of them)."""
+    try:
+        return ErrorCode(code).name
+    except ValueError:
+        return str(code)
+
+
 # --- diagnostics ---------------------------------------------------------------------------
 # Both nodes publish one diagnostic_msgs/DiagnosticStatus each on the standard topic, named
 # ``<node name>: <task>`` as diagnostic_updater does, with these keys (diagnostic_msgs/KeyValue;

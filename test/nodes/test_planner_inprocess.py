@@ -14,7 +14,8 @@ from action_msgs.msg import GoalStatus
 from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.fleet import load_aircraft
 from cruise_planner.interface import plan_topic_qos
-from cruise_planner.nodes.planner_node import PARAMETERS, PlannerNode
+from cruise_planner.nodes.planner_node import PlannerNode
+from cruise_planner.nodes.planner_parameters import PARAMETERS
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import RouteSummary, Trajectory
