@@ -6,8 +6,8 @@ The ROS interface of cruise_planner in one place: names, QoS profiles, codes, di
 Every node, topic, service, action and parameter name a client relies on, every QoS profile,
 every error code and every diagnostics key is written here and nowhere else; nodes, the
 recorder, the harness, the demo and the benchmarks import them. Importing this module loads no
-ROS library: the QoS functions import rclpy when called, so recording and plotting code can use
-the names without rclpy.
+ROS library (nor numpy: ``physics.errors`` is light): the QoS functions import rclpy when
+called, so recording and plotting code can use the names without rclpy.
 
 The planner creates its endpoints with private names (``~/plan_route``): they live under the
 planner node's name, and :func:`planner_endpoint` gives their full names for a planner node of
@@ -16,6 +16,8 @@ recorded).
 """
 
 import enum
+
+from cruise_planner.physics.errors import PlanningError
 
 #: The ROS packages of the project: the nodes and their interface definitions.
 PACKAGE = 'cruise_planner'
@@ -100,8 +102,10 @@ class ErrorCode(enum.IntEnum):
     ``error_code`` of the PlanRoute response and action result (the constants of the .srv).
 
     The physics core's exceptions name their outcome (``PlanningError.code``, the member
-    name); :func:`error_code_of` is the one mapping from an exception to the number a client
-    receives. A test keeps these values equal to the generated message constants.
+    name) and the request field at fault (``PlanningError.field``): :func:`error_code_of` and
+    :func:`error_field_of` are the one mapping from an exception to the ``error_code`` and
+    ``error_field`` a client receives. A test keeps these values equal to the generated
+    message constants.
     """
 
     NONE = 0
@@ -117,6 +121,11 @@ def error_code_of(error):
     """Return the ErrorCode for an exception: its outcome's code, INTERNAL for anything else."""
     name = getattr(type(error), 'code', None)
     return ErrorCode[name] if name in ErrorCode.__members__ else ErrorCode.INTERNAL
+
+
+def error_field_of(error: BaseException) -> str:
+    """Return the ``error_field`` of an exception: the field a PlanningError names, else ''."""
+    return str(error.field) if isinstance(error, PlanningError) else ''
 
 
 def error_code_name(code: int) -> str:

@@ -330,6 +330,7 @@ def fill_result(result, route_plan, header):
     result.success = True
     result.error_code = int(ErrorCode.NONE)
     result.message = NOTES_SEPARATOR.join(route_plan.notes)
+    result.error_field = ''
     result.trajectories = [trajectory_msg(m.trajectory, route_id, m.earth_model, header)
                            for m in route_plan.models]
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
@@ -377,11 +378,12 @@ def weather_info_msg(info):
         has_temperature=bool(info.has_temperature))
 
 
-def fill_error(result, code, message):
-    """Fill a PlanRoute response or action result with an error; returns it."""
+def fill_error(result, code, message, field=''):
+    """Fill a PlanRoute response or action result with an error (field at fault); returns it."""
     result.success = False
     result.error_code = int(code)
     result.message = str(message)
+    result.error_field = str(field)
     result.trajectories = []
     result.summaries = []
     result.comparisons = []

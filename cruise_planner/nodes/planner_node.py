@@ -55,7 +55,7 @@ from typing import List, Optional
 
 from cruise_planner import interface
 from cruise_planner.conversion import messages as convert
-from cruise_planner.interface import error_code_name, error_code_of, ErrorCode
+from cruise_planner.interface import error_code_name, error_code_of, error_field_of, ErrorCode
 from cruise_planner.nodes.diagnostics import DiagnosticsPublisher, planner_status
 from cruise_planner.nodes.diagnostics import PlannerStatistics
 from cruise_planner.nodes.lifecycle import guard_change_state
@@ -366,7 +366,7 @@ class PlannerNode(LifecycleNodeMixin, Node):
             route_plan = plan(resolved.request, resolved.aircraft, settings,
                               weather=resolved.weather, progress=progress, replays=False)
         except PlanningError as error:
-            convert.fill_error(result, error_code_of(error), str(error))
+            convert.fill_error(result, error_code_of(error), str(error), error_field_of(error))
             result.planning_time = convert.duration_msg(time.perf_counter() - started)
             return
         problem = _non_finite(route_plan)

@@ -4,9 +4,11 @@
 The outcomes a plan can fail with, one exception type each.
 
 Every exception names the request field at fault and what is wrong with it (with the allowed
-range), so a client can find the culprit: ``str(error)`` is ``'<field>: <reason>'``. Each type
-carries its outcome's code as the class attribute ``code``; the ROS error number of that code
-is looked up in one place, ``cruise_planner.interface.error_code_of``.
+range), so a client can find the culprit: ``str(error)`` is ``'<field>: <reason>'``, and
+``error.field`` the field alone (a ROS answer's ``error_field``). Each type carries its
+outcome's code as the class attribute ``code``; the ROS error number of that code is looked up
+in one place, ``cruise_planner.interface.error_code_of`` (the field: ``error_field_of``).
+Imports nothing, so the interface and light tools can use these types.
 """
 
 

@@ -79,6 +79,7 @@ PLAN_RESPONSE = {
     'planning_time': 'builtin_interfaces/Duration',
     'nav_logs': 'sequence<cruise_planner_msgs/NavLog>',
     'optimized': 'cruise_planner_msgs/OptimizedRoute',
+    'error_field': 'string',
 }
 WAYPOINT = {'id': 'string', 'position': 'cruise_planner_msgs/GeoPoint', 'altitude_m': 'double',
             'mach': 'double'}

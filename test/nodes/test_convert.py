@@ -9,7 +9,7 @@ from builtin_interfaces.msg import Time
 from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.conversion import messages as convert
 from cruise_planner.fleet import load_aircraft
-from cruise_planner.interface import error_code_of, ErrorCode
+from cruise_planner.interface import error_code_of, error_field_of, ErrorCode
 from cruise_planner.physics import (
     plan, PlannerSettings, PlanningError, RouteRequest, TRAJECTORY_FIELDS)
 from cruise_planner.physics.errors import Canceled, Infeasible, InvalidRequest
@@ -105,6 +105,20 @@ def test_error_codes_follow_the_exception_type():
     assert error_code_of(Canceled()) == PlanRoute.Response.CANCELED
     assert error_code_of(PlanningError('x', 'y')) == PlanRoute.Response.INTERNAL
     assert error_code_of(RuntimeError('x')) == PlanRoute.Response.INTERNAL
+
+
+def test_error_field_is_the_field_the_exception_names(zagreb_london_plan):
+    assert error_field_of(InvalidRequest('mach', 'bad')) == 'mach'
+    assert error_field_of(Infeasible('via[1].altitude_m', 'x')) == 'via[1].altitude_m'
+    assert error_field_of(Canceled()) == 'goal'
+    assert error_field_of(RuntimeError('mach: x')) == ''
+    result = convert.fill_error(PlanRoute.Response(), ErrorCode.INVALID_REQUEST, 'via[1]: x',
+                                error_field_of(InvalidRequest('via[1]', 'x')))
+    assert (result.error_code, result.error_field) == (PlanRoute.Response.INVALID_REQUEST,
+                                                       'via[1]')
+    assert convert.fill_error(PlanRouteAction.Result(), ErrorCode.BUSY, 'busy').error_field == ''
+    result = convert.fill_result(result, zagreb_london_plan, convert.make_header())
+    assert result.success and result.error_field == ''
 
 
 def test_interface_codes_are_the_message_constants():

@@ -15,7 +15,7 @@ from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.fleet import load_aircraft
 from cruise_planner.physics import plan, PlannerSettings, RouteRequest, TRAJECTORY_FIELDS
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
-from cruise_planner_msgs.msg import RouteSummary
+from cruise_planner_msgs.msg import RouteSummary, Waypoint
 from cruise_planner_msgs.srv import PlanRoute
 import numpy as np
 import pytest
@@ -151,25 +151,51 @@ BAD_REQUESTS = {
 }
 
 
+def bad_request_answer(client, interface, mutate):
+    """Send the explicit request changed by mutate; return the answer (an aborted goal's)."""
+    if interface == 'service':
+        request = explicit_request()
+        mutate(request)
+        return client.call(request)
+    goal = explicit_request(PlanRouteAction.Goal)
+    mutate(goal)
+    status, result = run_goal(client, goal)
+    assert status == GoalStatus.STATUS_ABORTED
+    return result
+
+
 @pytest.mark.parametrize('interface', ['service', 'action'])
 @pytest.mark.parametrize('case', sorted(BAD_REQUESTS))
 def test_bad_request_is_answered_and_the_node_goes_on(client, case, interface):
     mutate, code, field = BAD_REQUESTS[case]
-    if interface == 'service':
-        request = explicit_request()
-        mutate(request)
-        result = client.call(request)
-    else:
-        goal = explicit_request(PlanRouteAction.Goal)
-        mutate(goal)
-        status, result = run_goal(client, goal)
-        assert status == GoalStatus.STATUS_ABORTED
+    result = bad_request_answer(client, interface, mutate)
     assert not result.success
     assert result.error_code == code, result.message
     assert field in result.message, result.message
     assert len(result.message) < 600
     assert result.trajectories == [] and result.summaries == []
     assert_good_request_served(client)
+
+
+def twice_the_same_waypoint(request):
+    request.waypoints = [Waypoint(id='LOWW'), Waypoint(id='LOWW')]
+
+
+#: A bad request and the field its answer's error_field names.
+ERROR_FIELDS = {
+    'mach_too_high': (set_field('mach', 1.5), 'mach'),
+    'second_waypoint_repeats_the_first': (twice_the_same_waypoint, 'via[1]'),
+}
+
+
+@pytest.mark.parametrize('interface', ['service', 'action'])
+@pytest.mark.parametrize('case', sorted(ERROR_FIELDS))
+def test_error_field_names_the_field_at_fault(client, case, interface):
+    mutate, field = ERROR_FIELDS[case]
+    result = bad_request_answer(client, interface, mutate)
+    assert not result.success and result.error_code == CODES.INVALID_REQUEST, result.message
+    assert result.error_field == field, result.message
+    assert result.message.startswith(f'{field}: '), result.message
 
 
 def test_mach_zero_means_the_default_mach(client):
