@@ -27,7 +27,7 @@ the turns at its two ends need.
 
 from dataclasses import dataclass
 import math
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple, TYPE_CHECKING
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
@@ -40,6 +40,9 @@ from cruise_planner.physics.geodesic_path import course_at_height_rad
 from cruise_planner.physics.geodesic_path import geodesic_table
 from geographiclib.geodesic import Geodesic
 import numpy as np
+
+if TYPE_CHECKING:    # for the type hints only: the planner imports this module
+    from cruise_planner.physics import PlannerSettings, RouteRequest
 
 #: The largest course change at a waypoint, deg.
 MAX_COURSE_CHANGE_DEG = 120.0
@@ -262,7 +265,8 @@ def model_legs(request, model: str, settings, radius_m: float,
     return legs
 
 
-def request_legs(request, settings) -> Dict[str, List[ModelLeg]]:
+def request_legs(request: 'RouteRequest',
+                 settings: 'PlannerSettings') -> Dict[str, List[ModelLeg]]:
     """
     Return the legs of a route through waypoints in every requested model's geometry.
 
