@@ -40,7 +40,7 @@ _STARTS_PROCESSES = ('nodes', 'batch', 'test_demo.py', 'test_installed_start.py'
 
 def pytest_collection_modifyitems(config, items):
     """Add STARTUP_TIMEOUT_S to the timeout of every test that starts processes."""
-    from cruise_planner.testing.processes import STARTUP_TIMEOUT_S
+    from cruise_planner.nodes.processes import STARTUP_TIMEOUT_S
     default_s = float(config.getini('timeout') or 0.0)
     for item in items:
         if not any(part in _STARTS_PROCESSES for part in item.path.parts):

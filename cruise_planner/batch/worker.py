@@ -7,8 +7,8 @@ What a batch worker runs: a chunk of flights planned in one compiled call, as re
 rows (``batch.output.SCHEMA``). Each row goes the way of ``cruise-planner plan``: its
 RequestInputs (``flights.request_of_row``) through the CLI's resolver (``resolve_inputs`` with
 the planner's defaults, the fleet and the row's weather file), then the validation
-(``validate_request``). The chunk's valid model plans of direct routes flown with rk4 are
-packed (``physics.batch.prepare``) and planned in one compiled call per weather field
+(``physics.planner.validated_legs``). The chunk's valid model plans of direct routes flown with
+rk4 are packed (``physics.batch.prepare``) and planned in one compiled call per weather field
 (``physics.batch.run_plans``); a route through waypoints or another integrator, and a flight
 that fails there, are planned by ``physics.plan``, the single-plan path (for a failure, the
 message ``plan`` prints). A bad row fails alone: every one of its model rows gets ``success``
@@ -33,7 +33,6 @@ from cruise_planner.config import load_routes
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
-from cruise_planner.physics import validate_request
 from cruise_planner.physics.batch import BATCH_INTEGRATOR
 from cruise_planner.physics.batch import prepare
 from cruise_planner.physics.batch import run_plans
@@ -41,6 +40,7 @@ from cruise_planner.physics.outputs import checked_series_mask
 from cruise_planner.physics.outputs import PLANNED
 from cruise_planner.physics.outputs import route_distances_m
 from cruise_planner.physics.outputs import summary_of_figures
+from cruise_planner.physics.planner import validated_legs
 from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import resolve_inputs
@@ -136,8 +136,7 @@ def _resolve(flight, row, context, aircraft_named, groups):
     flight.resolved = resolved
     request, aircraft = resolved.request, resolved.aircraft
     flight.models = tuple(request.earth_models)
-    validate_request(request, aircraft, context.settings.max_samples, context.settings,
-                     resolved.weather)
+    validated_legs(request, aircraft, context.settings, resolved.weather)
     if (request.integrator != BATCH_INTEGRATOR or request.waypoints
             or request.route_objective != GREAT_CIRCLE):
         # The compiled batch flies direct routes with rk4; a route through waypoints (its

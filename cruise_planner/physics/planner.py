@@ -34,6 +34,7 @@ from cruise_planner.physics.packing import initial_state
 from cruise_planner.physics.packing import kernel_arrays
 from cruise_planner.physics.packing import kernel_parameters
 from cruise_planner.physics.replay import replay_in_ellipsoid
+from cruise_planner.physics.request import AFTER_LEGS_CHECKS
 from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import validate_request
@@ -43,6 +44,7 @@ from cruise_planner.physics.results import OptimizedRoute
 from cruise_planner.physics.results import RoutePlan
 from cruise_planner.physics.route import leg_levels
 from cruise_planner.physics.route import ModelLeg
+from cruise_planner.physics.route import request_legs
 from cruise_planner.physics.route import true_airspeed_mps
 from cruise_planner.physics.route_search import optimal_track
 from cruise_planner.physics.route_search import waypoint_name
@@ -100,6 +102,21 @@ def integrate_model(request: RouteRequest, aircraft: Aircraft, model: str,
     return times, states, arrays, steps
 
 
+def validated_legs(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
+                   weather: Optional[WeatherField] = None) -> Dict[str, List[ModelLeg]]:
+    """
+    Check a request and make its legs: ``{model: [ModelLeg]}`` (empty for a direct route).
+
+    The request's checks, then its legs (their fly-by turns are checked as they are made),
+    then the checks after them: every caller (a plan, a batch row) reports the same first
+    error for the same request.
+    """
+    validate_request(request, aircraft, settings.max_samples, weather)
+    legs = request_legs(request, settings)
+    validate_request(request, aircraft, settings.max_samples, weather, AFTER_LEGS_CHECKS)
+    return legs
+
+
 def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
          weather: Optional[WeatherField] = None,
          progress: Optional[Callable[[str, float, float, float], bool]] = None,
@@ -121,7 +138,7 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     then hears ``SEARCH_STAGE`` during the search and ``COMPARISON_STAGE`` during the
     great circle's flight besides the models.
     """
-    checked_legs = validate_request(request, aircraft, settings.max_samples, settings, weather)
+    checked_legs = validated_legs(request, aircraft, settings, weather)
     if request.route_objective != GREAT_CIRCLE:
         return _plan_optimized(request, aircraft, settings, weather, progress, replays)
     distances_m = route_distances_m(request)

@@ -18,9 +18,9 @@ import signal
 import subprocess
 import sys
 
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
-from cruise_planner.testing.processes import LOGGER_READY_LINE
-from cruise_planner.testing.processes import NodeProcess
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
+from cruise_planner.nodes.processes import LOGGER_READY_LINE
+from cruise_planner.nodes.processes import NodeProcess
 import logger_fixtures as lf
 
 

@@ -31,12 +31,12 @@ from cruise_planner import config
 from cruise_planner import fleet
 from cruise_planner.conversion import messages as convert
 from cruise_planner.interface import error_code_of, ErrorCode, PLANNER_NODE
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
 from cruise_planner.resolver import RequestDefaults, resolve_inputs
 from cruise_planner.testing import load_clients
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 from hypothesis import example

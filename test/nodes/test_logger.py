@@ -15,8 +15,8 @@ import json
 import signal
 import time
 
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.modules import import_beside
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 import pytest
 
 lf = import_beside(__file__, 'logger_fixtures')

@@ -14,9 +14,9 @@ import shutil
 import time
 
 from cruise_planner.interface import LoggerDiagnosticKey as Key
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.diagnostics import DiagnosticsMonitor, logger_status_name
 from cruise_planner.testing.modules import import_beside
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from diagnostic_msgs.msg import DiagnosticStatus
 import pytest
 from rosbags.highlevel import AnyReader

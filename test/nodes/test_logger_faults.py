@@ -14,8 +14,8 @@ from pathlib import Path
 import signal
 import time
 
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner.testing.modules import import_beside
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 import pytest
 
 # Plans the planner keeps for late subscribers: history_depth 10 / two models per plan.

@@ -10,7 +10,7 @@ action goal is rejected at once; a cancelled goal frees its slot at once.
 import time
 
 from action_msgs.msg import GoalStatus
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest

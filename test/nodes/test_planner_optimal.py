@@ -21,9 +21,9 @@ from cruise_planner.config import load_planner_defaults, load_routes
 from cruise_planner.conversion.messages import to_inputs
 from cruise_planner.fleet import load_aircraft
 from cruise_planner.interface import FeedbackStage
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner.physics import plan, PlannerSettings
 from cruise_planner.resolver import RequestDefaults, resolve_inputs
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
 from cruise_planner.weather.reader import read_weather
 from cruise_planner.weather.synthetic import write_jet_stream_file
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction

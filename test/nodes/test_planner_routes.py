@@ -18,7 +18,7 @@ import threading
 from action_msgs.msg import GoalStatus
 import airportsdata
 from cruise_planner import interface
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.msg import NavLog, Waypoint
 from cruise_planner_msgs.srv import PlanRoute

@@ -9,7 +9,7 @@ handling did not manage that here; see shared/notes/ros-jazzy-on-pip.md).
 
 import signal
 
-from cruise_planner.testing.processes import EVENT_TIMEOUT_S
+from cruise_planner.nodes.processes import EVENT_TIMEOUT_S
 from cruise_planner_msgs.action import PlanRoute as PlanRouteAction
 from cruise_planner_msgs.srv import PlanRoute
 import pytest
