@@ -24,7 +24,7 @@ from cruise_planner.conversion import messages as convert
 from cruise_planner.nodes.planner_parameters import shorten
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.errors import InvalidRequest
-from cruise_planner.physics.weather import WeatherField
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.weather.cache import WeatherCache
 from cruise_planner_msgs.srv import ListAircraft
 from cruise_planner_msgs.srv import ListWeather
