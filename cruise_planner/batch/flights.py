@@ -29,8 +29,8 @@ from datetime import datetime, timezone
 import os
 from typing import Callable, Dict, Iterator, Optional, Set, Tuple
 
+from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.physics.errors import InvalidRequest
-from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.resolver import RequestInputs
 from cruise_planner.resolver import WaypointInput
 import pyarrow as pa

@@ -216,7 +216,7 @@ def _result(flights, seconds):
 
 def warm_up(context: BatchContext) -> float:
     """Plan one flight with every Earth model (loads the compiled kernels); return seconds."""
-    from cruise_planner.physics.layout import MODEL_NAMES
+    from cruise_planner.physics.earth_models import MODEL_NAMES
     started = time.perf_counter()
     origin, destination = context.defaults.origin_deg, context.defaults.destination_deg
     plan_chunk(pa.table({ID_COLUMN: ['warm-up'], 'origin': [f'{origin[0]},{origin[1]}'],

@@ -32,6 +32,7 @@ import os
 
 from cruise_planner.conversion.plot_data import MODEL_COLORS
 from cruise_planner.physics import geodesy
+from cruise_planner.physics.earth_models import EARTH_MODELS
 from cruise_planner.physics.route import route_points
 import numpy as np
 
@@ -104,7 +105,7 @@ def great_circle_line_deg(request, earth_model, count=GREAT_CIRCLE_POINTS):
     """Return (latitudes, longitudes) in deg of the request's ends' great circle (geodesic)."""
     ends = (request.origin_latitude_deg, request.origin_longitude_deg,
             request.destination_latitude_deg, request.destination_longitude_deg)
-    if earth_model == 'rotating_ellipsoid':
+    if EARTH_MODELS[earth_model].ellipsoidal:
         return geodesy.wgs84_geodesic_points_deg(*ends, count)
     lat, lon = geodesy.great_circle_points(*(math.radians(v) for v in ends), count)
     return np.degrees(lat), np.degrees(lon)

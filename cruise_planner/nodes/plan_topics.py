@@ -14,7 +14,7 @@ from typing import Any, Callable
 
 from cruise_planner import interface
 from cruise_planner.conversion import messages as convert
-from cruise_planner.physics.layout import MODEL_NAMES
+from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.physics.results import RoutePlan
 from cruise_planner_msgs.msg import HeadingProfile, NavLog, RouteSummary, Trajectory
 from nav_msgs.msg import Path

@@ -21,10 +21,10 @@ from cruise_planner.physics import kernel_cache  # noqa: F401
 
 if TYPE_CHECKING:  # what the names are, for type checkers (at run time: __getattr__)
     from cruise_planner.physics.aircraft import Aircraft, aircraft_from_mapping  # noqa: F401
+    from cruise_planner.physics.earth_models import MODEL_NAMES  # noqa: F401
     from cruise_planner.physics.errors import (  # noqa: F401
         Canceled, Infeasible, InvalidRequest, PlanningError)
     from cruise_planner.physics.forecast_field import WeatherField  # noqa: F401
-    from cruise_planner.physics.layout import MODEL_NAMES  # noqa: F401
     from cruise_planner.physics.planner import plan  # noqa: F401
     from cruise_planner.physics.request import (  # noqa: F401
         RouteRequest, validate_request, Waypoint)
@@ -40,7 +40,7 @@ _MODULE_OF = {
     'Infeasible': 'errors',
     'InvalidRequest': 'errors',
     'PlanningError': 'errors',
-    'MODEL_NAMES': 'layout',
+    'MODEL_NAMES': 'earth_models',
     'plan': 'planner',
     'PlannerSettings': 'settings',
     'RouteRequest': 'request',

@@ -186,7 +186,7 @@ MODEL_FLAT = 0
 MODEL_SPHERE = 1
 MODEL_ROTATING_SPHERE = 2
 MODEL_ROTATING_ELLIPSOID = 3
-MODEL_NAMES = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
+# Their names, geometry and constants: physics.earth_models.EARTH_MODELS.
 
 GRAVITY_NORMAL = 0        # eq. 3.8 normal gravity (centrifugal part included)
 GRAVITY_GRAVITATION = 1   # GM / r^2 only (use with the centripetal terms on); + J2 (P_J2)

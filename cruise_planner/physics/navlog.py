@@ -21,6 +21,7 @@ from typing import List
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
+from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.physics.errors import Infeasible
 import numpy as np
 
@@ -91,13 +92,14 @@ class _Distance:
         self.lat = math.radians(point.latitude_deg)
         self.lon = math.radians(point.longitude_deg)
         row = leg.row
-        if model == 'flat':
+        self.earth = earth_model(model)
+        if self.earth.plane:
             self.plane = (row[L.LEG_FLAT_EAST] + leg.length_m * math.sin(leg.initial_course_rad),
                           row[L.LEG_FLAT_NORTH] + leg.length_m * math.cos(
                               leg.initial_course_rad))
         self.radius = params[L.P_RADIUS]
         self.e2 = params[L.P_FLATTENING] * (2.0 - params[L.P_FLATTENING])
-        if model == 'rotating_ellipsoid':
+        if self.earth.ellipsoidal:
             self.point = self._surface(np.array([self.lat]), np.array([self.lon]))[0]
 
     def _surface(self, lat, lon):
@@ -108,11 +110,11 @@ class _Distance:
                                 prime_vertical * (1.0 - self.e2) * np.sin(lat)])
 
     def __call__(self, state):
-        if self.model == 'flat':
+        if self.earth.plane:
             return math.hypot(state[L.FLAT_EAST] - self.plane[0],
                               state[L.FLAT_NORTH] - self.plane[1])
         lat, lon = state[L.LATITUDE], state[L.LONGITUDE]
-        if self.model == 'rotating_ellipsoid':
+        if self.earth.ellipsoidal:
             # The chord between foot points: the geodesic to 0.1 m within 50 km.
             return float(np.linalg.norm(self._surface(np.array([lat]), np.array([lon]))[0]
                                         - self.point))

@@ -28,6 +28,7 @@ from cruise_planner.physics.air import first_uncovered_sample
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.earth_models import model_of
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.forecast_field import WeatherField
@@ -182,12 +183,13 @@ def _route_track_m(request, states, arrays, truth_arrays, legs):
     rows = tables[L.PLAN][offset:offset + legs * L.LEG_ROW].reshape(legs, L.LEG_ROW)
     active = states[:, L.LEG].astype(int)
     remaining = rows[active, L.LEG_REMAINING_M]
-    if int(arrays[0][L.P_MODEL]) == L.MODEL_ROTATING_ELLIPSOID:
+    earth = model_of(arrays[0])
+    if earth.ellipsoidal:
         return cross, np.hypot(rows[active, L.LEG_LENGTH] - path[:, L.AUX_ALONG_TRACK],
                                cross) + remaining
     ends = np.radians([(p.latitude_deg, p.longitude_deg)
                        for p in route_points(request)[1:]])[active]
-    return cross, EARTH_RADIUS_M * geodesy.central_angle_rad(
+    return cross, earth.radius_m * geodesy.central_angle_rad(
         states[:, L.LATITUDE], states[:, L.LONGITUDE], ends[:, 0], ends[:, 1]) + remaining
 
 

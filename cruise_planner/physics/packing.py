@@ -17,11 +17,7 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics.air import air_at
 from cruise_planner.physics.air import air_parameters
 from cruise_planner.physics.aircraft import Aircraft
-from cruise_planner.physics.earth import EARTH_RADIUS_M
-from cruise_planner.physics.earth import EARTH_RATE_RADPS
-from cruise_planner.physics.earth import WGS84_EARTH_RATE_RADPS
-from cruise_planner.physics.earth import WGS84_FLATTENING
-from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
+from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.performance import pack_aircraft
@@ -50,7 +46,7 @@ def kernel_parameters(request: RouteRequest, aircraft: Aircraft, model: str,
 def kernel_arrays(request: RouteRequest, aircraft: Aircraft, model: str,
                   settings: PlannerSettings, earth_rate_radps: Optional[float] = None,
                   gravity_model: Optional[int] = None, centripetal: bool = False,
-                  radius_m: Optional[float] = None, flattening: float = WGS84_FLATTENING,
+                  radius_m: Optional[float] = None, flattening: Optional[float] = None,
                   j2: float = 0.0, legs: Optional[List[ModelLeg]] = None,
                   weather: Optional[WeatherField] = None
                   ) -> Tuple[np.ndarray, KernelTables, List[ModelLeg]]:
@@ -69,25 +65,21 @@ def kernel_arrays(request: RouteRequest, aircraft: Aircraft, model: str,
     (``validate_request``).
     """
     p = np.zeros(L.PARAMETER_SIZE)
-    model_index = L.MODEL_NAMES.index(model)
-    ellipsoid = model_index == L.MODEL_ROTATING_ELLIPSOID
+    earth = earth_model(model)
     lat1 = math.radians(request.origin_latitude_deg)
-    p[L.P_MODEL] = model_index
+    p[L.P_MODEL] = earth.index
     if earth_rate_radps is None:
-        earth_rate_radps = WGS84_EARTH_RATE_RADPS if ellipsoid else EARTH_RATE_RADPS
-    rotating = model_index in (L.MODEL_ROTATING_SPHERE, L.MODEL_ROTATING_ELLIPSOID)
-    p[L.P_EARTH_RATE] = earth_rate_radps if rotating else 0.0
+        earth_rate_radps = earth.rate_radps
+    p[L.P_EARTH_RATE] = earth_rate_radps if earth.rotating else 0.0
     p[L.P_CENTRIPETAL] = 1.0 if centripetal else 0.0
-    if gravity_model is None:
-        gravity_model = (L.GRAVITY_CONSTANT if model_index == L.MODEL_FLAT else
-                         L.GRAVITY_SOMIGLIANA if ellipsoid else L.GRAVITY_NORMAL)
-    p[L.P_GRAVITY_MODEL] = gravity_model
+    p[L.P_GRAVITY_MODEL] = earth.gravity if gravity_model is None else gravity_model
     # The flat model's one gravity value: eq. 3.8 at the origin and the cruise altitude.
     p[L.P_CONSTANT_GRAVITY] = normal_gravity_mps2(lat1, request.cruise_altitude_m)
-    if radius_m is None:
-        radius_m = WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M
+    radius_m = earth.radius_m if radius_m is None else radius_m
+    flattening = (earth.flattening if flattening is None else flattening) \
+        if earth.ellipsoidal else 0.0
     p[L.P_RADIUS] = radius_m
-    if ellipsoid:
+    if earth.ellipsoidal:
         p[L.P_FLATTENING] = flattening
         p[L.P_J2] = j2
     pack_aircraft(p, aircraft)
@@ -105,7 +97,7 @@ def kernel_arrays(request: RouteRequest, aircraft: Aircraft, model: str,
     p[L.P_DESCENT_RATE] = settings.level_change_vertical_speed_mps
     p[L.P_THRUST_RESERVE] = settings.thrust_reserve_fraction
     if legs is None:
-        legs = model_legs(request, model, settings, radius_m, flattening if ellipsoid else 0.0)
+        legs = model_legs(request, model, settings, radius_m, flattening)
     return p, L.kernel_tables(pack_legs(p, legs), field_table), legs
 
 

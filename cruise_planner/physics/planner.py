@@ -22,6 +22,9 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.earth_models import earth_model
+from cruise_planner.physics.earth_models import REFERENCE_MODEL
+from cruise_planner.physics.earth_models import SEARCH_MODEL_ORDER
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.outputs import check_coverage
@@ -149,9 +152,9 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     comparisons = [compare(reference, other) for index, reference in enumerate(results)
                    for other in results[index + 1:]]
     flown = []
-    if replays and 'rotating_ellipsoid' in request.earth_models:
+    if replays and REFERENCE_MODEL in request.earth_models:
         flown = [replay_in_ellipsoid(request, aircraft, settings, result, weather)
-                 for result in results if result.earth_model != 'rotating_ellipsoid']
+                 for result in results if result.earth_model != REFERENCE_MODEL]
     return RoutePlan(request=request, models=results, comparisons=comparisons, replays=flown,
                      notes=tuple(aircraft.notes),
                      unavailable_series=tuple(aircraft.unavailable_series))
@@ -172,12 +175,17 @@ def _plan_model(request: RouteRequest, aircraft: Aircraft, model: str,
                              arrays=(params, tables), weather=weather)
     check_coverage(request, model, *flight[:3], weather)
     truth = None
-    if model == 'flat' and len(legs) > 1:
+    if earth_model(model).plane and len(legs) > 1:
         # The route on the sphere (the sphere models' legs are the same).
         truth = kernel_parameters(request, aircraft, 'sphere', settings, legs=next(
-            (checked_legs[m] for m in ('sphere', 'rotating_sphere') if m in checked_legs),
-            None))
+            (checked_legs[m] for m in checked_legs if _on_the_sphere(m)), None))
     return model_result(request, aircraft, model, legs, flight, started, distances_m, truth)
+
+
+def _on_the_sphere(model: str) -> bool:
+    """Whether a model flies the sphere (its legs are the great circles of EARTH_RADIUS_M)."""
+    earth = earth_model(model)
+    return not (earth.plane or earth.ellipsoidal)
 
 
 def search_models(earth_models: Sequence[str]) -> Tuple[str, str]:
@@ -189,7 +197,7 @@ def search_models(earth_models: Sequence[str]) -> Tuple[str, str]:
     the sphere (the flat model's plane has no weather of its own: it reads the field where
     its dead reckoning takes it) and compares the flat model's plans.
     """
-    for model in ('rotating_ellipsoid', 'rotating_sphere', 'sphere'):
+    for model in SEARCH_MODEL_ORDER:
         if model in earth_models:
             return model, model
     return 'sphere', earth_models[0]

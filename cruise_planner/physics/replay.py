@@ -14,6 +14,7 @@ from typing import Optional
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.earth_models import REFERENCE_MODEL
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.outputs import build_trajectory
@@ -44,7 +45,7 @@ def replay_in_ellipsoid(request: RouteRequest, aircraft: Aircraft, settings: Pla
     keywords, e.g. ``earth_rate_radps=0``).
     """
     params, (table, field_table) = kernel_parameters(
-        request, aircraft, 'rotating_ellipsoid', settings, weather=weather, **world)
+        request, aircraft, REFERENCE_MODEL, settings, weather=weather, **world)
     trajectory = result.trajectory
     history = np.concatenate([trajectory.time_s, trajectory.thrust_n,
                               trajectory.lift_coefficient, trajectory.bank_angle_rad])

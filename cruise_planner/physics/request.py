@@ -24,12 +24,13 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.atmosphere import MIN_ALTITUDE_M
 from cruise_planner.physics.earth import EARTH_RADIUS_M
+from cruise_planner.physics.earth_models import earth_model
+from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.integrate import INTEGRATORS
-from cruise_planner.physics.layout import MODEL_NAMES
 from cruise_planner.physics.layout import PARAMETER_SIZE
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import pack_aircraft
@@ -350,7 +351,7 @@ def _check_flat_latitude(c: _Checked) -> None:
     # at the initial course, phi1 + s cos(psi0) / r). It must not reach the pole region
     # where dead reckoning in longitude is singular. The legs are straight in the plane,
     # so the extremes are at the points.
-    if 'flat' not in tuple(c.request.earth_models):
+    if not any(earth_model(model).plane for model in c.request.earth_models):
         return
     points = c.points
     lat1 = c.number('origin_latitude_deg')

@@ -32,9 +32,7 @@ from typing import Dict, List, Optional, Tuple, TYPE_CHECKING
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
-from cruise_planner.physics.earth import EARTH_RADIUS_M
-from cruise_planner.physics.earth import WGS84_FLATTENING
-from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
+from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.geodesic_path import course_at_height_rad
 from cruise_planner.physics.geodesic_path import geodesic_table
@@ -186,11 +184,11 @@ def _model_geometry(points, model, radius_m, flattening, altitude_m):
     origin = points[0]
     lat0, lon0 = math.radians(origin.latitude_deg), math.radians(origin.longitude_deg)
     plane = None
-    if model == 'flat':
+    if earth_model(model).plane:
         lat = np.radians([p.latitude_deg for p in points])
         lon = np.radians([p.longitude_deg for p in points])
         plane = np.column_stack(geodesy.azimuthal_equidistant_m(lat, lon, lat0, lon0, radius_m))
-    geodesic = Geodesic(radius_m, flattening) if model == 'rotating_ellipsoid' else None
+    geodesic = Geodesic(radius_m, flattening) if earth_model(model).ellipsoidal else None
     rows, initials, finals = _sphere_legs(points, radius_m)
     for index, (start, end) in enumerate(zip(points[:-1], points[1:])):
         row, initial, final = rows[index], float(initials[index]), float(finals[index])
@@ -278,10 +276,8 @@ def request_legs(request: 'RouteRequest',
     legs = {}
     if request.waypoints:
         for model in request.earth_models:
-            ellipsoid = model == 'rotating_ellipsoid'
-            legs[model] = model_legs(request, model, settings,
-                                     WGS84_SEMI_MAJOR_AXIS_M if ellipsoid else EARTH_RADIUS_M,
-                                     WGS84_FLATTENING if ellipsoid else 0.0)
+            earth = earth_model(model)
+            legs[model] = model_legs(request, model, settings, earth.radius_m, earth.flattening)
     return legs
 
 

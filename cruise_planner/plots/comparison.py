@@ -12,6 +12,7 @@ from dataclasses import replace
 
 from cruise_planner.conversion.plot_data import replay_tracks, route_from_request, RouteEnds
 from cruise_planner.conversion.plot_data import with_place_names
+from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.plots.maps import draw_map, geodesic_deg, great_circle_deg
 from cruise_planner.plots.maps import locally_true_shape
 from cruise_planner.plots.style import figure_title, finish_axes, format_length
@@ -46,7 +47,7 @@ def searched_track_figure(optimized, trajectory, summary, route: RouteEnds,
     route = with_place_names(route)
     fig = Figure(figsize=(10.0, 6.6), layout='constrained')
     ax = fig.subplots()
-    if optimized.earth_model == 'rotating_ellipsoid':
+    if earth_model(optimized.earth_model).ellipsoidal:
         gc_lat, gc_lon = geodesic_deg(route)
         reference = 'WGS-84 geodesic'
     else:

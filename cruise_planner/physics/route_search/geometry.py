@@ -19,6 +19,7 @@ import math
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
+from cruise_planner.physics.earth_models import model_of
 from geographiclib.geodesic import Geodesic
 from numba import njit
 import numpy as np
@@ -39,7 +40,7 @@ G_SIZE = 9             # the vector's length
 
 def geometry_vector(params: np.ndarray, origin_deg) -> np.ndarray:
     """Return the geometry vector (``G_*``) of a plan's parameters and its origin (deg)."""
-    model = int(params[L.P_MODEL])
+    earth = model_of(params)
     geometry = np.zeros(G_SIZE)
     height_m = params[L.P_ALTITUDE]
     temperature_k, pressure_pa, _, _ = isa_state(height_m)
@@ -47,14 +48,13 @@ def geometry_vector(params: np.ndarray, origin_deg) -> np.ndarray:
     geometry[G_PRESSURE] = pressure_pa
     geometry[G_ISA_TEMPERATURE] = temperature_k + params[L.P_ISA_DEVIATION]
     geometry[G_SEMI_MAJOR] = params[L.P_RADIUS]
-    if model == L.MODEL_FLAT:
+    if earth.plane:
         geometry[G_MAP_LATITUDE] = math.radians(origin_deg[0])
         geometry[G_MAP_LONGITUDE] = math.radians(origin_deg[1])
         geometry[G_MAP_RADIUS] = params[L.P_RADIUS] + height_m
     else:
         geometry[G_CURVED] = 1.0
-        geometry[G_FLATTENING] = (params[L.P_FLATTENING]
-                                  if model == L.MODEL_ROTATING_ELLIPSOID else 0.0)
+        geometry[G_FLATTENING] = params[L.P_FLATTENING] if earth.ellipsoidal else 0.0
     return geometry
 
 
