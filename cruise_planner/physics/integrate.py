@@ -47,8 +47,13 @@ from cruise_planner.physics.route_events import switch_leg
 from numba import njit
 import numpy as np
 
-#: Absolute tolerances of the states DOP853 integrates (all but the leg index).
-ADAPTIVE_ATOL = np.array([1e-6, 1e-9, 1e-9, 1e-9, 1e-9, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-6])
+#: Absolute tolerances of the states DOP853 integrates (all but the leg index), by state.
+_ATOL_BY_STATE = {L.SPEED: 1e-6, L.GAMMA: 1e-9, L.COURSE: 1e-9, L.LONGITUDE: 1e-9,
+                  L.LATITUDE: 1e-9, L.ALTITUDE: 1e-3, L.DISTANCE: 1e-3, L.MASS: 1e-3,
+                  L.FLAT_EAST: 1e-3, L.FLAT_NORTH: 1e-3, L.TIME: 1e-6}
+if sorted(_ATOL_BY_STATE) != list(range(L.LEG)) or L.LEG != L.STATE_SIZE - 1:
+    raise ValueError('ADAPTIVE_ATOL needs a tolerance for every state but the last, the leg')
+ADAPTIVE_ATOL = np.array([_ATOL_BY_STATE[index] for index in range(L.LEG)])
 ARRIVAL_TOLERANCE_M = 1e-6
 #: Tolerance of the route's events (leg switch, arc end, passage), m: 1 mm is 4 us of flight.
 EVENT_TOLERANCE_M = 1e-3

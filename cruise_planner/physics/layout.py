@@ -417,9 +417,24 @@ AUX_TEMPERATURE = _aux.slot('AUX_TEMPERATURE')    # K, air temperature at the ai
 AUX_LAYOUT = _aux.layout
 AUX_SIZE = AUX_LAYOUT.close()
 
+# --- the route search's geometry vector (route_search.geometry.geometry_vector fills it) ---
+_search = Layout.row('search geometry')
+G_CURVED = _search.slot('G_CURVED')      # 1.0: n-vector arcs on the ellipsoid (sphere: f = 0)
+G_SEMI_MAJOR = _search.slot('G_SEMI_MAJOR')  # m, the model's radius (ellipsoid: a)
+G_FLATTENING = _search.slot('G_FLATTENING')  # the ellipsoid's flattening (0.0 otherwise)
+G_HEIGHT = _search.slot('G_HEIGHT')      # m, cruise altitude
+G_PRESSURE = _search.slot('G_PRESSURE')  # Pa, ISA pressure of the cruise altitude
+G_ISA_TEMPERATURE = _search.slot('G_ISA_TEMPERATURE')  # K, ISA there plus the deviation
+G_MAP_LATITUDE = _search.slot('G_MAP_LATITUDE')  # rad, plane only: the map's origin
+G_MAP_LONGITUDE = _search.slot('G_MAP_LONGITUDE')  # rad, plane only: the map's origin
+G_MAP_RADIUS = _search.slot('G_MAP_RADIUS')  # m, plane only: R + h
+SEARCH_GEOMETRY_LAYOUT = _search.layout
+G_SIZE = SEARCH_GEOMETRY_LAYOUT.close()
+
 #: Every layout of the kernels' arrays, by name.
 LAYOUTS = {layout.name: layout for layout in (
-    STATE_LAYOUT, LEG_LAYOUT, PARAMETER_LAYOUT, GEODESIC_LAYOUT, HISTORY_LAYOUT, AUX_LAYOUT)}
+    STATE_LAYOUT, LEG_LAYOUT, PARAMETER_LAYOUT, GEODESIC_LAYOUT, HISTORY_LAYOUT, AUX_LAYOUT,
+    SEARCH_GEOMETRY_LAYOUT)}
 
 
 def describe(p: Sequence[float]) -> str:

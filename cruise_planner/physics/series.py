@@ -29,35 +29,37 @@ from numba import njit
 import numpy as np
 
 SERIES_SIZE = len(TRAJECTORY_FIELDS)
-# Rows of the series array (positions in TRAJECTORY_FIELDS; a test keeps them in step).
-S_TIME = 0
-S_LATITUDE = 1
-S_LONGITUDE = 2
-S_ALTITUDE = 3
-S_EAST = 4
-S_NORTH = 5
-S_AIRSPEED = 6
-S_GROUND_SPEED = 7
-S_MACH = 8
-S_GAMMA = 9
-S_COURSE = 10
-S_HEADING = 11
-S_BANK = 12
-S_ALPHA = 13
-S_ELEVATOR = 14
-S_CL = 15
-S_CD = 16
-S_THRUST = 17
-S_THRUST_AVAILABLE = 18
-S_FUEL_FLOW = 19
-S_MASS = 20
-S_DISTANCE = 21
-S_CROSS_TRACK = 22
-S_TO_GO = 23
-S_WIND_EAST = 24
-S_WIND_NORTH = 25
-S_TEMPERATURE = 26
-S_TRUE_AIRSPEED = 27
+# Rows of the series array: each the position of its name in TRAJECTORY_FIELDS, so that the
+# kernel's rows and the published fields cannot drift apart.
+_ROW = {name: index for index, name in enumerate(TRAJECTORY_FIELDS)}
+S_TIME = _ROW['time_s']
+S_LATITUDE = _ROW['latitude_deg']
+S_LONGITUDE = _ROW['longitude_deg']
+S_ALTITUDE = _ROW['altitude_m']
+S_EAST = _ROW['east_m']
+S_NORTH = _ROW['north_m']
+S_AIRSPEED = _ROW['airspeed_mps']
+S_GROUND_SPEED = _ROW['ground_speed_mps']
+S_MACH = _ROW['mach']
+S_GAMMA = _ROW['flight_path_angle_rad']
+S_COURSE = _ROW['course_rad']
+S_HEADING = _ROW['heading_rad']
+S_BANK = _ROW['bank_angle_rad']
+S_ALPHA = _ROW['angle_of_attack_rad']
+S_ELEVATOR = _ROW['elevator_rad']
+S_CL = _ROW['lift_coefficient']
+S_CD = _ROW['drag_coefficient']
+S_THRUST = _ROW['thrust_n']
+S_THRUST_AVAILABLE = _ROW['thrust_available_n']
+S_FUEL_FLOW = _ROW['fuel_flow_kgps']
+S_MASS = _ROW['mass_kg']
+S_DISTANCE = _ROW['distance_m']
+S_CROSS_TRACK = _ROW['cross_track_m']
+S_TO_GO = _ROW['distance_to_go_m']
+S_WIND_EAST = _ROW['wind_east_mps']
+S_WIND_NORTH = _ROW['wind_north_mps']
+S_TEMPERATURE = _ROW['temperature_k']
+S_TRUE_AIRSPEED = _ROW['true_airspeed_mps']
 
 #: The Summary fields :func:`summary_figures` computes, in the order of its output.
 SUMMARY_FIGURES = (
@@ -67,22 +69,24 @@ SUMMARY_FIGURES = (
     'mean_drag_coefficient', 'mean_airspeed_mps', 'mean_ground_speed_mps',
     'mean_wind_component_mps', 'max_thrust_fraction')
 FIGURE_COUNT = len(SUMMARY_FIGURES)
-F_FLIGHT_TIME = 0
-F_FUEL_BURNED = 1
-F_GROUND_DISTANCE = 2
-F_ARRIVAL_LATITUDE = 3
-F_ARRIVAL_LONGITUDE = 4
-F_ARRIVAL_ALTITUDE = 5
-F_ARRIVAL_MISS = 6
-F_MAX_CROSS_TRACK = 7
-F_MEAN_BANK = 8
-F_MAX_BANK = 9
-F_MEAN_CL = 10
-F_MEAN_CD = 11
-F_MEAN_AIRSPEED = 12
-F_MEAN_GROUND_SPEED = 13
-F_MEAN_WIND = 14
-F_MAX_THRUST_FRACTION = 15
+# Positions in the figures array, by their Summary field (as the rows above).
+_FIGURE = {name: index for index, name in enumerate(SUMMARY_FIGURES)}
+F_FLIGHT_TIME = _FIGURE['flight_time_s']
+F_FUEL_BURNED = _FIGURE['fuel_burned_kg']
+F_GROUND_DISTANCE = _FIGURE['ground_distance_m']
+F_ARRIVAL_LATITUDE = _FIGURE['arrival_latitude_deg']
+F_ARRIVAL_LONGITUDE = _FIGURE['arrival_longitude_deg']
+F_ARRIVAL_ALTITUDE = _FIGURE['arrival_altitude_m']
+F_ARRIVAL_MISS = _FIGURE['arrival_miss_m']
+F_MAX_CROSS_TRACK = _FIGURE['max_abs_cross_track_m']
+F_MEAN_BANK = _FIGURE['mean_bank_angle_rad']
+F_MAX_BANK = _FIGURE['max_abs_bank_angle_rad']
+F_MEAN_CL = _FIGURE['mean_lift_coefficient']
+F_MEAN_CD = _FIGURE['mean_drag_coefficient']
+F_MEAN_AIRSPEED = _FIGURE['mean_airspeed_mps']
+F_MEAN_GROUND_SPEED = _FIGURE['mean_ground_speed_mps']
+F_MEAN_WIND = _FIGURE['mean_wind_component_mps']
+F_MAX_THRUST_FRACTION = _FIGURE['max_thrust_fraction']
 
 #: Positions in the ``ends_rad`` argument: the route's origin and destination, rad.
 END_ORIGIN_LATITUDE = 0

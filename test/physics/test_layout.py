@@ -72,9 +72,9 @@ def test_a_block_past_the_end_and_a_name_declared_twice_are_caught(tmp_path):
 
 _FAMILIES = {'P_': layout.PARAMETER_LAYOUT, 'LEG_': layout.LEG_LAYOUT,
              'AUX_': layout.AUX_LAYOUT, 'GEODESIC_': layout.GEODESIC_LAYOUT,
-             'HISTORY_': layout.HISTORY_LAYOUT}
+             'HISTORY_': layout.HISTORY_LAYOUT, 'G_': layout.SEARCH_GEOMETRY_LAYOUT}
 _SIZES = {'PARAMETER_SIZE', 'LEG_ROW', 'LEG_LAYOUT', 'AUX_SIZE', 'AUX_LAYOUT', 'GEODESIC_ROW',
-          'GEODESIC_LAYOUT', 'HISTORY_COLUMNS', 'HISTORY_LAYOUT', 'PARAMETER_LAYOUT'}
+          'GEODESIC_LAYOUT', 'HISTORY_COLUMNS', 'HISTORY_LAYOUT', 'PARAMETER_LAYOUT', 'G_SIZE'}
 
 
 def test_every_index_name_is_a_declared_slot_of_its_layout():

@@ -14,7 +14,7 @@ from typing import Tuple
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.field_interpolation import covers
-from cruise_planner.physics.route_search.geometry import G_PRESSURE
+from cruise_planner.physics.layout import G_PRESSURE
 from numba import njit
 import numpy as np
 

@@ -12,7 +12,7 @@ plane: x east and y north in the origin's equirectangular map of the field, lat 
 y / (R + h), lon = lon0 + x / ((R + h) cos lat0), tracks straight between nodes.
 
 The kernels get the geometry as one float64 vector, ``geometry`` (:func:`geometry_vector`),
-indexed by the ``G_*`` constants below.
+indexed by the ``G_*`` constants of ``physics.layout`` (its search-geometry layout).
 """
 
 import math
@@ -20,22 +20,19 @@ import math
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.earth_models import model_of
+from cruise_planner.physics.layout import G_CURVED
+from cruise_planner.physics.layout import G_FLATTENING
+from cruise_planner.physics.layout import G_HEIGHT
+from cruise_planner.physics.layout import G_ISA_TEMPERATURE
+from cruise_planner.physics.layout import G_MAP_LATITUDE
+from cruise_planner.physics.layout import G_MAP_LONGITUDE
+from cruise_planner.physics.layout import G_MAP_RADIUS
+from cruise_planner.physics.layout import G_PRESSURE
+from cruise_planner.physics.layout import G_SEMI_MAJOR
+from cruise_planner.physics.layout import G_SIZE
 from geographiclib.geodesic import Geodesic
 from numba import njit
 import numpy as np
-
-# --- the geometry vector of the kernels (index constants, one per entry) ------------------
-G_CURVED = 0           # 1.0: n-vector arcs on the ellipsoid (sphere: flattening 0); 0.0: plane
-G_SEMI_MAJOR = 1       # m, the model's radius (the semi-major axis on the ellipsoid)
-G_FLATTENING = 2       # the ellipsoid's flattening (0.0 on the sphere and the plane)
-G_HEIGHT = 3           # m, cruise altitude
-G_PRESSURE = 4         # Pa, ISA pressure of the cruise altitude (the field's level)
-G_ISA_TEMPERATURE = 5  # K, ISA temperature there plus the request's deviation
-G_MAP_LATITUDE = 6     # rad, plane only: the map's origin
-G_MAP_LONGITUDE = 7    # rad, plane only: the map's origin
-G_MAP_RADIUS = 8       # m, plane only: R + h
-G_SIZE = 9             # the vector's length
-# --- end of the geometry vector -----------------------------------------------------------
 
 
 def geometry_vector(params: np.ndarray, origin_deg) -> np.ndarray:

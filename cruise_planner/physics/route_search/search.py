@@ -28,6 +28,8 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.field_interpolation import level_table
+from cruise_planner.physics.layout import G_PRESSURE
+from cruise_planner.physics.layout import G_SEMI_MAJOR
 from cruise_planner.physics.request import SEARCH_OBJECTIVES
 from cruise_planner.physics.route_search.cost import edge_parts
 from cruise_planner.physics.route_search.cost import field_cell_m
@@ -36,8 +38,6 @@ from cruise_planner.physics.route_search.coverage import check_coverage
 from cruise_planner.physics.route_search.coverage import corridor_rows
 from cruise_planner.physics.route_search.geometry import bounds_m
 from cruise_planner.physics.route_search.geometry import corridor_nodes
-from cruise_planner.physics.route_search.geometry import G_PRESSURE
-from cruise_planner.physics.route_search.geometry import G_SEMI_MAJOR
 from cruise_planner.physics.route_search.geometry import geometry_vector
 from cruise_planner.physics.route_search.geometry import latitudes_longitudes
 from cruise_planner.physics.route_search.geometry import Reference
