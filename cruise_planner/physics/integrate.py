@@ -276,6 +276,15 @@ def _with_leg(y, leg):
     return full
 
 
+def _solver_event(distance, terminal, direction):
+    """Return a solve_ivp event function of a route distance kernel (the leg held fixed)."""
+    def event(t, y, p, tables, leg):
+        return distance(_with_leg(y, leg), p, tables)
+    event.terminal = terminal
+    event.direction = direction
+    return event
+
+
 def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_samples,
                        rtol=1e-10, atol=ADAPTIVE_ATOL, progress=None):
     """
@@ -292,24 +301,12 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
 
     last_leg = max(0, int(params[L.P_LEG_COUNT]) - 1)
 
-    def arrival(t, y, p, tables, leg):
-        return distance_to_go_m(_with_leg(y, leg), p, tables)
-    arrival.terminal = True
-    arrival.direction = -1.0
-
-    def switch(t, y, p, tables, leg):
-        return distance_to_switch_m(_with_leg(y, leg), p, tables)
-    switch.terminal = True
-    switch.direction = -1.0
-
-    def arc_end(t, y, p, tables, leg):
-        return distance_to_arc_end_m(_with_leg(y, leg), p, tables)
-    arc_end.terminal = True
-    arc_end.direction = -1.0
-
-    def passage(t, y, p, tables, leg):
-        return passage_rate_m(_with_leg(y, leg), p, tables)
-    passage.direction = 1.0
+    # solve_ivp's events: the route's distances to go, crossing zero downwards (terminal),
+    # and the passage rate, crossing zero upwards at the closest approach (recorded only).
+    arrival = _solver_event(distance_to_go_m, terminal=True, direction=-1.0)
+    switch = _solver_event(distance_to_switch_m, terminal=True, direction=-1.0)
+    arc_end = _solver_event(distance_to_arc_end_m, terminal=True, direction=-1.0)
+    passage = _solver_event(passage_rate_m, terminal=False, direction=1.0)
 
     calls = [0]
 
