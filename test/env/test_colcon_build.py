@@ -34,7 +34,12 @@ def copy_sources(destination):
             shutil.copy2(source, destination / name)
 
 
-@pytest.mark.timeout(300)
+# 30-45 s on an idle 2-core machine; 280 s did not suffice beside a full test run and two
+# other CPU-heavy jobs (load average 6): a generous bound, which a finished build ends early.
+COLCON_BUILD_TIMEOUT_S = 900
+
+
+@pytest.mark.timeout(COLCON_BUILD_TIMEOUT_S + 120)
 def test_colcon_builds_both_packages(tmp_path):
     workspace = tmp_path / 'ws'
     workspace.mkdir()
@@ -57,7 +62,7 @@ def test_colcon_builds_both_packages(tmp_path):
     ]
     result = subprocess.run(command, cwd=workspace, env=env, stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            timeout=280)
+                            timeout=COLCON_BUILD_TIMEOUT_S)
     logs = '\n'.join(p.read_text(errors='replace')[-3000:]
                      for p in sorted((workspace / 'log').glob('latest_build/*/std*.log')))
     assert result.returncode == 0, f'colcon failed:\n{result.stdout[-4000:]}\n{logs}'
