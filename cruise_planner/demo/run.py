@@ -22,10 +22,8 @@ from cruise_planner import interface
 from cruise_planner.demo import DemoError
 from cruise_planner.demo.cases import CASES, WEATHER_ID
 from cruise_planner.demo.progress import Progress, say
-from cruise_planner.nodes.processes import ProcessExited, wait_until
+from cruise_planner.nodes.processes import ProcessExited, STARTUP_TIMEOUT_S, wait_until
 
-#: Time for the nodes to come up: a fresh clone compiles the numba kernels first.
-STARTUP_TIMEOUT_S = 90.0
 CALL_TIMEOUT_S = 120.0
 RECORD_TIMEOUT_S = 30.0
 STOP_TIMEOUT_S = 20.0
