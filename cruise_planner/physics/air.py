@@ -20,6 +20,7 @@ how fast the air changes along the flight through a field, for the guidance's fe
 """
 
 import math
+from typing import Optional, TYPE_CHECKING
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import GAS_CONSTANT_JPKGK
@@ -35,6 +36,10 @@ from cruise_planner.physics.field_interpolation import covers
 from cruise_planner.physics.field_interpolation import weather_and_rates_at
 from numba import njit
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.forecast_field import WeatherField
+    from cruise_planner.physics.request import RouteRequest
 
 
 @njit(cache=True, error_model='numpy')
@@ -118,14 +123,16 @@ def first_uncovered_sample(states, p, tables):
     return -1
 
 
-def departure_time_s(request, weather=None):
+def departure_time_s(request: 'RouteRequest',
+                     weather: Optional['WeatherField'] = None) -> Optional[float]:
     """Return the departure (s since the Unix epoch): the request's, else the field's first."""
     if request.departure_unix_time_s is not None:
         return float(request.departure_unix_time_s)
     return weather.first_unix_time_s if weather is not None else None
 
 
-def air_parameters(p, request, weather=None):
+def air_parameters(p: np.ndarray, request: 'RouteRequest',
+                   weather: Optional['WeatherField'] = None) -> np.ndarray:
     """Fill the air block of p (constant wind, ISA deviation, weather); the field's table."""
     p[L.P_WIND_EAST] = request.wind_east_mps
     p[L.P_WIND_NORTH] = request.wind_north_mps
@@ -136,7 +143,8 @@ def air_parameters(p, request, weather=None):
     return weather.write_parameters(p, departure_time_s(request, weather))
 
 
-def air_at_start(request, weather=None):
+def air_at_start(request: 'RouteRequest', weather: Optional['WeatherField'] = None
+                 ) -> tuple[float, float, float, float, float, float]:
     """Return :func:`air_at` at the origin, the cruise altitude and the departure time."""
     p = np.zeros(L.PARAMETER_SIZE)
     tables = L.kernel_tables(field_table=air_parameters(p, request, weather))

@@ -48,7 +48,7 @@ class SeedPerformance:
     tsfc_kgpns: float
 
     @property
-    def induced_drag_factor(self):
+    def induced_drag_factor(self) -> float:
         """Return K = 1 / (pi A e) of the drag polar."""
         return induced_drag_factor(self.aspect_ratio, self.oswald_efficiency)
 

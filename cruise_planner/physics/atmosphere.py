@@ -71,7 +71,7 @@ def isa_state(altitude_m):
     return temperature_k, pressure_pa, density_kgpm3, sound_speed_mps
 
 
-def isa(altitude_m):
+def isa(altitude_m: float) -> dict[str, float]:
     """
     ISA at a geometric altitude in [0, 20000] m, as a dict with units in the keys.
 

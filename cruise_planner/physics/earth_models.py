@@ -28,6 +28,7 @@ from cruise_planner.physics.earth import EARTH_RATE_RADPS
 from cruise_planner.physics.earth import WGS84_EARTH_RATE_RADPS
 from cruise_planner.physics.earth import WGS84_FLATTENING
 from cruise_planner.physics.earth import WGS84_SEMI_MAJOR_AXIS_M
+import numpy as np
 
 
 @dataclass(frozen=True)
@@ -89,6 +90,6 @@ def earth_model(name: str) -> EarthModel:
     return EARTH_MODELS[name]
 
 
-def model_of(params) -> EarthModel:
+def model_of(params: np.ndarray) -> EarthModel:
     """Return the model of a kernel parameter vector ``p`` (its ``P_MODEL``)."""
     return MODELS_BY_INDEX[int(params[L.P_MODEL])]

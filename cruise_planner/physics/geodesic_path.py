@@ -50,8 +50,9 @@ NODE_SPACING_M = 200000.0
 _NODE_MASK = Geodesic.LATITUDE | Geodesic.LONGITUDE | Geodesic.AZIMUTH
 
 
-def geodesic_table(lat1_deg, lon1_deg, lat2_deg, lon2_deg, semi_major_m, flattening,
-                   max_spacing_m=NODE_SPACING_M):
+def geodesic_table(lat1_deg: float, lon1_deg: float, lat2_deg: float, lon2_deg: float,
+                   semi_major_m: float, flattening: float, max_spacing_m: float = NODE_SPACING_M
+                   ) -> tuple[np.ndarray, float, float, float]:
     """
     Sample the geodesic 1 -> 2 of the ellipsoid (a, f) into the kernel's table.
 
@@ -119,7 +120,8 @@ def _segment_rows(nodes_rad, spacing_m, semi_major_m, flattening):
     return table
 
 
-def course_at_height_rad(azimuth_rad, latitude_rad, height_m, semi_major_m, flattening):
+def course_at_height_rad(azimuth_rad: float, latitude_rad: float, height_m: float,
+                         semi_major_m: float, flattening: float) -> float:
     """
     Return the course (rad) at height h whose foot point moves at the azimuth given.
 

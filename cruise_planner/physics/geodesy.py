@@ -9,6 +9,7 @@ Earth-fixed frame) avoid the singularities of the spherical-trigonometry formula
 """
 
 import math
+from typing import Union
 
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from geographiclib.geodesic import Geodesic
@@ -16,11 +17,14 @@ from numba import njit
 from numba import vectorize
 import numpy as np
 
+# A scalar or an array of them (the functions below take either, like numpy's ufuncs).
+Floats = Union[float, np.ndarray]
+
 _F4 = ['float64(float64, float64, float64, float64)']
 _F6 = ['float64(float64, float64, float64, float64, float64, float64)']
 
 
-def unit_vector(latitude_rad, longitude_rad):
+def unit_vector(latitude_rad: Floats, longitude_rad: Floats) -> np.ndarray:
     """Return the Earth-fixed unit position vector(s), shape (..., 3)."""
     cl = np.cos(latitude_rad)
     if np.ndim(latitude_rad) == 0 and np.ndim(longitude_rad) == 0:
@@ -30,7 +34,7 @@ def unit_vector(latitude_rad, longitude_rad):
                      np.sin(latitude_rad)], axis=-1)
 
 
-def cross3(a, b):
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Cross product of two 3-vectors (faster than numpy.cross for single vectors)."""
     return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
                      a[0] * b[1] - a[1] * b[0]])
@@ -52,7 +56,8 @@ def central_angle_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     return math.atan2(across, s1 * s2 + c1 * c2 * cd)
 
 
-def great_circle_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=EARTH_RADIUS_M):
+def great_circle_distance_m(lat1_deg: Floats, lon1_deg: Floats, lat2_deg: Floats,
+                            lon2_deg: Floats, radius_m: float = EARTH_RADIUS_M) -> Floats:
     """Great-circle distance on the sphere (m)."""
     return radius_m * central_angle_rad(np.radians(lat1_deg), np.radians(lon1_deg),
                                         np.radians(lat2_deg), np.radians(lon2_deg))
@@ -100,15 +105,17 @@ def along_track_rad(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     return math.atan2(u_t, u_o)
 
 
-def cross_and_along_track_m(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad,
-                            radius_m=EARTH_RADIUS_M):
+def cross_and_along_track_m(lat_rad: Floats, lon_rad: Floats, lat1_rad: float, lon1_rad: float,
+                            lat2_rad: float, lon2_rad: float,
+                            radius_m: float = EARTH_RADIUS_M) -> tuple[Floats, Floats]:
     """Return cross-track (m, + right of the direction 1 -> 2) and along-track (m) distances."""
     ends = (lat1_rad, lon1_rad, lat2_rad, lon2_rad)
     return (radius_m * cross_track_rad(lat_rad, lon_rad, *ends),
             radius_m * along_track_rad(lat_rad, lon_rad, *ends))
 
 
-def azimuthal_equidistant_m(lat_rad, lon_rad, lat0_rad, lon0_rad, radius_m=EARTH_RADIUS_M):
+def azimuthal_equidistant_m(lat_rad: Floats, lon_rad: Floats, lat0_rad: float, lon0_rad: float,
+                            radius_m: float = EARTH_RADIUS_M) -> tuple[Floats, Floats]:
     """
     East and north (m) of points in the azimuthal equidistant projection about point 0.
 
@@ -119,7 +126,8 @@ def azimuthal_equidistant_m(lat_rad, lon_rad, lat0_rad, lon0_rad, radius_m=EARTH
     return distance * np.sin(azimuth), distance * np.cos(azimuth)
 
 
-def great_circle_points(lat1_rad, lon1_rad, lat2_rad, lon2_rad, count):
+def great_circle_points(lat1_rad: float, lon1_rad: float, lat2_rad: float, lon2_rad: float,
+                        count: int) -> tuple[np.ndarray, np.ndarray]:
     """Latitudes and longitudes (rad) of count points evenly spaced on the segment 1 -> 2."""
     origin = unit_vector(lat1_rad, lon1_rad)
     destination = unit_vector(lat2_rad, lon2_rad)
@@ -132,7 +140,8 @@ def great_circle_points(lat1_rad, lon1_rad, lat2_rad, lon2_rad, count):
     return np.arcsin(np.clip(points[:, 2], -1.0, 1.0)), np.arctan2(points[:, 1], points[:, 0])
 
 
-def highest_latitude_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
+def highest_latitude_rad(lat1_rad: float, lon1_rad: float, lat2_rad: float,
+                         lon2_rad: float) -> float:
     """
     Return the largest |latitude| (rad) on the great-circle segment 1 -> 2.
 
@@ -149,7 +158,8 @@ def highest_latitude_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     return ends
 
 
-def orthodrome_latitude_rad(lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
+def orthodrome_latitude_rad(lon_rad: Floats, lat1_rad: float, lon1_rad: float, lat2_rad: float,
+                            lon2_rad: float) -> Floats:
     """
     Latitude of the orthodrome at a longitude, seed eq. 3.9/3.10 (both branches).
 
@@ -169,13 +179,15 @@ def orthodrome_latitude_rad(lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
     return np.arctan(math.tan(lat1_rad) * np.sin(lon_rad - lon1_rad + beta) / math.sin(beta))
 
 
-def wgs84_geodesic_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg):
+def wgs84_geodesic_distance_m(lat1_deg: float, lon1_deg: float, lat2_deg: float,
+                              lon2_deg: float) -> float:
     """Geodesic distance on the WGS-84 ellipsoid (m), geographiclib (Karney 2013)."""
     return Geodesic.WGS84.Inverse(lat1_deg, lon1_deg, lat2_deg, lon2_deg,
                                   Geodesic.DISTANCE)['s12']
 
 
-def wgs84_geodesic_points_deg(lat1_deg, lon1_deg, lat2_deg, lon2_deg, count):
+def wgs84_geodesic_points_deg(lat1_deg: float, lon1_deg: float, lat2_deg: float, lon2_deg: float,
+                              count: int) -> tuple[np.ndarray, np.ndarray]:
     """Latitudes and longitudes (deg) of count points evenly spaced on the WGS-84 geodesic."""
     line = Geodesic.WGS84.InverseLine(lat1_deg, lon1_deg, lat2_deg, lon2_deg,
                                       Geodesic.LATITUDE | Geodesic.LONGITUDE

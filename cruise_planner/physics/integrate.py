@@ -28,6 +28,7 @@ the cache (``make clean``) or a stale ``rk4_advance`` keeps running the old righ
 """
 
 import math
+from typing import Callable, Optional
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
@@ -207,8 +208,14 @@ def _steps_per_sample(sample_interval_s, max_step_s):
     return max(1, int(np.ceil(sample_interval_s / max_step_s - 1e-9)))
 
 
-def integrate_rk4(y0, params, tables, sample_interval_s, max_step_s, max_samples,
-                  progress=None, chunk_samples=None):
+# ``progress(sim_time_s, state)``: False cancels the integration.
+Progress = Callable[[float, np.ndarray], bool]
+
+
+def integrate_rk4(y0: np.ndarray, params: np.ndarray, tables: L.KernelTables,
+                  sample_interval_s: float, max_step_s: float, max_samples: int,
+                  progress: Optional[Progress] = None, chunk_samples: Optional[int] = None
+                  ) -> tuple[np.ndarray, np.ndarray, int]:
     """
     Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
 
@@ -271,8 +278,11 @@ def _with_leg(y, leg):
     return full
 
 
-def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_samples,
-                       rtol=1e-10, atol=ADAPTIVE_ATOL, progress=None):
+def integrate_adaptive(y0: np.ndarray, params: np.ndarray, tables: L.KernelTables,
+                       sample_interval_s: float, max_time_s: float, max_samples: int,
+                       rtol: float = 1e-10, atol: float = ADAPTIVE_ATOL,
+                       progress: Optional[Progress] = None
+                       ) -> tuple[np.ndarray, np.ndarray, int]:
     """
     Integrate with scipy's DOP853 to the arrival event; resample at the sample interval.
 
@@ -287,28 +297,34 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
 
     last_leg = max(0, int(params[L.P_LEG_COUNT]) - 1)
 
-    def arrival(t, y, p, tables, leg):
+    # solve_ivp's events: functions with the attributes terminal and direction.
+    def arrival(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+                leg: float) -> float:
         return distance_to_go_m(_with_leg(y, leg), p, tables)
-    arrival.terminal = True
-    arrival.direction = -1.0
+    arrival.terminal = True  # type: ignore[attr-defined]
+    arrival.direction = -1.0  # type: ignore[attr-defined]
 
-    def switch(t, y, p, tables, leg):
+    def switch(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+               leg: float) -> float:
         return distance_to_switch_m(_with_leg(y, leg), p, tables)
-    switch.terminal = True
-    switch.direction = -1.0
+    switch.terminal = True  # type: ignore[attr-defined]
+    switch.direction = -1.0  # type: ignore[attr-defined]
 
-    def arc_end(t, y, p, tables, leg):
+    def arc_end(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+                leg: float) -> float:
         return distance_to_arc_end_m(_with_leg(y, leg), p, tables)
-    arc_end.terminal = True
-    arc_end.direction = -1.0
+    arc_end.terminal = True  # type: ignore[attr-defined]
+    arc_end.direction = -1.0  # type: ignore[attr-defined]
 
-    def passage(t, y, p, tables, leg):
+    def passage(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+                leg: float) -> float:
         return passage_rate_m(_with_leg(y, leg), p, tables)
-    passage.direction = 1.0
+    passage.direction = 1.0  # type: ignore[attr-defined]
 
     calls = [0]
 
-    def rhs(t, y, p, tables, leg):
+    def rhs(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+            leg: float) -> np.ndarray:
         calls[0] += 1
         if progress is not None and calls[0] % 500 == 0 and not progress(
                 t, _with_leg(y, leg)):

@@ -31,7 +31,7 @@ them in as literals). ``describe(p)`` prints a parameter vector by name.
 """
 
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -387,7 +387,12 @@ EMPTY_FIELD_TABLE.flags.writeable = False
 NO_TABLES = (EMPTY_PLAN_TABLE, EMPTY_FIELD_TABLE)
 
 
-def kernel_tables(plan_table=None, field_table=None):
+# The ``tables`` pair every kernel takes: the plan's own table and the shared weather field.
+KernelTables = Tuple[np.ndarray, np.ndarray]
+
+
+def kernel_tables(plan_table: Optional[np.ndarray] = None,
+                  field_table: Optional[np.ndarray] = None) -> KernelTables:
     """Return the ``tables`` pair of a plan: its own table and the shared field (or none)."""
     return (EMPTY_PLAN_TABLE if plan_table is None else plan_table,
             EMPTY_FIELD_TABLE if field_table is None else field_table)

@@ -17,13 +17,16 @@ the fuel burned, exactly.
 from dataclasses import dataclass
 from dataclasses import fields
 import math
-from typing import List
+from typing import List, Optional, Sequence, Tuple, TYPE_CHECKING
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.physics.errors import Infeasible
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.route import ModelLeg
 
 
 @dataclass(frozen=True)
@@ -69,7 +72,9 @@ class NavLogEntry:
         return {key: data[key] for key in self.KEYS}
 
     @classmethod
-    def from_dict(cls, data: dict, positions=None) -> 'NavLogEntry':
+    def from_dict(cls, data: dict,
+                  positions: Optional[Tuple[Tuple[float, float], Tuple[float, float]]] = None
+                  ) -> 'NavLogEntry':
         """Inverse of as_dict; ``positions`` ((lat, lon) of from and to) or NaN."""
         (lat1, lon1), (lat2, lon2) = positions or ((math.nan, math.nan), (math.nan, math.nan))
         values = {key: data[key] for key in cls.KEYS if key not in (
@@ -131,8 +136,9 @@ def _integrals(times, values, at_s):
     return cumulative[index] + 0.5 * (at_s - times[index]) * (values[index] + at_values)
 
 
-def navigation_log(model: str, legs, times, states, wind_along_mps,
-                   arrays) -> List[NavLogEntry]:
+def navigation_log(model: str, legs: Sequence['ModelLeg'], times: np.ndarray,
+                   states: np.ndarray, wind_along_mps: np.ndarray,
+                   arrays: Tuple[np.ndarray, L.KernelTables]) -> List[NavLogEntry]:
     """
     Return one NavLogEntry per leg of a flown route.
 

@@ -57,7 +57,8 @@ def critical_mach(lift_coefficient, mach_base, mach_slope):
     return mach_base - mach_slope * lift_coefficient
 
 
-def critical_mach_terms(sweep_rad, thickness_to_chord, kappa):
+def critical_mach_terms(sweep_rad: float, thickness_to_chord: float,
+                        kappa: float) -> tuple[float, float]:
     """Return (base, slope) of Mcrit = base - slope CL for a wing sweep and t/c (drag.py)."""
     cos_sweep = math.cos(sweep_rad)
     return (kappa / cos_sweep - thickness_to_chord / cos_sweep ** 2 - 0.108,

@@ -30,6 +30,7 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.propulsion import fuel_flow_kgps
 from cruise_planner.physics.propulsion import thrust_available_n
 from numba import njit
+import numpy as np
 
 
 @njit(cache=True, error_model='numpy')
@@ -81,7 +82,7 @@ def _pressure_at_pressure_altitude_pa(pressure_altitude_m):
     return isa_state(geometric_altitude_m(pressure_altitude_m))[1]
 
 
-def pack_aircraft(p, aircraft: Aircraft):
+def pack_aircraft(p: np.ndarray, aircraft: Aircraft) -> np.ndarray:
     """Write the aircraft block (20-59) of a parameter vector ``p`` for an Aircraft; return p."""
     p[L.P_AREA] = aircraft.reference_area_m2
     data = aircraft.performance

@@ -220,7 +220,7 @@ def _plan_optimized(request, aircraft, settings, weather, progress, replays):
             (request.destination_latitude_deg, request.destination_longitude_deg))
     to_go_m = route_distances_m(direct)[0]
 
-    def searching(phase, fraction):
+    def searching(phase: str, fraction: float) -> bool:
         # The graph search is the first half of the stage, the refinement the second.
         done = 0.5 * fraction if phase == 'search' else 0.5 + 0.5 * fraction
         return True if progress is None else progress(SEARCH_STAGE, done, 0.0, to_go_m)
@@ -235,7 +235,8 @@ def _plan_optimized(request, aircraft, settings, weather, progress, replays):
     result = plan(replace(direct, waypoints=waypoints), aircraft, settings, weather, progress,
                   replays)
 
-    def comparing(model, fraction, sim_time_s, distance_to_go_m):
+    def comparing(model: str, fraction: float, sim_time_s: float,
+                  distance_to_go_m: float) -> bool:
         return progress(COMPARISON_STAGE, fraction, sim_time_s, distance_to_go_m)
     great = plan(replace(direct, earth_models=(compared,)), aircraft, settings, weather,
                  None if progress is None else comparing, replays=False).models[0].summary
@@ -254,7 +255,7 @@ def _plan_optimized(request, aircraft, settings, weather, progress, replays):
 
 
 def _model_progress(progress, model, route_length_m):
-    def callback(sim_time_s, state):
+    def callback(sim_time_s: float, state: np.ndarray) -> bool:
         flown = min(1.0, max(0.0, state[L.DISTANCE] / route_length_m))
         to_go = max(0.0, route_length_m - state[L.DISTANCE])
         return progress(model, flown, float(sim_time_s), to_go)

@@ -63,12 +63,12 @@ class Trajectory:
         """Return the number of samples."""
         return int(self.time_s.size)
 
-    def as_dict(self):
+    def as_dict(self) -> dict:
         """Return a mapping of series name to list of floats (JSON-ready)."""
         return {name: getattr(self, name).tolist() for name in TRAJECTORY_FIELDS}
 
     @classmethod
-    def from_dict(cls, data):
+    def from_dict(cls, data: dict) -> 'Trajectory':
         """Inverse of as_dict (e.g. from ``cruise-planner plan --json`` output)."""
         return cls(**{name: np.asarray(data[name], dtype=float) for name in TRAJECTORY_FIELDS})
 
@@ -112,7 +112,7 @@ class Summary:
     step_count: int
     compute_time_s: float
 
-    def as_dict(self):
+    def as_dict(self) -> dict:
         """JSON-ready mapping, with the bank angles also in degrees."""
         # Plain values only: no deep copy (dataclasses.asdict) needed; a batch makes many.
         data = {f.name: getattr(self, f.name) for f in fields(self)}
@@ -121,7 +121,7 @@ class Summary:
         return data
 
     @classmethod
-    def from_dict(cls, data):
+    def from_dict(cls, data: dict) -> 'Summary':
         """Inverse of as_dict."""
         return cls(**{f.name: data[f.name] for f in fields(cls)})
 
@@ -148,7 +148,7 @@ class Comparison:
     max_track_separation_m: float
     max_bank_difference_rad: float
 
-    def as_dict(self):
+    def as_dict(self) -> dict:
         """JSON-ready mapping."""
         return asdict(self)
 
@@ -177,7 +177,7 @@ class Replay:
     #: Series of the replayed trajectory in the JSON form (``as_dict``'s ``track``).
     TRACK_FIELDS = ('time_s', 'latitude_deg', 'longitude_deg', 'cross_track_m')
 
-    def as_dict(self):
+    def as_dict(self) -> dict:
         """JSON-ready mapping: the figures and the replayed track's main series."""
         data = {name: getattr(self, name) for name in (
             'miss_m', 'max_deviation_m', 'end_cross_track_m', 'end_along_track_to_go_m',
@@ -217,7 +217,7 @@ class OptimizedRoute:
     corridor_half_width_m: float = 0.0
     search_time_s: float = 0.0
 
-    def as_dict(self):
+    def as_dict(self) -> dict:
         """
         JSON-ready mapping: ``waypoints`` as name / latitude_deg / longitude_deg objects.
 
@@ -230,7 +230,7 @@ class OptimizedRoute:
         return data
 
     @classmethod
-    def from_dict(cls, data) -> 'OptimizedRoute':
+    def from_dict(cls, data: dict) -> 'OptimizedRoute':
         """Return the OptimizedRoute of its :meth:`as_dict` mapping (null figures: NaN)."""
         values = {name: (math.nan if value is None else value) for name, value in data.items()
                   if name in cls.__dataclass_fields__}
@@ -260,14 +260,14 @@ class RoutePlan:
     unavailable_series: tuple = ()
     optimized: object = None
 
-    def model(self, name):
+    def model(self, name: str) -> ModelResult:
         """Return the ModelResult of an Earth model by name."""
         for result in self.models:
             if result.earth_model == name:
                 return result
         raise KeyError(name)
 
-    def replay(self, name):
+    def replay(self, name: str) -> Replay:
         """Return the Replay of a model's plan by the model's name."""
         for replay in self.replays:
             if replay.model == name:

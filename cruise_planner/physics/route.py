@@ -96,7 +96,7 @@ class ModelLeg:
     geodesic: Optional[np.ndarray] = None   # rotating_ellipsoid: the leg's geodesic table
 
 
-def route_points(request) -> List[RoutePoint]:
+def route_points(request: 'RouteRequest') -> List[RoutePoint]:
     """Return the origin, the waypoints and the destination of a RouteRequest, in order."""
     points = [RoutePoint(request.origin_name, request.origin_latitude_deg,
                          request.origin_longitude_deg, 'origin')]
@@ -117,7 +117,7 @@ def _waypoints(request):
     return [_Fields(w) if isinstance(w, dict) else w for w in request.waypoints]
 
 
-def leg_levels(request) -> List[Tuple[float, float]]:
+def leg_levels(request: 'RouteRequest') -> List[Tuple[float, float]]:
     """Return (altitude_m, mach) of every leg: the cruise level, changed at waypoints."""
     levels = [(request.cruise_altitude_m, request.mach)]
     for waypoint in _waypoints(request):
@@ -137,7 +137,7 @@ def turn_radius_m(ground_speed_mps: float, bank_rad: float) -> float:
     return ground_speed_mps ** 2 / (STANDARD_GRAVITY_MPS2 * math.tan(bank_rad))
 
 
-def turn_bank_rad(settings) -> float:
+def turn_bank_rad(settings: 'PlannerSettings') -> float:
     """Return the bank (rad) the fly-by turns are laid out for: the limit less the margin."""
     return math.radians(settings.bank_limit_deg - settings.turn_bank_margin_deg)
 
@@ -220,7 +220,7 @@ def _model_geometry(points, model, radius_m, flattening, altitude_m):
         yield row, float(row[L.LEG_LENGTH]), initial, final, table
 
 
-def model_legs(request, model: str, settings, radius_m: float,
+def model_legs(request: 'RouteRequest', model: str, settings: 'PlannerSettings', radius_m: float,
                flattening: float = 0.0) -> List[ModelLeg]:
     """
     Return the legs of a request in one Earth model's geometry, with their fly-by turns.
@@ -281,7 +281,7 @@ def request_legs(request: 'RouteRequest',
     return legs
 
 
-def pack_legs(p, legs: List[ModelLeg]) -> np.ndarray:
+def pack_legs(p: np.ndarray, legs: List[ModelLeg]) -> np.ndarray:
     """
     Write the leg table and the legs' geodesic tables; return ``tables`` and fill ``p``.
 

@@ -19,6 +19,7 @@ so a batch row equals the plan of the same flight.
 """
 
 import math
+from typing import TYPE_CHECKING
 
 from cruise_planner.physics import geodesy
 from cruise_planner.physics import layout as L
@@ -27,6 +28,9 @@ from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
 from numba import njit
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.request import RouteRequest
 
 SERIES_SIZE = len(TRAJECTORY_FIELDS)
 # Rows of the series array (positions in TRAJECTORY_FIELDS; a test keeps them in step).
@@ -92,7 +96,7 @@ END_DESTINATION_LONGITUDE = 3
 END_SIZE = 4
 
 
-def route_ends_rad(request):
+def route_ends_rad(request: 'RouteRequest') -> np.ndarray:
     """Return the ``ends_rad`` array of a request: origin and destination latitude, longitude."""
     return np.radians(np.array([request.origin_latitude_deg, request.origin_longitude_deg,
                                 request.destination_latitude_deg,

@@ -9,7 +9,7 @@ request's error (InvalidRequest naming ``weather_id``), told with the field's bo
 """
 
 import math
-from typing import Tuple
+from typing import Optional, Tuple, TYPE_CHECKING
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import InvalidRequest
@@ -17,6 +17,9 @@ from cruise_planner.physics.field_interpolation import covers
 from cruise_planner.physics.route_search.geometry import G_PRESSURE
 from numba import njit
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.forecast_field import WeatherField
 
 
 def corridor_rows(params: np.ndarray, field: np.ndarray, south_rad: float,
@@ -35,7 +38,7 @@ def corridor_rows(params: np.ndarray, field: np.ndarray, south_rad: float,
 
 
 def check_coverage(latitude: np.ndarray, longitude: np.ndarray, geometry: np.ndarray,
-                   params: np.ndarray, field: np.ndarray, weather,
+                   params: np.ndarray, field: np.ndarray, weather: Optional['WeatherField'],
                    half_width_m: float) -> None:
     """Raise InvalidRequest (weather_id) at the first corridor node the field does not cover."""
     index = _first_uncovered(latitude, longitude, geometry[G_PRESSURE], params, field)

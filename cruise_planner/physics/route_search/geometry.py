@@ -16,6 +16,7 @@ indexed by the ``G_*`` constants below.
 """
 
 import math
+from typing import Sequence
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import isa_state
@@ -38,7 +39,7 @@ G_SIZE = 9             # the vector's length
 # --- end of the geometry vector -----------------------------------------------------------
 
 
-def geometry_vector(params: np.ndarray, origin_deg) -> np.ndarray:
+def geometry_vector(params: np.ndarray, origin_deg: Sequence[float]) -> np.ndarray:
     """Return the geometry vector (``G_*``) of a plan's parameters and its origin (deg)."""
     earth = model_of(params)
     geometry = np.zeros(G_SIZE)
@@ -61,7 +62,8 @@ def geometry_vector(params: np.ndarray, origin_deg) -> np.ndarray:
 class Reference:
     """The reference path (geodesic, great circle or plane line) and frames at its stations."""
 
-    def __init__(self, geometry: np.ndarray, origin_deg, destination_deg):
+    def __init__(self, geometry: np.ndarray, origin_deg: Sequence[float],
+                 destination_deg: Sequence[float]) -> None:
         self.geometry = geometry
         if geometry[G_CURVED] == 0.0:
             radius = geometry[G_MAP_RADIUS]
@@ -78,7 +80,8 @@ class Reference:
             self.length_m = self.line.s13
             self.ends = np.radians([origin_deg, destination_deg])
 
-    def frames(self, stations: int):
+    def frames(self, stations: int
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """
         Return (station_m, bases, directions, scales) at ``stations`` even stations.
 

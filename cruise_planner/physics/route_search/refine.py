@@ -42,7 +42,7 @@ def refine(bases: np.ndarray, directions: np.ndarray, scales: np.ndarray, track:
     times = np.empty(len(track))
     masses = np.empty(len(track))
 
-    def cost(offsets):
+    def cost(offsets: np.ndarray) -> float:
         time_s, fuel_kg = track_cost(bases, directions, scales, offsets, parts, with_fuel,
                                      mass_kg, *air, times, masses)
         return fuel_kg if with_fuel else time_s

@@ -22,7 +22,7 @@ the track's stations, the search's and their middles.
 
 from dataclasses import dataclass
 import math
-from typing import Callable, Optional, Sequence, Tuple
+from typing import Callable, Optional, Sequence, Tuple, TYPE_CHECKING
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
@@ -46,6 +46,9 @@ from cruise_planner.physics.route_search.graph import corridor_search
 from cruise_planner.physics.route_search.graph import distinct_candidates
 from cruise_planner.physics.route_search.refine import refine
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.forecast_field import WeatherField
 
 
 @dataclass(frozen=True)
@@ -141,9 +144,10 @@ class _Corridor:
     level: np.ndarray
 
 
-def optimal_track(params: np.ndarray, tables, origin_deg: Sequence[float],
+def optimal_track(params: np.ndarray, tables: L.KernelTables, origin_deg: Sequence[float],
                   destination_deg: Sequence[float], mass_kg: float, objective: str = 'time',
-                  search: SearchSettings = SearchSettings(), weather=None,
+                  search: SearchSettings = SearchSettings(),
+                  weather: Optional['WeatherField'] = None,
                   progress: Optional[Callable[[str, float], bool]] = None) -> OptimalTrack:
     """
     Search the track that minimises ``objective`` ('time' or 'fuel'); see the module docstring.
