@@ -36,7 +36,7 @@ bench: setup
 
 # Build outputs and caches; keeps .venv (use distclean for a fresh set-up).
 clean:
-	rm -rf build install log out .pytest_cache .hypothesis *.egg-info
+	rm -rf build install log out .pytest_cache .hypothesis .mypy_cache *.egg-info
 	find . -name __pycache__ -type d -not -path './$(VENV)/*' -prune -exec rm -rf {} +
 
 distclean: clean
