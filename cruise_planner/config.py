@@ -78,7 +78,7 @@ class Place:
     longitude_deg: float
 
     @property
-    def position_deg(self):
+    def position_deg(self) -> Tuple[float, float]:
         """Return (latitude_deg, longitude_deg)."""
         return (self.latitude_deg, self.longitude_deg)
 

@@ -20,7 +20,7 @@ the antimeridian come in an east and a west part).
 from dataclasses import dataclass
 import functools
 import os
-from typing import List
+from typing import List, Optional
 
 import numpy as np
 
@@ -84,11 +84,12 @@ def _entries(name, resolution, west, east, south, north):
 
 
 def map_features(west: float, east: float, south: float, north: float,
-                 resolution: str = None) -> MapFeatures:
+                 resolution: Optional[str] = None) -> MapFeatures:
     """Return the coastlines, lakes and borders that reach into a box (degrees)."""
     if resolution is None:
         resolution = resolution_for(max(east - west, north - south))
-    land, lakes = [], []
+    land: list = []
+    lakes: list = []
     for kind, points in _entries(COASTLINES, resolution, west, east, south, north):
         (land if kind in (LAND, 3) else lakes).append(points)
     borders = [points for _, points in _entries(BORDERS, resolution, west, east, south, north)]

@@ -35,7 +35,9 @@ SUMMARY_COLUMNS = tuple(f.name for f in fields(Summary) if f.name not in KEY_COL
 SCHEMA = pa.schema(
     [('flight_id', pa.string()), ('earth_model', pa.string()), ('success', pa.bool_()),
      ('error', pa.string())]
-    + [(f.name, _ARROW_TYPES[f.type]) for f in fields(Summary) if f.name not in KEY_COLUMNS]
+    # Summary's field types are the classes themselves (no postponed annotations).
+    + [(f.name, _ARROW_TYPES[f.type])  # type: ignore[index]
+       for f in fields(Summary) if f.name not in KEY_COLUMNS]
     + [(name, pa.float64()) for name in _DEGREE_KEYS])
 _PART_PREFIX = 'part-'
 _SUFFIX = '.parquet'

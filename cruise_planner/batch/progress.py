@@ -12,7 +12,7 @@ bar's line.
 import shutil
 import sys
 import time
-from typing import Optional, TextIO
+from typing import Optional, TextIO, Tuple
 
 #: Seconds between two redraws of the bar, and between two plain lines.
 BAR_PERIOD_S = 0.2
@@ -40,7 +40,7 @@ class BatchProgress:
         self._clock = clock
         self.started = clock()
         self._shown_at = None
-        self._shown_counts = None
+        self._shown_counts: Optional[Tuple[int, int, int]] = None
 
     def update(self, flights: int, failed: int, plans: int):
         """Count a completed chunk: its flights, failed flights and model plans."""

@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 import json
 import math
 import os
+from typing import Any, Callable, Dict
 
 from cruise_planner import interface
 from cruise_planner.physics import geodesy
@@ -97,8 +98,10 @@ def replay_tracks(source) -> list:
     if hasattr(source, 'replays'):
         source = source.replays
     if isinstance(source, dict):
-        return [ReplayTrack(model, *(np.asarray(entry['track'][name], dtype=float) for name in (
-            'time_s', 'latitude_deg', 'longitude_deg', 'cross_track_m')),
+        # The four series unpacked from a generator: mypy cannot count them.
+        return [ReplayTrack(model, *(  # type: ignore[call-arg, arg-type]
+            np.asarray(entry['track'][name], dtype=float) for name in (
+                'time_s', 'latitude_deg', 'longitude_deg', 'cross_track_m')),
             float(entry['miss_m']), float(entry['max_deviation_m']))
             for model, entry in source.items()]
     return [ReplayTrack(r.model, r.trajectory.time_s, r.trajectory.latitude_deg,
@@ -179,11 +182,11 @@ def route_from_request(request, name='') -> RouteEnds:
     ``destination``; the waypoints are the request's (the JSON's ``waypoints`` less its ends).
     """
     if isinstance(request, dict):
-        get = request.get
+        get: Callable[[str], Any] = request.get
         points = [(str(p['name']), float(p['latitude_deg']), float(p['longitude_deg']))
                   for p in request.get('waypoints') or []][1:-1]
     else:
-        def get(key):
+        def get(key: str) -> Any:  # type: ignore[misc]  # the other branch's reader
             return getattr(request, key, '')
         points = [(w.name, float(w.latitude_deg), float(w.longitude_deg))
                   for w in request.waypoints]
@@ -300,7 +303,7 @@ def plan_sets_from_messages(trajectories, summaries=(), nav_logs=()) -> list:
         if len(message.legs):
             routes[str(message.route_id)] = route_from_nav_log(
                 nav_log_from_message(message), str(message.route_id))
-    groups = {}
+    groups: dict = {}
     for message in trajectories:
         groups.setdefault(str(message.route_id), {})[str(message.earth_model)] = [
             trajectory_from_message(message), None]
@@ -324,7 +327,7 @@ def plan_sets_from_messages(trajectories, summaries=(), nav_logs=()) -> list:
 def load_bag(path) -> list:
     """Read the plot sets of a bag recorded by the logger node (one set per route_id)."""
     from cruise_planner.recording.bag_reader import read_recorded
-    by_type = {TRAJECTORY_TYPE: [], SUMMARY_TYPE: [], NAV_LOG_TYPE: []}
+    by_type: Dict[str, list] = {TRAJECTORY_TYPE: [], SUMMARY_TYPE: [], NAV_LOG_TYPE: []}
     for _, msgtype, _, message in read_recorded(path):
         if msgtype in by_type:
             by_type[msgtype].append(message)

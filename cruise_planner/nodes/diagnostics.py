@@ -71,9 +71,9 @@ class PlannerStatistics:
         """Start with nothing counted; the windows hold the last ``window`` entries."""
         self._lock = threading.Lock()
         self._window = int(window)
-        self._counts = collections.Counter()
-        self._outcomes = collections.deque(maxlen=self._window)
-        self._latencies_ns = collections.deque(maxlen=self._window)
+        self._counts: collections.Counter = collections.Counter()
+        self._outcomes: collections.deque = collections.deque(maxlen=self._window)
+        self._latencies_ns: collections.deque = collections.deque(maxlen=self._window)
 
     def record(self, code: int, planning_time_ns: Optional[int] = None) -> None:
         """Count one answer; a plan served (NONE) adds its planning_time to the latencies."""

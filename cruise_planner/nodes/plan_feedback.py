@@ -12,7 +12,7 @@ stops its plans.
 
 import threading
 import time
-from typing import Callable
+from typing import Callable, Tuple
 
 from cruise_planner.interface import FeedbackStage
 from cruise_planner.physics.planner import COMPARISON_STAGE, search_models, SEARCH_STAGE
@@ -37,7 +37,7 @@ class FeedbackReporter:
         """Report on goal_handle; stop (the callback returns False) once stop_plans is set."""
         self._goal = goal_handle
         self._stop_plans = stop_plans
-        self._stages = ()
+        self._stages: Tuple[str, ...] = ()
         self._searched_in = self._compared = ''
         self._last_fraction = 0.0
         self._last_sent = 0.0

@@ -26,7 +26,7 @@ import contextlib
 import os
 import threading
 import time
-from typing import Any, Callable, Iterator, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Iterator, List, Literal, Optional, Sequence, Tuple, Union
 
 from cruise_planner import interface
 from cruise_planner.nodes.environment import DISCOVERY_RANGE
@@ -84,7 +84,7 @@ class PlanRouteClient:
             qos_profile=qos)
         self.action_name = interface.planner_endpoint(interface.PLAN_ROUTE_ACTION, planner_node)
         self.planner_node = planner_node
-        self._services = {}
+        self._services: dict = {}
         self._lifecycle = None
         self.action = None
         if action:
@@ -215,7 +215,9 @@ class PlanRouteClient:
                         feedback_callback: Optional[Callable[[Any], None]] = None) -> Future:
         """Send an action goal (holding the lock); return the future of its goal handle."""
         with self.holding_lock():
-            return self.action.send_goal_async(goal, feedback_callback=feedback_callback)
+            # A client made without the action has none: AttributeError, as before.
+            return self.action.send_goal_async(  # type: ignore[union-attr]
+                goal, feedback_callback=feedback_callback)
 
     def send_goal(self, goal: PlanRouteAction.Goal,
                   feedback: Optional[List[Tuple[float, Any]]] = None,
@@ -323,7 +325,7 @@ class PlanRouteClient:
         """Use as a context manager: closed on leaving."""
         return self
 
-    def __exit__(self, *exc_info: Any) -> bool:
+    def __exit__(self, *exc_info: Any) -> Literal[False]:
         """Close the client."""
         self.close()
         return False

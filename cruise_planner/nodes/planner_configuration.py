@@ -70,8 +70,11 @@ def answer_list_aircraft(configuration: Optional[PlannerConfiguration],
                          logger: Any) -> ListAircraft.Response:
     """Answer a ListAircraft request: every known aircraft type and the default one."""
     try:
-        default = configuration.fleet.aircraft_named(default_aircraft).name
-        return convert.fill_aircraft_list(response, configuration.fleet.listing(), default)
+        # No configuration yet (None): the AttributeError is the internal error below.
+        default = configuration.fleet.aircraft_named(  # type: ignore[union-attr]
+            default_aircraft).name
+        return convert.fill_aircraft_list(
+            response, configuration.fleet.listing(), default)  # type: ignore[union-attr]
     except Exception as error:  # noqa: B902 - the node must never die of a request
         logger.error(f'list_aircraft: internal error: {error!r}')
         logger.error(traceback.format_exc())
@@ -83,7 +86,7 @@ def answer_list_weather(configuration: Optional[PlannerConfiguration],
     """Answer a ListWeather request: the files of weather_dir and what each covers."""
     started = time.perf_counter()
     try:
-        directory = configuration.weather.directory
+        directory = configuration.weather.directory  # type: ignore[union-attr]  # as above
         if not directory:
             response.success = False
             response.message = 'no weather directory: the parameter weather_dir is empty'
@@ -91,8 +94,8 @@ def answer_list_weather(configuration: Optional[PlannerConfiguration],
             response.success = False
             response.message = f'weather_dir {directory!r} is not a readable directory'
         else:
-            response.fields = [convert.weather_info_msg(info)
-                               for info in configuration.weather.infos()]
+            infos = configuration.weather.infos()  # type: ignore[union-attr]
+            response.fields = [convert.weather_info_msg(info) for info in infos]
             response.success = True
             response.message = ''
     except Exception as error:  # noqa: B902 - the node must never die of a request

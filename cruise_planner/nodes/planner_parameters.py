@@ -177,8 +177,9 @@ class PlannerParameters:
         """Return why a value is wrong, or None; aircraft and route once configured only."""
         configuration = self._configuration()
         configured = configuration is not None
-        routes = configuration.routes if configured else None
-        fleet = configuration.fleet if configured else None
+        # Any: both are read only once configured (mypy cannot see that through the flag).
+        routes: Any = configuration.routes if configured else None
+        fleet: Any = configuration.fleet if configured else None
         if name == 'default_aircraft' and configured and not fleet.knows(value):
             return (f'unknown aircraft {shorten(str(value))!r}; known: '
                     f'{", ".join(fleet.ids)}')

@@ -22,7 +22,7 @@ import signal
 import subprocess
 import tempfile
 import time
-from typing import Any, Callable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, List, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 from cruise_planner.nodes.environment import console_script
 
@@ -203,7 +203,7 @@ class NodeProcess:
             if not self._log.closed:
                 self.how_stopped = 'had already exited'
         else:
-            steps = [(signum, timeout_s, first)]
+            steps: List[Tuple[int, Optional[float], str]] = [(signum, timeout_s, first)]
             if signum != signal.SIGTERM:
                 steps.append((signal.SIGTERM, ESCALATION_TIMEOUT_S,
                               f'SIGTERM after {first} timed out'))
@@ -234,7 +234,7 @@ class NodeProcess:
         """Use as a context manager: the process is stopped (SIGINT) on leaving."""
         return self
 
-    def __exit__(self, *exc_info: Any) -> bool:
+    def __exit__(self, *exc_info: Any) -> Literal[False]:
         """Stop the process."""
         self.stop()
         return False

@@ -13,7 +13,7 @@ import threading
 
 STOP_REQUESTED = threading.Event()
 _SIGNALS = (signal.SIGINT, signal.SIGTERM)
-_previous = {}
+_previous: dict = {}
 
 
 def _request_stop(signum, frame):

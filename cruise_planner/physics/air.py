@@ -20,7 +20,7 @@ how fast the air changes along the flight through a field, for the guidance's fe
 """
 
 import math
-from typing import Optional, TYPE_CHECKING
+from typing import Optional, overload, TYPE_CHECKING
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.atmosphere import GAS_CONSTANT_JPKGK
@@ -121,6 +121,15 @@ def first_uncovered_sample(states, p, tables):
                       y[L.TIME] + p[L.P_WEATHER_TIME_SHIFT], p, tables[L.FIELD]):
             return row
     return -1
+
+
+@overload
+def departure_time_s(request: 'RouteRequest', weather: 'WeatherField') -> float: ...
+
+
+@overload
+def departure_time_s(request: 'RouteRequest',
+                     weather: Optional['WeatherField'] = None) -> Optional[float]: ...
 
 
 def departure_time_s(request: 'RouteRequest',

@@ -9,7 +9,7 @@ Earth-fixed frame) avoid the singularities of the spherical-trigonometry formula
 """
 
 import math
-from typing import Union
+from typing import Any, Union
 
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from geographiclib.geodesic import Geodesic
@@ -19,6 +19,8 @@ import numpy as np
 
 # A scalar or an array of them (the functions below take either, like numpy's ufuncs).
 Floats = Union[float, np.ndarray]
+# What they return: a float for scalars, an array for arrays; Any, as mypy cannot follow that.
+FloatsOut = Any
 
 _F4 = ['float64(float64, float64, float64, float64)']
 _F6 = ['float64(float64, float64, float64, float64, float64, float64)']
@@ -57,7 +59,7 @@ def central_angle_rad(lat1_rad, lon1_rad, lat2_rad, lon2_rad):
 
 
 def great_circle_distance_m(lat1_deg: Floats, lon1_deg: Floats, lat2_deg: Floats,
-                            lon2_deg: Floats, radius_m: float = EARTH_RADIUS_M) -> Floats:
+                            lon2_deg: Floats, radius_m: float = EARTH_RADIUS_M) -> FloatsOut:
     """Great-circle distance on the sphere (m)."""
     return radius_m * central_angle_rad(np.radians(lat1_deg), np.radians(lon1_deg),
                                         np.radians(lat2_deg), np.radians(lon2_deg))
@@ -107,7 +109,7 @@ def along_track_rad(lat_rad, lon_rad, lat1_rad, lon1_rad, lat2_rad, lon2_rad):
 
 def cross_and_along_track_m(lat_rad: Floats, lon_rad: Floats, lat1_rad: float, lon1_rad: float,
                             lat2_rad: float, lon2_rad: float,
-                            radius_m: float = EARTH_RADIUS_M) -> tuple[Floats, Floats]:
+                            radius_m: float = EARTH_RADIUS_M) -> tuple[FloatsOut, FloatsOut]:
     """Return cross-track (m, + right of the direction 1 -> 2) and along-track (m) distances."""
     ends = (lat1_rad, lon1_rad, lat2_rad, lon2_rad)
     return (radius_m * cross_track_rad(lat_rad, lon_rad, *ends),
@@ -115,7 +117,7 @@ def cross_and_along_track_m(lat_rad: Floats, lon_rad: Floats, lat1_rad: float, l
 
 
 def azimuthal_equidistant_m(lat_rad: Floats, lon_rad: Floats, lat0_rad: float, lon0_rad: float,
-                            radius_m: float = EARTH_RADIUS_M) -> tuple[Floats, Floats]:
+                            radius_m: float = EARTH_RADIUS_M) -> tuple[FloatsOut, FloatsOut]:
     """
     East and north (m) of points in the azimuthal equidistant projection about point 0.
 
@@ -159,7 +161,7 @@ def highest_latitude_rad(lat1_rad: float, lon1_rad: float, lat2_rad: float,
 
 
 def orthodrome_latitude_rad(lon_rad: Floats, lat1_rad: float, lon1_rad: float, lat2_rad: float,
-                            lon2_rad: float) -> Floats:
+                            lon2_rad: float) -> FloatsOut:
     """
     Latitude of the orthodrome at a longitude, seed eq. 3.9/3.10 (both branches).
 

@@ -28,7 +28,7 @@ the cache (``make clean``) or a stale ``rk4_advance`` keeps running the old righ
 """
 
 import math
-from typing import Callable, Optional
+from typing import Callable, Optional, Union
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
@@ -280,7 +280,7 @@ def _with_leg(y, leg):
 
 def integrate_adaptive(y0: np.ndarray, params: np.ndarray, tables: L.KernelTables,
                        sample_interval_s: float, max_time_s: float, max_samples: int,
-                       rtol: float = 1e-10, atol: float = ADAPTIVE_ATOL,
+                       rtol: float = 1e-10, atol: Union[float, np.ndarray] = ADAPTIVE_ATOL,
                        progress: Optional[Progress] = None
                        ) -> tuple[np.ndarray, np.ndarray, int]:
     """

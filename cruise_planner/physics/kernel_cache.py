@@ -67,7 +67,7 @@ def use_source_keyed_cache(root: Path = PHYSICS_DIR) -> Path:
     os.environ['NUMBA_CACHE_DIR'] = str(folder)
     config = sys.modules.get('numba.core.config')
     if config is not None:
-        config.CACHE_DIR = str(folder)
+        config.CACHE_DIR = str(folder)  # type: ignore[attr-defined]  # set at run time
     return folder
 
 

@@ -152,7 +152,7 @@ def navigation_log(model: str, legs: Sequence['ModelLeg'], times: np.ndarray,
     wind = wind_along_mps
     offset = int(params[L.P_LEG_TABLE_OFFSET])
     # (time, mass, distance flown, passed within) where each leg ends.
-    ends = []
+    ends: list = []
     for index in range(1, len(legs)):
         row = tables[L.PLAN][offset + index * L.LEG_ROW:offset + (index + 1) * L.LEG_ROW]
         passed = row[L.LEG_PASSED_TIME:L.LEG_PASSED_M + 1]

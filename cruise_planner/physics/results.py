@@ -236,7 +236,7 @@ class OptimizedRoute:
                   if name in cls.__dataclass_fields__}
         values['waypoints'] = tuple((str(w['name']), float(w['latitude_deg']),
                                      float(w['longitude_deg'])) for w in data['waypoints'])
-        return cls(**values)
+        return cls(**values)  # type: ignore[arg-type]  # the fields by name, of mixed types
 
 
 @dataclass

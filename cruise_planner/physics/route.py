@@ -235,7 +235,7 @@ def model_legs(request: 'RouteRequest', model: str, settings: 'PlannerSettings',
     bank = turn_bank_rad(settings)
     geometry = list(_model_geometry(points, model, radius_m, flattening,
                                     [level[0] for level in levels]))
-    legs = []
+    legs: List[ModelLeg] = []
     for index, (row, length, initial, final, table) in enumerate(geometry):
         turn = NO_TURN
         if index > 0:

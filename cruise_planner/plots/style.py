@@ -8,7 +8,7 @@ PNG is written at the same resolution.
 """
 
 import os
-from typing import Optional
+from typing import Any, Dict, Optional
 
 from cruise_planner.conversion.plot_data import MODEL_COLORS
 from matplotlib.axes import Axes
@@ -29,10 +29,10 @@ MODEL_STYLES = {
                            'label': 'rotating ellipsoid (WGS-84)', 'linestyle': '-'},
 }
 FALLBACK_COLORS = ('#7570b3', '#e7298a', '#66a61e', '#a6761d')
-GREAT_CIRCLE_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
+GREAT_CIRCLE_STYLE: Dict[str, Any] = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
 LAND_COLOR, SEA_COLOR = '#f1efe6', '#e3eef6'
 COAST_COLOR, BORDER_COLOR = '#8c8c8c', '#a0a0a0'
-GEODESIC_STYLE = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
+GEODESIC_STYLE: Dict[str, Any] = {'color': 'black', 'linestyle': '--', 'linewidth': 1.2}
 OPTIMAL_COLOR = '#d62728'
 
 

@@ -74,7 +74,7 @@ def latest_plan(path) -> dict:
     def stamp(msg):
         return (msg.header.stamp.sec, msg.header.stamp.nanosec)
     newest = max(stamp(msg) for _, msg in messages)
-    plan = {}
+    plan: dict = {}
     for kind, msg in messages:
         if stamp(msg) == newest:
             plan.setdefault(msg.earth_model, {})[kind] = msg

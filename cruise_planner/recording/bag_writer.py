@@ -118,10 +118,10 @@ class BagWriter:
         self.staging = self.directory / f'{STAGING_PREFIX}{os.getpid()}'
         self.metadata_pending = False
         #: What the first write found and repaired (for the caller to log).
-        self.notes = []
+        self.notes: list = []
         self._loaded = False
-        self._files = []
-        self._topics = {}
+        self._files: list = []
+        self._topics: dict = {}
         self._next_index = 0
         self._pattern = re.compile(rf'^{re.escape(self.directory.name)}_(\d+)\.mcap$')
 

@@ -20,6 +20,7 @@ import io
 import os
 from pathlib import Path
 import re
+from typing import Any
 
 from cruise_planner import interface
 from rosbags.interfaces import Nodetype
@@ -95,7 +96,7 @@ class TrajectoryCsvExport:
         """Keep the typestore that decodes the messages; no name is taken yet."""
         self._typestore = typestore
         self._columns = float_sequence_fields(typestore)
-        self._taken = set()
+        self._taken: set = set()
 
     def text(self, message) -> str:
         """Return the CSV text of a decoded message."""
@@ -108,7 +109,7 @@ class TrajectoryCsvExport:
         Raises OSError (the path in it) or ValueError (arrays of different lengths); a name
         tried once is not used again in this run.
         """
-        message = self._typestore.deserialize_cdr(data, self.MESSAGE_TYPE)
+        message: Any = self._typestore.deserialize_cdr(data, self.MESSAGE_TYPE)
         stem = f'{safe_file_stem(message.route_id)}_{safe_file_stem(message.earth_model)}'
         folder = Path(recording_dir) / self.FOLDER
         folder.mkdir(parents=True, exist_ok=True)

@@ -156,12 +156,13 @@ class WeatherCache:
         self.max_bytes = int(max_bytes)
         if reader is None:
             from cruise_planner.weather.reader import read_weather as reader
-        self._reader = reader
+        # Not None: the import above binds it (mypy does not count an import as assignment).
+        self._reader: Callable[[str, str], WeatherField] = reader  # type: ignore[assignment]
         self._on_load = on_load
         self._lock = threading.Lock()
-        self._entries = {}        # real path -> (signature, field), least recently used first
-        self._loading = {}        # real path -> lock held while one thread reads it
-        self._infos = {}          # real path -> (signature, WeatherInfo) of unloaded files
+        self._entries: dict = {}  # real path -> (signature, field), least recently used first
+        self._loading: dict = {}  # real path -> lock held while one thread reads it
+        self._infos: dict = {}    # real path -> (signature, WeatherInfo) of unloaded files
         self.loads = 0
 
     def path_of(self, weather_id: str) -> str:

@@ -24,7 +24,7 @@ levels and times they share. Anything missing or malformed is InvalidRequest nam
 """
 
 import os
-from typing import Optional
+from typing import NoReturn, Optional
 import warnings
 
 from cruise_planner.physics.errors import InvalidRequest
@@ -57,7 +57,7 @@ _LATITUDE_NAMES = ('latitude', 'lat', 'y')
 _LONGITUDE_NAMES = ('longitude', 'lon', 'x')
 
 
-def _reject(name, reason):
+def _reject(name: str, reason: str) -> NoReturn:
     raise InvalidRequest(FIELD, f'{name}: {reason}')
 
 

@@ -114,7 +114,7 @@ def distinct_candidates(through: np.ndarray, before: np.ndarray, after: np.ndarr
                 continue
             found.append((value, k, i))
     found.sort()
-    kept = []
+    kept: list = []
     for value, k, i in found:
         indices = np.empty(stations, dtype=np.int64)
         indices[k] = i
