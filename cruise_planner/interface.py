@@ -16,8 +16,12 @@ recorded).
 """
 
 import enum
+from typing import Tuple, TYPE_CHECKING
 
 from cruise_planner.physics.errors import PlanningError
+
+if TYPE_CHECKING:  # rclpy is imported where a profile is made only (the module stays ROS-free)
+    from rclpy.qos import QoSProfile
 
 #: The ROS packages of the project: the nodes and their interface definitions.
 PACKAGE = 'cruise_planner'
@@ -51,17 +55,17 @@ RECORDED_MESSAGE_NAMES = ('GeoPoint', 'Trajectory', 'HeadingProfile', 'RouteSumm
                           'ModelComparison', 'NavLogLeg', 'NavLog')
 
 
-def private_name(relative):
+def private_name(relative: str) -> str:
     """Return the name a node creates for an endpoint of its own (``~/<relative>``)."""
     return f'~/{relative}'
 
 
-def planner_endpoint(relative, planner_node=PLANNER_NODE):
+def planner_endpoint(relative: str, planner_node: str = PLANNER_NODE) -> str:
     """Return the full name of a planner endpoint, e.g. ``/cruise_planner/trajectory``."""
     return f'/{planner_node.strip("/")}/{relative}'
 
 
-def path_topic(earth_model):
+def path_topic(earth_model: str) -> str:
     """Return the relative name of an Earth model's nav_msgs/Path topic (``path/<model>``)."""
     return f'{PATH_TOPIC_PREFIX}/{earth_model}'
 
@@ -117,10 +121,11 @@ class ErrorCode(enum.IntEnum):
     INACTIVE = 6
 
 
-def error_code_of(error):
+def error_code_of(error: BaseException) -> 'ErrorCode':
     """Return the ErrorCode for an exception: its outcome's code, INTERNAL for anything else."""
     name = getattr(type(error), 'code', None)
-    return ErrorCode[name] if name in ErrorCode.__members__ else ErrorCode.INTERNAL
+    return (ErrorCode[name]  # type: ignore[misc]  # a str: it is among the members' names
+            if name in ErrorCode.__members__ else ErrorCode.INTERNAL)
 
 
 def error_field_of(error: BaseException) -> str:
@@ -192,7 +197,7 @@ class LoggerDiagnosticKey:
     LAST_WRITE_ERROR = 'last_write_error'
 
 
-def failure_key(code):
+def failure_key(code: int) -> str:
     """Return the diagnostic key of the failure count of an ErrorCode."""
     return f'{PlannerDiagnosticKey.FAILURES_PREFIX}{ErrorCode(code).name.lower()}'
 
@@ -231,21 +236,21 @@ def _profile(policies, depth):
                       durability=DurabilityPolicy[durability])
 
 
-def plan_topic_qos(depth=PLAN_TOPIC_DEPTH):
+def plan_topic_qos(depth: int = PLAN_TOPIC_DEPTH) -> 'QoSProfile':
     """Return the rclpy QoS profile of the plan topics: reliable, transient local, keep-last."""
     return _profile(_PLAN_TOPIC_POLICIES, depth)
 
 
-def service_qos(depth=SERVICE_QUEUE_DEPTH):
+def service_qos(depth: int = SERVICE_QUEUE_DEPTH) -> 'QoSProfile':
     """Return the rclpy QoS profile of the planning service, the action and their clients."""
     return _profile(_SERVICE_POLICIES, depth)
 
 
-def diagnostics_qos():
+def diagnostics_qos() -> 'QoSProfile':
     """Return the QoS of /diagnostics: reliable, volatile, keep last 10 (the ROS default)."""
     return _profile(('KEEP_LAST', 'RELIABLE', 'VOLATILE'), 10)
 
 
-def plan_topic_policies():
+def plan_topic_policies() -> Tuple[str, str, str]:
     """Return the plan topics' (history, reliability, durability) policy names, ROS-free."""
     return _PLAN_TOPIC_POLICIES
