@@ -28,6 +28,7 @@ the cache (``make clean``) or a stale ``rk4_advance`` keeps running the old righ
 """
 
 import math
+from typing import Callable, Optional, Union
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
@@ -212,8 +213,14 @@ def _steps_per_sample(sample_interval_s, max_step_s):
     return max(1, int(np.ceil(sample_interval_s / max_step_s - 1e-9)))
 
 
-def integrate_rk4(y0, params, tables, sample_interval_s, max_step_s, max_samples,
-                  progress=None, chunk_samples=None):
+# ``progress(sim_time_s, state)``: False cancels the integration.
+Progress = Callable[[float, np.ndarray], bool]
+
+
+def integrate_rk4(y0: np.ndarray, params: np.ndarray, tables: L.KernelTables,
+                  sample_interval_s: float, max_step_s: float, max_samples: int,
+                  progress: Optional[Progress] = None, chunk_samples: Optional[int] = None
+                  ) -> tuple[np.ndarray, np.ndarray, int]:
     """
     Integrate with fixed-step RK4 (step = sample interval / ceil(interval / max_step)).
 
@@ -276,17 +283,22 @@ def _with_leg(y, leg):
     return full
 
 
-def _solver_event(distance, terminal, direction):
+def _solver_event(distance: Callable[..., float], terminal: bool,
+                  direction: float) -> Callable[..., float]:
     """Return a solve_ivp event function of a route distance kernel (the leg held fixed)."""
-    def event(t, y, p, tables, leg):
+    def event(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+              leg: float) -> float:
         return distance(_with_leg(y, leg), p, tables)
-    event.terminal = terminal
-    event.direction = direction
+    event.terminal = terminal  # type: ignore[attr-defined]
+    event.direction = direction  # type: ignore[attr-defined]
     return event
 
 
-def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_samples,
-                       rtol=1e-10, atol=ADAPTIVE_ATOL, progress=None):
+def integrate_adaptive(y0: np.ndarray, params: np.ndarray, tables: L.KernelTables,
+                       sample_interval_s: float, max_time_s: float, max_samples: int,
+                       rtol: float = 1e-10, atol: Union[float, np.ndarray] = ADAPTIVE_ATOL,
+                       progress: Optional[Progress] = None
+                       ) -> tuple[np.ndarray, np.ndarray, int]:
     """
     Integrate with scipy's DOP853 to the arrival event; resample at the sample interval.
 
@@ -310,7 +322,8 @@ def integrate_adaptive(y0, params, tables, sample_interval_s, max_time_s, max_sa
 
     calls = [0]
 
-    def rhs(t, y, p, tables, leg):
+    def rhs(t: float, y: np.ndarray, p: np.ndarray, tables: L.KernelTables,
+            leg: float) -> np.ndarray:
         calls[0] += 1
         if progress is not None and calls[0] % 500 == 0 and not progress(
                 t, _with_leg(y, leg)):

@@ -13,7 +13,7 @@ from pathlib import Path
 import re
 
 from cruise_planner.physics import layout as L
-from cruise_planner.physics.earth_models import EARTH_MODELS, earth_model, MODEL_NAMES
+from cruise_planner.physics.earth_models import earth_model, EARTH_MODELS, MODEL_NAMES
 from cruise_planner.physics.earth_models import model_of, MODELS_BY_INDEX
 from cruise_planner.physics.packing import kernel_parameters
 from geographiclib.geodesic import Geodesic
@@ -37,9 +37,8 @@ def test_rates_gravity_and_geometry_by_model():
         'sphere': (False, False, False, 0.0, L.GRAVITY_NORMAL),
         'rotating_sphere': (True, False, False, 7.2921159e-5, L.GRAVITY_NORMAL),
         'rotating_ellipsoid': (True, True, False, 7.292115e-5, L.GRAVITY_SOMIGLIANA)}
-    assert [m.index for m in MODELS_BY_INDEX] == [L.MODEL_FLAT, L.MODEL_SPHERE,
-                                                   L.MODEL_ROTATING_SPHERE,
-                                                   L.MODEL_ROTATING_ELLIPSOID]
+    assert [m.index for m in MODELS_BY_INDEX] == [
+        L.MODEL_FLAT, L.MODEL_SPHERE, L.MODEL_ROTATING_SPHERE, L.MODEL_ROTATING_ELLIPSOID]
     assert MODEL_NAMES == tuple(m.name for m in MODELS_BY_INDEX)
 
 
