@@ -19,6 +19,7 @@ and what they save is in docs/design-notes.md.
 
 import array
 import struct
+from typing import Any, Iterable, Mapping, Optional, Sequence, TYPE_CHECKING, Union
 
 from builtin_interfaces.msg import Duration, Time
 from cruise_planner.interface import ErrorCode
@@ -35,6 +36,13 @@ from nav_msgs.msg import Path
 import numpy as np
 from std_msgs.msg import Header
 
+if TYPE_CHECKING:  # only the physics' and weather's types (at run time: loaded on use)
+    from cruise_planner.physics import Aircraft, Comparison, ModelResult, RoutePlan, Summary
+    from cruise_planner.physics.navlog import NavLogEntry
+    from cruise_planner.physics.results import OptimizedRoute as PlanOptimizedRoute
+    from cruise_planner.physics.results import Trajectory as PlanTrajectory
+    from cruise_planner.weather.cache import WeatherInfo as CacheWeatherInfo
+
 #: The float64[] series of HeadingProfile.msg.
 HEADING_FIELDS = ('time_s', 'distance_m', 'flight_path_angle_rad', 'course_rad', 'heading_rad',
                   'bank_angle_rad')
@@ -47,7 +55,7 @@ NAV_LOG_NUMBERS = tuple(name for name, kind in NavLogLeg.get_fields_and_field_ty
 _SUMMARY_SPECIAL = ('header', 'route_id', 'arrival', 'planning_time')
 
 
-def float_array(values):
+def float_array(values: Union[np.ndarray, Sequence[float]]) -> array.array:
     """Return a float64[] field value (array.array of type 'd') from an array or sequence."""
     return array.array('d', np.ascontiguousarray(values, dtype=np.float64).tobytes())
 
@@ -57,7 +65,7 @@ def _is_default_route(request):
             and request.destination.latitude == 0.0 and request.destination.longitude == 0.0)
 
 
-def message_with(message_class, fields):
+def message_with(message_class: type, fields: Mapping[str, Any]) -> Any:
     """
     Return a new message of message_class with the given fields set.
 
@@ -74,20 +82,20 @@ def message_with(message_class, fields):
     return message
 
 
-def time_to_unix_s(stamp):
+def time_to_unix_s(stamp: Time) -> Optional[float]:
     """Return a builtin_interfaces/Time as seconds since the Unix epoch; None for zero."""
     if stamp.sec == 0 and stamp.nanosec == 0:
         return None
     return stamp.sec + stamp.nanosec * 1e-9
 
 
-def unix_s_to_time(seconds):
+def unix_s_to_time(seconds: float) -> Time:
     """Return a builtin_interfaces/Time of seconds since the Unix epoch (to the nanosecond)."""
     total_ns = int(round(float(seconds) * 1e9))
     return Time(sec=int(total_ns // 1_000_000_000), nanosec=int(total_ns % 1_000_000_000))
 
 
-def to_inputs(request) -> RequestInputs:
+def to_inputs(request: Any) -> RequestInputs:
     """
     Return the RequestInputs of a PlanRoute request or goal message (they have the same fields).
 
@@ -99,7 +107,7 @@ def to_inputs(request) -> RequestInputs:
     WaypointInputs (:func:`waypoint_input`). Anything else, NaN and negative values included,
     passes unchanged to the validation, which names the field.
     """
-    def given(value):
+    def given(value: Any) -> Any:
         return None if value == 0.0 or value == '' else value
 
     own_route = not _is_default_route(request)
@@ -122,18 +130,18 @@ def to_inputs(request) -> RequestInputs:
         route_objective=given(request.route_objective))
 
 
-def duration_msg(seconds):
+def duration_msg(seconds: float) -> Duration:
     """Return a builtin_interfaces/Duration of a non-negative time in seconds (to the ns)."""
     sec, nanosec = divmod(max(0, round(float(seconds) * 1e9)), 1_000_000_000)
     return Duration(sec=int(sec), nanosec=int(nanosec))
 
 
-def duration_ns(duration):
+def duration_ns(duration: Duration) -> int:
     """Return a builtin_interfaces/Duration in nanoseconds (an int)."""
     return int(duration.sec) * 1_000_000_000 + int(duration.nanosec)
 
 
-def waypoint_input(waypoint) -> WaypointInput:
+def waypoint_input(waypoint: Waypoint) -> WaypointInput:
     """
     Return the WaypointInput of a cruise_planner_msgs/Waypoint.
 
@@ -151,12 +159,13 @@ def waypoint_input(waypoint) -> WaypointInput:
         mach=None if waypoint.mach == 0.0 else waypoint.mach)
 
 
-def make_header(stamp=None, frame_id=''):
+def make_header(stamp: Optional[Time] = None, frame_id: str = '') -> Header:
     """Return a std_msgs/Header with the given builtin_interfaces/Time stamp and frame."""
     return Header(stamp=stamp if stamp is not None else Time(), frame_id=frame_id)
 
 
-def trajectory_msg(trajectory, route_id, earth_model, header):
+def trajectory_msg(trajectory: 'PlanTrajectory', route_id: str, earth_model: str,
+                   header: Header) -> Trajectory:
     """Return a cruise_planner_msgs/Trajectory of a physics Trajectory."""
     msg = Trajectory(header=header, route_id=route_id, earth_model=earth_model)
     for name in TRAJECTORY_FIELDS:
@@ -164,7 +173,8 @@ def trajectory_msg(trajectory, route_id, earth_model, header):
     return msg
 
 
-def heading_msg(trajectory, route_id, earth_model, header):
+def heading_msg(trajectory: 'PlanTrajectory', route_id: str, earth_model: str,
+                header: Header) -> HeadingProfile:
     """Return a cruise_planner_msgs/HeadingProfile of a physics Trajectory."""
     msg = HeadingProfile(header=header, route_id=route_id, earth_model=earth_model)
     for name in HEADING_FIELDS:
@@ -172,7 +182,7 @@ def heading_msg(trajectory, route_id, earth_model, header):
     return msg
 
 
-def summary_msg(summary, route_id, header):
+def summary_msg(summary: 'Summary', route_id: str, header: Header) -> RouteSummary:
     """Return a cruise_planner_msgs/RouteSummary of a physics Summary."""
     msg = RouteSummary(header=header, route_id=route_id)
     msg.arrival = GeoPoint(latitude=float(summary.arrival_latitude_deg),
@@ -193,7 +203,7 @@ def summary_msg(summary, route_id, header):
     return msg
 
 
-def comparison_msg(comparison):
+def comparison_msg(comparison: 'Comparison') -> ModelComparison:
     """Return a cruise_planner_msgs/ModelComparison of a physics Comparison."""
     msg = ModelComparison()
     for name, kind in ModelComparison.get_fields_and_field_types().items():
@@ -202,7 +212,7 @@ def comparison_msg(comparison):
     return msg
 
 
-def enu_yaw_rad(course_rad):
+def enu_yaw_rad(course_rad: Union[float, np.ndarray]) -> np.ndarray:
     """Return the ENU yaw (REP 103: from east, counter-clockwise) of a course (from north)."""
     return np.pi / 2.0 - np.asarray(course_rad, dtype=float)
 
@@ -212,14 +222,14 @@ def _add_seconds(stamp, seconds):
     return Time(sec=int(total_ns // 1_000_000_000), nanosec=int(total_ns % 1_000_000_000))
 
 
-def path_indices(sample_count, max_poses):
+def path_indices(sample_count: int, max_poses: int) -> np.ndarray:
     """Return the indices of the samples kept in a Path: evenly spread, both ends kept."""
     if max_poses <= 0 or sample_count <= max_poses:
         return np.arange(sample_count)
     return np.unique(np.linspace(0, sample_count - 1, max(2, max_poses)).round().astype(int))
 
 
-def path_msg(trajectory, header, max_poses=0):
+def path_msg(trajectory: 'PlanTrajectory', header: Header, max_poses: int = 0) -> Path:
     """
     Return the nav_msgs/Path of a trajectory in the local ENU frame of the route's origin.
 
@@ -261,7 +271,7 @@ def _pad(buffer, alignment):
     buffer += b'\0' * (-(len(buffer) - 4) % alignment)
 
 
-def path_cdr(trajectory, header, max_poses=0):
+def path_cdr(trajectory: 'PlanTrajectory', header: Header, max_poses: int = 0) -> bytes:
     """Return the serialised (CDR, little endian) nav_msgs/Path of :func:`path_msg`."""
     keep = path_indices(len(trajectory), int(max_poses))
     half_yaw = enu_yaw_rad(trajectory.course_rad[keep]) / 2.0
@@ -288,7 +298,7 @@ def path_cdr(trajectory, header, max_poses=0):
     return bytes(buffer)
 
 
-def nav_log_leg_msg(entry):
+def nav_log_leg_msg(entry: 'NavLogEntry') -> NavLogLeg:
     """Return a cruise_planner_msgs/NavLogLeg of a physics NavLogEntry."""
     return NavLogLeg(
         from_id=entry.from_name, to_id=entry.to_name,
@@ -299,13 +309,13 @@ def nav_log_leg_msg(entry):
         **{name: float(getattr(entry, name)) for name in NAV_LOG_NUMBERS})
 
 
-def nav_log_msg(result, route_id, header):
+def nav_log_msg(result: 'ModelResult', route_id: str, header: Header) -> NavLog:
     """Return the cruise_planner_msgs/NavLog of a physics ModelResult."""
     return NavLog(header=header, route_id=route_id, earth_model=result.earth_model,
                   legs=[nav_log_leg_msg(entry) for entry in result.nav_log])
 
 
-def optimized_msg(optimized):
+def optimized_msg(optimized: Optional['PlanOptimizedRoute']) -> OptimizedRoute:
     """
     Return the cruise_planner_msgs/OptimizedRoute of a plan's OptimizedRoute (or None).
 
@@ -324,9 +334,9 @@ def optimized_msg(optimized):
         saving_s=float(optimized.saving_s), saving_kg=float(optimized.saving_kg))
 
 
-def fill_result(result, route_plan, header):
+def fill_result(result: Any, route_plan: 'RoutePlan', header: Header) -> Any:
     """Fill a PlanRoute response or action result with a successful plan; returns it."""
-    route_id = route_plan.request.route_id
+    route_id = route_plan.request.route_id  # type: ignore[attr-defined]  # an object
     result.success = True
     result.error_code = int(ErrorCode.NONE)
     result.message = NOTES_SEPARATOR.join(route_plan.notes)
@@ -336,11 +346,11 @@ def fill_result(result, route_plan, header):
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
     result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
     result.nav_logs = [nav_log_msg(m, route_id, header) for m in route_plan.models]
-    result.optimized = optimized_msg(route_plan.optimized)
+    result.optimized = optimized_msg(route_plan.optimized)  # type: ignore[arg-type]  # object
     return result
 
 
-def aircraft_type_msg(aircraft):
+def aircraft_type_msg(aircraft: 'Aircraft') -> AircraftType:
     """Return the cruise_planner_msgs/AircraftType of an Aircraft (ListAircraft)."""
     return AircraftType(
         id=aircraft.name, title=aircraft.title, source=aircraft.source,
@@ -356,14 +366,15 @@ def aircraft_type_msg(aircraft):
         unavailable_series=list(aircraft.unavailable_series), notes=list(aircraft.notes))
 
 
-def fill_aircraft_list(response, aircraft_list, default_aircraft):
+def fill_aircraft_list(response: Any, aircraft_list: Iterable['Aircraft'],
+                       default_aircraft: str) -> Any:
     """Fill a ListAircraft response with Aircraft (in the given order); returns it."""
     response.aircraft = [aircraft_type_msg(aircraft) for aircraft in aircraft_list]
     response.default_aircraft = str(default_aircraft)
     return response
 
 
-def weather_info_msg(info):
+def weather_info_msg(info: 'CacheWeatherInfo') -> WeatherInfo:
     """Return a cruise_planner_msgs/WeatherInfo of a weather.cache.WeatherInfo."""
     return WeatherInfo(
         weather_id=info.weather_id, file_format=info.file_format,
@@ -378,7 +389,7 @@ def weather_info_msg(info):
         has_temperature=bool(info.has_temperature))
 
 
-def fill_error(result, code, message, field=''):
+def fill_error(result: Any, code: int, message: str, field: str = '') -> Any:
     """Fill a PlanRoute response or action result with an error (field at fault); returns it."""
     result.success = False
     result.error_code = int(code)
