@@ -29,12 +29,17 @@ is needed to open the file in geojson.io, QGIS or Foxglove.
 import json
 import math
 import os
+from typing import Tuple, TYPE_CHECKING, Union
 
 from cruise_planner.conversion.plot_data import MODEL_COLORS
 from cruise_planner.physics import geodesy
 from cruise_planner.physics.earth_models import EARTH_MODELS
 from cruise_planner.physics.route import route_points
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.request import RouteRequest
+    from cruise_planner.physics.results import OptimizedRoute, RoutePlan
 
 #: Most positions of one model's track.
 MAX_TRACK_POINTS = 5000
@@ -66,9 +71,9 @@ def _track_geometry(latitude_deg, longitude_deg):
             'coordinates': [[positions[i] for i in part] for part in parts]}
 
 
-def plan_feature_collection(route_plan) -> dict:
+def plan_feature_collection(route_plan: 'RoutePlan') -> dict:
     """Return a RoutePlan as a GeoJSON FeatureCollection (a JSON-ready mapping)."""
-    request = route_plan.request
+    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
     features = []
     for result in route_plan.models:
         summary, trajectory = result.summary, result.trajectory
@@ -101,19 +106,22 @@ def plan_feature_collection(route_plan) -> dict:
     return {'type': 'FeatureCollection', 'features': features}
 
 
-def great_circle_line_deg(request, earth_model, count=GREAT_CIRCLE_POINTS):
+def great_circle_line_deg(request: 'RouteRequest', earth_model: str,
+                          count: int = GREAT_CIRCLE_POINTS) -> Tuple[np.ndarray, np.ndarray]:
     """Return (latitudes, longitudes) in deg of the request's ends' great circle (geodesic)."""
     ends = (request.origin_latitude_deg, request.origin_longitude_deg,
             request.destination_latitude_deg, request.destination_longitude_deg)
     if EARTH_MODELS[earth_model].ellipsoidal:
         return geodesy.wgs84_geodesic_points_deg(*ends, count)
-    lat, lon = geodesy.great_circle_points(*(math.radians(v) for v in ends), count)
+    lat, lon = geodesy.great_circle_points(  # type: ignore[call-arg]  # 4 ends + count
+        *(math.radians(v) for v in ends), count)  # type: ignore[arg-type]
     return np.degrees(lat), np.degrees(lon)
 
 
-def optimized_features(route_plan) -> list:
+def optimized_features(route_plan: 'RoutePlan') -> list:
     """Return the ``optimal`` track's and the ``great_circle``'s LineString features."""
-    optimized, request = route_plan.optimized, route_plan.request
+    optimized: OptimizedRoute = route_plan.optimized  # type: ignore[assignment]  # object
+    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
     flown = route_plan.model(optimized.earth_model).summary
     points = route_points(request)
     track_lat = [p.latitude_deg for p in points]
@@ -134,7 +142,7 @@ def optimized_features(route_plan) -> list:
     ]
 
 
-def write_geojson(route_plan, path) -> str:
+def write_geojson(route_plan: 'RoutePlan', path: Union[str, 'os.PathLike[str]']) -> str:
     """Write :func:`plan_feature_collection` to path (temporary file, then renamed)."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))

@@ -23,14 +23,19 @@ A plan with a route objective has ``route.optimized`` (``OptimizedRoute.as_dict`
 """
 
 from dataclasses import asdict
+from typing import Any, Dict, List, Mapping, Tuple, TYPE_CHECKING
 
 from cruise_planner.physics.navlog import NavLogEntry
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.route import route_points
 
+if TYPE_CHECKING:
+    from cruise_planner.physics.request import RouteRequest
+    from cruise_planner.physics.results import RoutePlan
 
-def route_to_dict(request):
+
+def route_to_dict(request: 'RouteRequest') -> Dict[str, Any]:
     """
     Return the request as a JSON-ready mapping.
 
@@ -58,17 +63,17 @@ def _trajectory_dict(trajectory, unavailable_series):
     return data
 
 
-def plan_to_dict(route_plan):
+def plan_to_dict(route_plan: 'RoutePlan') -> Dict[str, Any]:
     """Return a RoutePlan as a JSON-ready mapping (no NaN: unavailable series are nulls)."""
     comparison = {f'{c.other_model}_vs_{c.reference_model}': c.as_dict()
                   for c in route_plan.comparisons}
     if route_plan.replays:
         comparison[REPLAY_KEY] = {replay.model: replay.as_dict()
                                   for replay in route_plan.replays}
-    route = route_to_dict(route_plan.request)
+    route = route_to_dict(route_plan.request)  # type: ignore[arg-type]  # typed object
     if route_plan.optimized is not None:
-        route['route_objective'] = route_plan.optimized.objective
-        route['optimized'] = route_plan.optimized.as_dict()
+        route['route_objective'] = route_plan.optimized.objective  # type: ignore[attr-defined]
+        route['optimized'] = route_plan.optimized.as_dict()  # type: ignore[attr-defined]
     return {
         'route': route,
         'models': {result.earth_model: {
@@ -82,13 +87,13 @@ def plan_to_dict(route_plan):
     }
 
 
-def models_from_dict(data):
+def models_from_dict(data: Mapping[str, Any]) -> Dict[str, Tuple[Trajectory, Summary]]:
     """Return {model: (Trajectory, Summary)} from a mapping made by plan_to_dict (null: NaN)."""
     return {name: (Trajectory.from_dict(entry['trajectory']), Summary.from_dict(entry['summary']))
             for name, entry in data['models'].items()}
 
 
-def nav_logs_from_dict(data):
+def nav_logs_from_dict(data: Mapping[str, Any]) -> Dict[str, List[NavLogEntry]]:
     """Return {model: [NavLogEntry]} from a mapping made by plan_to_dict (positions from route)."""
     points = [(p['latitude_deg'], p['longitude_deg'])
               for p in data.get('route', {}).get('waypoints', [])]
