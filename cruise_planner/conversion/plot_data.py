@@ -14,7 +14,8 @@ from dataclasses import dataclass, replace
 import json
 import math
 import os
-from typing import Any, Callable, Dict
+from typing import (Any, Callable, Dict, Iterable, Mapping, Sequence, TYPE_CHECKING,
+                    Union)
 
 from cruise_planner import interface
 from cruise_planner.physics import geodesy
@@ -22,6 +23,11 @@ from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.results import ModelResult, Summary, Trajectory
 from cruise_planner.physics.results import TRAJECTORY_FIELDS
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.navlog import NavLogEntry
+    from cruise_planner.physics.request import RouteRequest
+    from cruise_planner.physics.results import Replay, RoutePlan
 
 TRAJECTORY_TYPE = interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]
 SUMMARY_TYPE = interface.RECORDABLE_TOPICS[interface.SUMMARY_TOPIC]
@@ -88,7 +94,7 @@ class ReplayTrack:
     max_deviation_m: float
 
 
-def replay_tracks(source) -> list:
+def replay_tracks(source: Union['RoutePlan', Sequence['Replay'], Dict[str, Any]]) -> list:
     """
     Return the ReplayTracks of a RoutePlan, of a list of Replays or of a JSON mapping.
 
@@ -109,7 +115,7 @@ def replay_tracks(source) -> list:
                         float(r.max_deviation_m)) for r in source]
 
 
-def split_models(models) -> tuple:
+def split_models(models: Mapping[str, Any]) -> tuple:
     """
     Return ({name: Trajectory}, {name: Summary or None}) of a plan's models.
 
@@ -136,13 +142,13 @@ def split_models(models) -> tuple:
 
 # --- messages -> physics types ---------------------------------------------------------------
 
-def trajectory_from_message(message) -> Trajectory:
+def trajectory_from_message(message: Any) -> Trajectory:
     """Convert a cruise_planner_msgs/Trajectory (rclpy or decoded from a bag) to a Trajectory."""
     return Trajectory(**{name: np.asarray(getattr(message, name), dtype=float).copy()
                          for name in TRAJECTORY_FIELDS})
 
 
-def summary_from_message(message) -> Summary:
+def summary_from_message(message: Any) -> Summary:
     """Convert a cruise_planner_msgs/RouteSummary (rclpy or from a bag) to a Summary."""
     arrival = message.arrival
     return Summary(
@@ -174,7 +180,8 @@ def summary_from_message(message) -> Summary:
 
 # --- the route's ends -------------------------------------------------------------------------
 
-def route_from_request(request, name='') -> RouteEnds:
+def route_from_request(request: Union['RouteRequest', Dict[str, Any]],
+                       name: str = '') -> RouteEnds:
     """
     Return the route of a RouteRequest or of its JSON mapping (plan_json.route_to_dict).
 
@@ -201,7 +208,7 @@ def route_from_request(request, name='') -> RouteEnds:
                      tuple(points))
 
 
-def route_from_trajectories(models, name='') -> RouteEnds:
+def route_from_trajectories(models: Mapping[str, Any], name: str = '') -> RouteEnds:
     """
     Reconstruct the route's ends from the trajectories alone (e.g. from a bag).
 
@@ -229,7 +236,7 @@ def route_from_trajectories(models, name='') -> RouteEnds:
                      math.degrees(math.atan2(point[1], point[0])), name)
 
 
-def with_place_names(route, tolerance_m=1000.0) -> RouteEnds:
+def with_place_names(route: RouteEnds, tolerance_m: float = 1000.0) -> RouteEnds:
     """
     Return route with the names of its ends from config/routes.yaml, where they match.
 
@@ -263,7 +270,7 @@ def _wind_text(east, north):
     return f'wind {math.hypot(east, north):.0f} m/s toward ({east:+.0f} E, {north:+.0f} N)'
 
 
-def load_plan_json(path) -> list:
+def load_plan_json(path: Union[str, 'os.PathLike[str]']) -> list:
     """Read the plot set of a ``cruise-planner plan --json`` file (one set, no prefix)."""
     from cruise_planner.conversion.plan_json import models_from_dict
     with open(path, encoding='utf-8') as stream:
@@ -290,7 +297,8 @@ def load_plan_json(path) -> list:
     return [PlotSet('', models, route, title, replays, optimized)]
 
 
-def plan_sets_from_messages(trajectories, summaries=(), nav_logs=()) -> list:
+def plan_sets_from_messages(trajectories: Iterable[Any], summaries: Iterable[Any] = (),
+                            nav_logs: Iterable[Any] = ()) -> list:
     """
     Group Trajectory, RouteSummary and NavLog messages into plot sets, one per route_id.
 
@@ -324,7 +332,7 @@ def plan_sets_from_messages(trajectories, summaries=(), nav_logs=()) -> list:
     return sets
 
 
-def load_bag(path) -> list:
+def load_bag(path: Union[str, 'os.PathLike[str]']) -> list:
     """Read the plot sets of a bag recorded by the logger node (one set per route_id)."""
     from cruise_planner.recording.bag_reader import read_recorded
     by_type: Dict[str, list] = {TRAJECTORY_TYPE: [], SUMMARY_TYPE: [], NAV_LOG_TYPE: []}
@@ -337,7 +345,7 @@ def load_bag(path) -> list:
                                    by_type[NAV_LOG_TYPE])
 
 
-def load_source(path) -> list:
+def load_source(path: Union[str, 'os.PathLike[str]']) -> list:
     """Read the plot sets of a plan JSON file or of a recorded bag (directory or .mcap)."""
     if not os.path.exists(path):
         raise FileNotFoundError(f'{path}: no such file or directory')
@@ -346,7 +354,7 @@ def load_source(path) -> list:
     return load_bag(path)
 
 
-def nav_log_from_message(message) -> list:
+def nav_log_from_message(message: Any) -> list:
     """Convert a cruise_planner_msgs/NavLog (rclpy or from a bag) to physics NavLogEntry."""
     from cruise_planner.physics.navlog import NAV_LOG_NUMBERS, NavLogEntry
     return [NavLogEntry(from_name=str(leg.from_id), to_name=str(leg.to_id),
@@ -358,7 +366,7 @@ def nav_log_from_message(message) -> list:
             for leg in message.legs]
 
 
-def route_from_nav_log(entries, name='') -> RouteEnds:
+def route_from_nav_log(entries: Sequence['NavLogEntry'], name: str = '') -> RouteEnds:
     """Return the route of a navigation log (NavLogEntry list): its points and their names."""
     first, last = entries[0], entries[-1]
     return RouteEnds(first.from_latitude_deg, first.from_longitude_deg, last.to_latitude_deg,
