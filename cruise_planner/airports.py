@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import difflib
 import functools
 import re
+from typing import Mapping
 
 from cruise_planner.physics.errors import InvalidRequest
 
@@ -72,7 +73,7 @@ def airport(code: str, field: str) -> Airport:
                    latitude_deg=float(entry['lat']), longitude_deg=float(entry['lon']))
 
 
-def close_matches(code: str, table) -> list:
+def close_matches(code: str, table: Mapping[str, object]) -> list:
     """Return up to CLOSE_MATCHES codes of table like code: longest shared prefix, then ratio."""
     for length in range(len(code) - 1, 0, -1):
         shared = [key for key in table if key.startswith(code[:length])]

@@ -10,7 +10,7 @@ registry over the seed files and OpenAP's types is ``cruise_planner.fleet``;
 
 from dataclasses import dataclass
 import os
-from typing import Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 from cruise_planner.interface import PACKAGE
 from cruise_planner.physics.aircraft import Aircraft, aircraft_from_mapping
@@ -18,7 +18,7 @@ from cruise_planner.share_dirs import package_share_dir
 import yaml
 
 
-def config_dir():
+def config_dir() -> str:
     """
     Return the config directory: $CRUISE_PLANNER_CONFIG_DIR, the source tree's, or the share.
 
@@ -36,7 +36,7 @@ def config_dir():
     return str(share / 'config') if share is not None else source_tree
 
 
-def read_yaml(path):
+def read_yaml(path: Union[str, 'os.PathLike[str]']) -> Any:
     """Return the parsed YAML file at path."""
     with open(path, encoding='utf-8') as stream:
         return yaml.safe_load(stream)
@@ -54,7 +54,7 @@ def load_seed_aircraft(name: str, directory: Optional[str] = None) -> Aircraft:
     return aircraft_from_mapping(name, read_yaml(path))
 
 
-def parse_dms(text):
+def parse_dms(text: Union[str, float]) -> float:
     """Decimal degrees of 'DD MM SS H' (H in N, S, E, W), or of a plain number."""
     parts = str(text).split()
     if len(parts) == 1:

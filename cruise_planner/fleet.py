@@ -20,7 +20,7 @@ is an error. :func:`aircraft_named` is the look-up the request resolver is given
 import functools
 import os
 import re
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple, TypeGuard
 
 from cruise_planner import config
 from cruise_planner.openap_types import openap_fleet
@@ -66,11 +66,11 @@ class Fleet:
         return tuple(sorted(self._aircraft, key=lambda name: (
             self._aircraft[name].source != 'seed', name)))
 
-    def knows(self, name) -> bool:
+    def knows(self, name: object) -> TypeGuard[str]:
         """Return whether a name (any case) is a known aircraft id."""
         return isinstance(name, str) and name.lower() in self._aircraft
 
-    def aircraft_named(self, name) -> Aircraft:
+    def aircraft_named(self, name: object) -> Aircraft:
         """Return the Aircraft of an id, any case; InvalidRequest names an unknown one."""
         if not self.knows(name):
             raise InvalidRequest('aircraft', f'unknown aircraft {_shown(name)!r}; known: '
@@ -107,7 +107,7 @@ def _fleet_for(directory):
     return fleet() if directory is None else Fleet(directory)
 
 
-def aircraft_named(name) -> Aircraft:
+def aircraft_named(name: object) -> Aircraft:
     """Return the Aircraft of an id (any case) of the default fleet; the resolver's look-up."""
     return fleet().aircraft_named(name)
 

@@ -34,7 +34,7 @@ import functools
 import importlib.util
 import math
 import os
-from typing import Dict, Mapping, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Tuple
 
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.aircraft import check_aircraft
@@ -54,7 +54,7 @@ DEFAULT_FUEL_MODEL = 'default'
 UNAVAILABLE_SERIES = ('elevator_rad',)
 
 
-def data_directory():
+def data_directory() -> Optional[str]:
     """Return the ``openap/data`` directory of the installed wheel, or None without openap."""
     spec = importlib.util.find_spec('openap')
     if spec is None or not spec.submodule_search_locations:
@@ -91,7 +91,7 @@ def _fuel_models(directory):
         return {row['typecode'].lower(): row for row in csv.DictReader(stream)}
 
 
-def engine_data(directory, name):
+def engine_data(directory: str, name: str) -> Dict[str, Any]:
     """
     Return the engine table's row for an engine name, as ``openap.prop.engine`` finds it.
 
@@ -106,7 +106,7 @@ def engine_data(directory, name):
     raise KeyError(f'engine {name!r} not in the engine table of OpenAP')
 
 
-def type_codes(directory):
+def type_codes(directory: str) -> Tuple[List[str], Dict[str, str]]:
     """Return OpenAP's aircraft type codes with a drag polar, and {code: reason} of the rest."""
     with_polar = {name[:-4] for name in os.listdir(os.path.join(directory, 'dragpolar'))
                   if name.endswith('.yml')}
@@ -123,7 +123,8 @@ def _engine_options(options):
     return tuple(str(value) for value in options or ())
 
 
-def fuel_model(directory, code, engine_name, engine):
+def fuel_model(directory: str, code: str, engine_name: str, engine: Mapping[str, Any]
+               ) -> Tuple[float, float, float, float, Optional[str]]:
     """Return (c1, c2, c3, scale, note) of OpenAP's fuel model for a type (as FuelFlow does)."""
     models = _fuel_models(directory)
     fitted = code in models
@@ -142,7 +143,7 @@ def fuel_model(directory, code, engine_name, engine):
     return c1, c2, c3, 1.0, None
 
 
-def openap_aircraft(directory, code, settings: Mapping) -> Aircraft:
+def openap_aircraft(directory: str, code: str, settings: Mapping) -> Aircraft:
     """
     Return the Aircraft of an OpenAP type code (lower case) from OpenAP's data files.
 

@@ -22,7 +22,10 @@ import os
 from pathlib import Path
 import tempfile
 import time
-from typing import Callable, List, Optional, Sequence, Tuple
+from typing import Callable, List, Optional, Sequence, Tuple, TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import argparse
 
 ALL_MODELS = 'flat,sphere,rotating_sphere,rotating_ellipsoid'
 
@@ -94,12 +97,12 @@ def warm_up(say: Optional[Callable[[str], None]] = None) -> Path:
     return cache_dir
 
 
-def add_arguments(parser) -> None:
+def add_arguments(parser: 'argparse.ArgumentParser') -> None:
     """Add the ``warm-up`` verb's arguments (none but --quiet)."""
     parser.add_argument('--quiet', action='store_true', help='print only the last line')
 
 
-def main(arguments) -> int:
+def main(arguments: 'argparse.Namespace') -> int:
     """Run the warm-up of ``cruise-planner warm-up``; print where the kernels are cached."""
     started = time.perf_counter()
     say = (lambda text: None) if arguments.quiet else print
