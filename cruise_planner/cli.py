@@ -27,7 +27,7 @@ import json
 import math
 import os
 import sys
-from typing import List, Optional
+from typing import List, NoReturn, Optional, Sequence, TYPE_CHECKING
 
 from cruise_planner import fleet
 from cruise_planner import warm_up
@@ -48,6 +48,10 @@ from cruise_planner.resolver import RequestInputs
 from cruise_planner.resolver import resolve_inputs
 from cruise_planner.resolver import WaypointInput
 
+if TYPE_CHECKING:
+    from cruise_planner.physics import Aircraft, RoutePlan, RouteRequest, WeatherField
+    from cruise_planner.physics.results import OptimizedRoute
+
 PROGRAM = 'cruise-planner'
 _POSITION_OPTIONS = ('--origin', '--destination', '--via')
 
@@ -55,7 +59,7 @@ _POSITION_OPTIONS = ('--origin', '--destination', '--via')
 class _OneLineParser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line on stderr and exit code 2."""
 
-    def error(self, message):
+    def error(self, message: str) -> NoReturn:
         """Print one line and exit 2."""
         print(f'{self.prog}: error: {message}', file=sys.stderr)
         sys.exit(2)
@@ -97,7 +101,7 @@ def _join_negative_positions(argv):
     return joined
 
 
-def build_parser():
+def build_parser() -> argparse.ArgumentParser:
     """Build the argument parser of the command line."""
     parser = _OneLineParser(prog=PROGRAM, description=__doc__.split('\n')[0])
     commands = parser.add_subparsers(dest='command', required=True, parser_class=_OneLineParser)
@@ -161,7 +165,7 @@ def _positive_int(text):
     return value
 
 
-def add_batch_arguments(parser):
+def add_batch_arguments(parser: argparse.ArgumentParser) -> None:
     """Add the options of ``batch`` to its parser."""
     parser.add_argument('flights', metavar='FLIGHTS',
                         help='a .csv or .parquet file: flight_id, origin, destination and '
@@ -186,7 +190,7 @@ def _run_batch(arguments):
         workers=arguments.workers, chunk_size=arguments.chunk_size, resume=arguments.resume))
 
 
-def inputs_from_arguments(arguments) -> RequestInputs:
+def inputs_from_arguments(arguments: argparse.Namespace) -> RequestInputs:
     """Return the RequestInputs of parsed ``plan`` arguments (an option not given is None)."""
     return RequestInputs(
         route_id=arguments.route_id, origin_point=arguments.origin,
@@ -203,7 +207,7 @@ def inputs_from_arguments(arguments) -> RequestInputs:
         route_objective=arguments.route_objective)
 
 
-def format_table(route_plan):
+def format_table(route_plan: 'RoutePlan') -> str:
     """Format the summaries and the model differences as a readable table."""
     rows = [('model', 'time [min]', 'fuel [kg]', 'ground [km]', 'great circle [km]',
              'arrival miss [m]', 'max |xtrack| [m]', 'mean bank [deg]', 'mean CL', 'mean CD')]
@@ -230,7 +234,7 @@ def format_table(route_plan):
                      f'({r.end_cross_track_m / 1000:+.2f} km cross-track, '
                      f'{r.end_along_track_to_go_m / 1000:+.2f} km to go), max deviation from '
                      f'the geodesic {r.max_deviation_m / 1000:.2f} km')
-    request = route_plan.request
+    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
     if request.weather_id or request.isa_deviation_k:
         lines.append(_air_line(request))
         for result in route_plan.models:
@@ -244,9 +248,9 @@ def format_table(route_plan):
     return '\n'.join(lines)
 
 
-def format_optimized(route_plan):
+def format_optimized(route_plan: 'RoutePlan') -> str:
     """Format a route search's outcome: the track flown against the great circle."""
-    o = route_plan.optimized
+    o: OptimizedRoute = route_plan.optimized  # type: ignore[assignment]  # typed object
     own = route_plan.model(o.earth_model).summary
     if not o.waypoints:
         return (f'route objective {o.objective}: no weather field to search through, the great '
@@ -258,7 +262,7 @@ def format_optimized(route_plan):
             f'(search {o.search_time_s * 1000:.0f} ms)')
 
 
-def format_aircraft_table(aircraft_list):
+def format_aircraft_table(aircraft_list: Sequence['Aircraft']) -> str:
     """Format the aircraft listing as a readable table, with each type's notes below it."""
     rows = [('id', 'source', 'type', 'MTOW [kg]', 'OEW [kg]', 'ref. mass [kg]', 'MMO',
              'ceiling [m]', 'cruise', 'engines')]
@@ -291,7 +295,7 @@ def _run_plan(arguments):
     parameters = load_planner_defaults()
     defaults = RequestDefaults.from_parameters(parameters, load_routes()[0])
 
-    def weather_named(weather_id):
+    def weather_named(weather_id: str) -> 'WeatherField':
         from cruise_planner.weather.reader import read_weather
         return read_weather(arguments.weather, name=weather_id)
     resolved = resolve_inputs(inputs_from_arguments(arguments), defaults,
