@@ -9,6 +9,7 @@ searched track of a plan with a route objective, flown, beside the great circle.
 """
 
 from dataclasses import replace
+from typing import Any, Dict, Sequence, TYPE_CHECKING, Union
 
 from cruise_planner.conversion.plot_data import replay_tracks, route_from_request, RouteEnds
 from cruise_planner.conversion.plot_data import with_place_names
@@ -21,8 +22,13 @@ from cruise_planner.plots.style import OPTIMAL_COLOR, plain_numbers
 from matplotlib.figure import Figure
 import numpy as np
 
+if TYPE_CHECKING:
+    from cruise_planner.physics.request import RouteRequest
+    from cruise_planner.physics.results import (
+        OptimizedRoute, Replay, RoutePlan, Summary, Trajectory)
 
-def optimal_track_figure(route_plan, title: str = '') -> Figure:
+
+def optimal_track_figure(route_plan: 'RoutePlan', title: str = '') -> Figure:
     """
     Map of a searched track flown (``RoutePlan.optimized``) beside the great circle.
 
@@ -30,14 +36,15 @@ def optimal_track_figure(route_plan, title: str = '') -> Figure:
     waypoints (dots), and the great circle (or WGS-84 geodesic) of the ends (dashed, gid
     ``great_circle``), each labelled with its flight time and fuel; the title gives the saving.
     """
-    optimized = route_plan.optimized
+    optimized: OptimizedRoute = route_plan.optimized  # type: ignore[assignment]  # object
+    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
     result = route_plan.model(optimized.earth_model)
-    route = route_from_request(replace(route_plan.request, waypoints=()))
+    route = route_from_request(replace(request, waypoints=()))
     return searched_track_figure(optimized, result.trajectory, result.summary, route, title)
 
 
-def searched_track_figure(optimized, trajectory, summary, route: RouteEnds,
-                          title: str = '') -> Figure:
+def searched_track_figure(optimized: 'OptimizedRoute', trajectory: 'Trajectory',
+                          summary: 'Summary', route: RouteEnds, title: str = '') -> Figure:
     """
     :func:`optimal_track_figure` from its parts (a plan JSON's, for ``cruise-planner plot``).
 
@@ -87,7 +94,8 @@ def searched_track_figure(optimized, trajectory, summary, route: RouteEnds,
     return fig
 
 
-def replay_figure(replays, route: RouteEnds, title: str = '') -> Figure:
+def replay_figure(replays: Union['RoutePlan', Sequence['Replay'], Dict[str, Any]],
+                  route: RouteEnds, title: str = '') -> Figure:
     """
     Figure of each simpler model's plan flown open loop in the rotating-ellipsoid world.
 

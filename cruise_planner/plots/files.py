@@ -12,7 +12,7 @@ RoutePlan's (with its replays and searched track); :func:`plot_command` every pl
 """
 
 from dataclasses import replace
-from typing import Mapping, Optional
+from typing import Any, Dict, Mapping, Optional, Sequence, TYPE_CHECKING, Union
 
 from cruise_planner.conversion.plot_data import load_source, route_from_request, RouteEnds
 from cruise_planner.conversion.plot_data import route_from_trajectories, with_place_names
@@ -22,6 +22,10 @@ from cruise_planner.plots.maps import ground_track_figure
 from cruise_planner.plots.profiles import angles_figure, coefficients_figure
 from cruise_planner.plots.profiles import cross_track_figure, overview_figure
 from cruise_planner.plots.style import save
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.request import RouteRequest
+    from cruise_planner.physics.results import OptimizedRoute, Replay, RoutePlan
 
 #: File names of one figure set (before the prefix), in drawing order.
 FIGURE_NAMES = ('coefficients.png', 'angles.png', 'ground_track.png', 'cross_track.png',
@@ -79,7 +83,7 @@ def draw_all(models: Mapping, out_dir: str, prefix: str = '',
             draw_overview(models, out_dir, route, prefix, title)]
 
 
-def draw_plan(route_plan, out_dir: str, prefix: str = '', title: str = '') -> list:
+def draw_plan(route_plan: 'RoutePlan', out_dir: str, prefix: str = '', title: str = '') -> list:
     """
     Draw every figure of a RoutePlan into out_dir (its route, waypoints and replays).
 
@@ -89,8 +93,8 @@ def draw_plan(route_plan, out_dir: str, prefix: str = '', title: str = '') -> li
     (the track's waypoints are not labelled there) and adds optimal_track.png. Returns the
     files written.
     """
-    request = route_plan.request
-    optimized = route_plan.optimized
+    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
+    optimized: Optional[OptimizedRoute] = route_plan.optimized  # type: ignore[assignment]
     searched = optimized is not None and bool(optimized.waypoints)
     route = route_from_request(replace(request, waypoints=()) if searched else request)
     files = draw_all({m.earth_model: m for m in route_plan.models}, out_dir, prefix, route,
@@ -102,13 +106,14 @@ def draw_plan(route_plan, out_dir: str, prefix: str = '', title: str = '') -> li
     return files
 
 
-def draw_optimal_track(route_plan, out_dir: str, prefix: str = '', title: str = '') -> str:
+def draw_optimal_track(route_plan: 'RoutePlan', out_dir: str, prefix: str = '',
+                       title: str = '') -> str:
     """Write <prefix>optimal_track.png (:func:`optimal_track_figure`); return its path."""
     return save(optimal_track_figure(route_plan, title), out_dir, prefix, OPTIMAL_FIGURE_NAME)
 
 
-def draw_replays(replays, out_dir: str, route: Optional[RouteEnds] = None, prefix: str = '',
-                 title: str = '') -> str:
+def draw_replays(replays: Union['RoutePlan', Sequence['Replay'], Dict[str, Any]], out_dir: str,
+                 route: Optional[RouteEnds] = None, prefix: str = '', title: str = '') -> str:
     """
     Write <prefix>replay.png (the replayed tracks, see replay_figure); return its path.
 
@@ -118,7 +123,7 @@ def draw_replays(replays, out_dir: str, route: Optional[RouteEnds] = None, prefi
     if route is None:
         if not hasattr(replays, 'request'):
             raise ValueError('draw_replays: give the route when replays are not a RoutePlan')
-        route = route_from_request(replays.request)
+        route = route_from_request(replays.request)  # type: ignore[arg-type]  # object
     route = with_place_names(route)
     return save(replay_figure(replays, route, title), out_dir, prefix, REPLAY_FIGURE_NAME)
 

@@ -8,13 +8,16 @@ PNG is written at the same resolution.
 """
 
 import os
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Optional, TYPE_CHECKING
 
 from cruise_planner.conversion.plot_data import MODEL_COLORS
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import ScalarFormatter
 import numpy as np
+
+if TYPE_CHECKING:
+    from cruise_planner.physics.results import Trajectory
 
 DPI = 130
 
@@ -44,7 +47,7 @@ def model_style(name: str, index: int) -> dict:
             'label': name.replace('_', ' '), 'linestyle': '-'}
 
 
-def distance_km(trajectory) -> np.ndarray:
+def distance_km(trajectory: 'Trajectory') -> np.ndarray:
     """Return the distance flown of a trajectory in km (the x axis of the profiles)."""
     return np.asarray(trajectory.distance_m) / 1000.0
 
