@@ -26,7 +26,7 @@ the node's defaults (Zagreb-London, B747, 11000 m, Mach 0.9). Three groups:
 """
 
 from dataclasses import dataclass, field
-from typing import Mapping, Optional, Tuple
+from typing import List, Mapping, Optional, Tuple
 
 #: Every Earth model of the seed's question, in request order.
 MODELS = ('flat', 'sphere', 'rotating_sphere', 'rotating_ellipsoid')
@@ -77,7 +77,7 @@ class Case:
     #: The route's waypoints, in order: (id, new cruise altitude [m], 0 keeping the level).
     waypoints: Tuple[Tuple[str, float], ...] = ()
 
-    def wind_mps(self):
+    def wind_mps(self) -> Tuple[float, float]:
         """Return the case's (east, north) wind, m/s."""
         return (float(self.fields.get('wind_mps.x', 0.0)),
                 float(self.fields.get('wind_mps.y', 0.0)))
@@ -109,12 +109,12 @@ CASES = (
 )
 
 
-def cases_of(group):
+def cases_of(group: str) -> List[Case]:
     """Return the cases of a group, in order."""
     return [case for case in CASES if case.group == group]
 
 
-def aircraft_case(aircraft, route):
+def aircraft_case(aircraft: str, route: str) -> Case:
     """Return the aircraft case of an aircraft and a route name."""
     return next(case for case in cases_of(AIRCRAFT_GROUP)
                 if case.route_id == f'{aircraft}_{route}')

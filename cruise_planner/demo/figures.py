@@ -14,11 +14,19 @@ must lie within 1 km of a route of config/routes.yaml (``plot_data.with_place_na
 route's ends and names are drawn.
 """
 
+import os
+from typing import Dict, List, Mapping, Tuple, TYPE_CHECKING, Union
+
 from cruise_planner.demo import DemoError
-from cruise_planner.demo.cases import CALM_CASE, CASES
+from cruise_planner.demo.cases import CALM_CASE, Case, CASES
+
+if TYPE_CHECKING:  # loaded on use: the plots load matplotlib, the messages rclpy's types
+    from cruise_planner.conversion.plot_data import RouteEnds
+    from cruise_planner.physics.results import RoutePlan, Summary, Trajectory
+    from cruise_planner_msgs.srv import PlanRoute
 
 
-def plot_models(response):
+def plot_models(response: 'PlanRoute.Response') -> Dict[str, Tuple['Trajectory', 'Summary']]:
     """{earth_model: (Trajectory, Summary)} of a PlanRoute response, for plots.draw_all."""
     from cruise_planner.conversion import plot_data
     return {t.earth_model: (plot_data.trajectory_from_message(t),
@@ -26,7 +34,7 @@ def plot_models(response):
             for t, s in zip(response.trajectories, response.summaries)}
 
 
-def route_ends(response):
+def route_ends(response: 'PlanRoute.Response') -> 'RouteEnds':
     """Return the RouteEnds of the configured route the response's plan flew."""
     from cruise_planner import config
     from cruise_planner.conversion import plot_data
@@ -40,7 +48,7 @@ def route_ends(response):
                                known.name, known.origin.name, known.destination.name)
 
 
-def route_of(response, case):
+def route_of(response: 'PlanRoute.Response', case: Case) -> 'RouteEnds':
     """Return the RouteEnds a case's figures draw: its waypoints from the nav log, if any."""
     from cruise_planner.conversion import plot_data
     if case.waypoints:
@@ -49,7 +57,7 @@ def route_of(response, case):
     return route_ends(response)
 
 
-def figure_title(response, case):
+def figure_title(response: 'PlanRoute.Response', case: Case) -> str:
     """Title suffix of a case's figures: route, aircraft, altitude, Mach, wind."""
     summary = response.summaries[0]
     east, north = case.wind_mps()
@@ -61,12 +69,13 @@ def figure_title(response, case):
             f'Mach {summary.mach:g}, {wind}')
 
 
-def replay_prefix(route):
+def replay_prefix(route: str) -> str:
     """File-name prefix of a route's replay figure: none for the seed's route."""
     return '' if route == CALM_CASE else f'{route}_'
 
 
-def draw(responses, replays, figure_dir):
+def draw(responses: Mapping[str, 'PlanRoute.Response'], replays: Mapping[str, 'RoutePlan'],
+         figure_dir: Union[str, 'os.PathLike[str]']) -> List[str]:
     """Draw the cases' figures and the replays' ({route: RoutePlan}); the files written."""
     from cruise_planner import plots
     files = []
@@ -77,6 +86,7 @@ def draw(responses, replays, figure_dir):
         files += plots.draw_all(plot_models(response), str(figure_dir), case.figure_prefix,
                                 route_of(response, case), figure_title(response, case))
     for route, route_plan in replays.items():
+        aircraft = route_plan.request.aircraft  # type: ignore[attr-defined]  # typed object
         files.append(plots.draw_replays(route_plan, str(figure_dir), prefix=replay_prefix(route),
-                                        title=f'{route}, {route_plan.request.aircraft.upper()}'))
+                                        title=f'{route}, {aircraft.upper()}'))
     return files

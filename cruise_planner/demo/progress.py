@@ -5,9 +5,10 @@
 import os
 import sys
 import time
+from typing import Any
 
 
-def say(*args, **kwargs):
+def say(*args: Any, **kwargs: Any) -> None:
     """Print, flushed; a closed stdout (e.g. piped into head) must not stop the clean-up."""
     try:
         print(*args, **kwargs, flush=True)
@@ -25,17 +26,17 @@ class Progress:
         """Start the clock."""
         self.start = time.monotonic()
 
-    def elapsed(self):
+    def elapsed(self) -> float:
         """Seconds since the demo started."""
         return time.monotonic() - self.start
 
-    def stage(self, text):
+    def stage(self, text: str) -> '_Stage':
         """Context manager printing text when a stage starts and ok/FAILED when it ends."""
         return _Stage(self, text)
 
 
 class _Stage:
-    def __init__(self, progress, text):
+    def __init__(self, progress: Progress, text: str):
         self.progress, self.text = progress, text
 
     def __enter__(self):
@@ -44,7 +45,7 @@ class _Stage:
         self.note = ''
         return self
 
-    def tick(self, every_s=2.0):
+    def tick(self, every_s: float = 2.0) -> None:
         """Print a dot if every_s has passed since the last one (shows a long wait moving)."""
         now = time.monotonic()
         if now - getattr(self, '_last_tick', self.begin) >= every_s:

@@ -7,25 +7,33 @@ The demo's checks of the logger's recording: everything answered is recorded, ex
 :func:`check_bag` reads the bag back and compares it with the service responses.
 """
 
+import os
 from pathlib import Path
+from typing import List, Mapping, Sequence, TYPE_CHECKING, Union
 
 from cruise_planner.demo import DemoError
 from cruise_planner.nodes.processes import wait_until
 
+if TYPE_CHECKING:  # rclpy's message types, loaded with the node client
+    from cruise_planner.nodes.processes import NodeProcess
+    from cruise_planner_msgs.srv import PlanRoute
 
-def expected_csvs(responses):
+
+def expected_csvs(responses: Mapping[str, 'PlanRoute.Response']) -> List[str]:
     """CSV file names the logger writes for the responses' trajectories."""
     from cruise_planner.recording.csv_export import safe_file_stem
     return sorted(f'{safe_file_stem(t.route_id)}_{safe_file_stem(t.earth_model)}.csv'
                   for response in responses.values() for t in response.trajectories)
 
 
-def wait_recorded(bag_dir, responses, processes, timeout_s):
+def wait_recorded(bag_dir: Union[str, 'os.PathLike[str]'],
+                  responses: Mapping[str, 'PlanRoute.Response'],
+                  processes: Sequence['NodeProcess'], timeout_s: float) -> List[Path]:
     """Wait until the logger has written a CSV per trajectory; return their paths."""
     wanted = expected_csvs(responses)
     csv_dir = Path(bag_dir) / 'csv'
 
-    def missing():
+    def missing() -> List[str]:
         present = {p.name for p in csv_dir.glob('*.csv')} if csv_dir.is_dir() else set()
         return [name for name in wanted if name not in present]
     wait_until(lambda: not missing(), timeout_s, processes,
@@ -34,7 +42,8 @@ def wait_recorded(bag_dir, responses, processes, timeout_s):
     return [csv_dir / name for name in wanted]
 
 
-def check_bag(bag_dir, responses):
+def check_bag(bag_dir: Union[str, 'os.PathLike[str]'],
+              responses: Mapping[str, 'PlanRoute.Response']) -> int:
     """Read the bag back; check it holds each response's trajectories and summaries exactly."""
     import numpy as np
     from cruise_planner.conversion import plot_data

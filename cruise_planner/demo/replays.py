@@ -10,10 +10,15 @@ histories of thrust, lift coefficient and bank in the rotating-ellipsoid world a
 where it ends (:class:`cruise_planner.physics.results.Replay`).
 """
 
+from typing import Dict, TYPE_CHECKING
+
 from cruise_planner.demo.cases import MODELS, ROUTES
 
+if TYPE_CHECKING:
+    from cruise_planner.physics.results import RoutePlan
 
-def fly(sample_interval_s=0.0):
+
+def fly(sample_interval_s: float = 0.0) -> Dict[str, 'RoutePlan']:
     """Plan every route of cases.ROUTES with all models and their replays: {route: RoutePlan}."""
     from cruise_planner import config, fleet
     from cruise_planner.conversion.messages import message_with, to_inputs
