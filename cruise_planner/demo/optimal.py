@@ -13,7 +13,9 @@ it leaves it. :func:`fly_and_draw` prints both against their great circles and d
 (``plots.optimal_track_figure``).
 """
 
-from cruise_planner.demo.progress import say
+from pathlib import Path
+
+from cruise_planner.demo.progress import Progress, say
 
 #: The pair: route_id -> (origin, destination) airport codes.
 PAIR = {'jfk_heathrow_least_time': ('KJFK', 'EGLL'),
@@ -50,7 +52,7 @@ def fly(sample_interval_s: float = 0.0) -> dict:
     return plans
 
 
-def fly_and_draw(progress, figure_dir, sample_interval_s: float = 0.0) -> dict:
+def fly_and_draw(progress: Progress, figure_dir: Path, sample_interval_s: float = 0.0) -> dict:
     """
     Plan the pair, print it and draw its maps; return its figures for summary.json.
 

@@ -12,11 +12,16 @@ route case's models and navigation log per leg, and a table of the replays.
 import array
 import math
 import os
+from typing import Any, Dict, Iterable, Mapping, TYPE_CHECKING, Union
 
 from cruise_planner.conversion.nav_log_table import format_nav_log
 from cruise_planner.demo.cases import (
     AIR_CASES, AIRCRAFT_GROUP, CALM_CASE, CASES, cases_of, EARTH_MODEL_GROUP, FLEET_MODEL,
     MODELS, ROUTE_GROUP, SHOWN_PAIRS, WEATHER_CASE, WEATHER_ID, WIND_CASE)
+
+if TYPE_CHECKING:  # loaded on use: the physics' results and rclpy's message types
+    from cruise_planner.physics.results import RoutePlan
+    from cruise_planner_msgs.srv import PlanRoute
 
 #: What each case's air is, for the tables.
 AIR_TEXT = {
@@ -62,7 +67,7 @@ REPLAY_COLUMNS = (
 )
 
 
-def message_to_dict(message):
+def message_to_dict(message: Any) -> Any:
     """Convert a ROS message to JSON-ready dicts, lists and numbers (arrays as lists)."""
     if hasattr(message, 'get_fields_and_field_types'):
         return {name: message_to_dict(getattr(message, name))
@@ -76,7 +81,7 @@ def message_to_dict(message):
     return message
 
 
-def pair_name(comparison):
+def pair_name(comparison: Mapping[str, Any]) -> str:
     """Return the row name of a comparison: ``other - reference``."""
     return f"{comparison['other_model']} - {comparison['reference_model']}"
 
@@ -108,7 +113,13 @@ def _case_data(case, response):
     return data
 
 
-def summary_data(responses, replays, figures, out_dir, bag_dir, csvs, timings):
+def summary_data(responses: Mapping[str, 'PlanRoute.Response'],
+                 replays: Mapping[str, 'RoutePlan'],
+                 figures: Iterable[Union[str, 'os.PathLike[str]']],
+                 out_dir: Union[str, 'os.PathLike[str]'],
+                 bag_dir: Union[str, 'os.PathLike[str]'],
+                 csvs: Iterable[Union[str, 'os.PathLike[str]']],
+                 timings: Mapping[str, float]) -> Dict[str, Any]:
     """
     Build summary.json's content: every number taken unchanged from the responses.
 
@@ -224,7 +235,7 @@ def _replay_section(data):
             'misses by what the ellipsoid changes.', '']
 
 
-def summary_markdown(data):
+def summary_markdown(data: Mapping[str, Any]) -> str:
     """summary.md: the Earth-model cases, the wind's effect, the aircraft, the replays."""
     lines = ['# cruise_planner demo: Zagreb-London through the ROS nodes', '',
              f'Earth models: {", ".join(MODELS)}. The differences compare these pairs:']

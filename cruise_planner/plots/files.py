@@ -24,6 +24,8 @@ from cruise_planner.plots.profiles import cross_track_figure, overview_figure
 from cruise_planner.plots.style import save
 
 if TYPE_CHECKING:
+    import os
+
     from cruise_planner.physics.request import RouteRequest
     from cruise_planner.physics.results import OptimizedRoute, Replay, RoutePlan
 
@@ -106,8 +108,8 @@ def draw_plan(route_plan: 'RoutePlan', out_dir: str, prefix: str = '', title: st
     return files
 
 
-def draw_optimal_track(route_plan: 'RoutePlan', out_dir: str, prefix: str = '',
-                       title: str = '') -> str:
+def draw_optimal_track(route_plan: 'RoutePlan', out_dir: Union[str, 'os.PathLike[str]'],
+                       prefix: str = '', title: str = '') -> str:
     """Write <prefix>optimal_track.png (:func:`optimal_track_figure`); return its path."""
     return save(optimal_track_figure(route_plan, title), out_dir, prefix, OPTIMAL_FIGURE_NAME)
 

@@ -8,7 +8,7 @@ PNG is written at the same resolution.
 """
 
 import os
-from typing import Any, Dict, Optional, TYPE_CHECKING
+from typing import Any, Dict, Optional, TYPE_CHECKING, Union
 
 from cruise_planner.conversion.plot_data import MODEL_COLORS
 from matplotlib.axes import Axes
@@ -72,7 +72,7 @@ def figure_title(kind: str, title: str) -> str:
     return f'{kind}\n{title}' if title else kind
 
 
-def save(fig: Figure, out_dir: str, prefix: str, name: str) -> str:
+def save(fig: Figure, out_dir: Union[str, 'os.PathLike[str]'], prefix: str, name: str) -> str:
     """Write fig as out_dir/<prefix><name> (PNG at DPI); return the path."""
     os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, prefix + name)
