@@ -17,12 +17,18 @@ import signal
 import sys
 import time
 import traceback
+from typing import Any, Callable, Dict, List, Optional, Sequence, TYPE_CHECKING, Union
 
 from cruise_planner import interface
 from cruise_planner.demo import DemoError
-from cruise_planner.demo.cases import CASES, WEATHER_ID
+from cruise_planner.demo.cases import Case, CASES, WEATHER_ID
 from cruise_planner.demo.progress import Progress, say
 from cruise_planner.nodes.processes import ProcessExited, STARTUP_TIMEOUT_S, wait_until
+
+if TYPE_CHECKING:  # rclpy, loaded with the client once the demo runs
+    from cruise_planner.nodes.planner_client import PlanRouteClient
+    from cruise_planner.nodes.processes import NodeProcess
+    from cruise_planner_msgs.srv import PlanRoute
 
 CALL_TIMEOUT_S = 120.0
 RECORD_TIMEOUT_S = 30.0
@@ -46,7 +52,7 @@ def _non_negative_s(text):
     return value
 
 
-def add_arguments(parser):
+def add_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Declare the options of the demo on an argparse parser."""
     parser.add_argument('--out', default=str(Path('out') / 'demo'),
                         help='output directory (default: out/demo); its bag/, figures/ and '
@@ -70,7 +76,7 @@ def _shown(path):
         return str(path)
 
 
-def prepare_out(out_dir):
+def prepare_out(out_dir: Path) -> None:
     """Create out_dir; remove what an earlier demo left in it (bag/, figures/, logs/...)."""
     out_dir.mkdir(parents=True, exist_ok=True)
     for name in ('bag', 'figures', 'logs', 'weather'):
@@ -80,14 +86,16 @@ def prepare_out(out_dir):
     (out_dir / 'logs').mkdir()
 
 
-def write_weather(weather_dir):
+def write_weather(weather_dir: Path) -> Path:
     """Write the demo's forecast field (the synthetic jet stream, GRIB2) into weather_dir."""
     from cruise_planner.weather.synthetic import write_jet_stream_file
     weather_dir.mkdir(parents=True, exist_ok=True)
     return Path(write_jet_stream_file(str(weather_dir / WEATHER_ID)))
 
 
-def start_nodes(processes, domain_id, params_file, bag_dir, log_dir, weather_dir):
+def start_nodes(processes: List['NodeProcess'], domain_id: int,
+                params_file: Optional[Union[str, Path]], bag_dir: Path, log_dir: Path,
+                weather_dir: Path) -> None:
     """Start planner_node and logger_node, appending each to processes as it starts."""
     from cruise_planner.nodes.environment import ros_environment
     from cruise_planner.nodes.processes import start_logger, start_planner
@@ -103,15 +111,16 @@ def start_nodes(processes, domain_id, params_file, bag_dir, log_dir, weather_dir
                                   params_file=params_file))
 
 
-def wait_ready(client, processes, tick):
+def wait_ready(client: 'PlanRouteClient', processes: Sequence['NodeProcess'],
+               tick: Callable[[], None]) -> None:
     """Wait for the service and the logger's subscription, handshake; check nodes are alone."""
     topic = interface.TRAJECTORY_TOPIC_NAME
 
-    def logger_subscribed():
+    def logger_subscribed() -> bool:
         return interface.LOGGER_NODE in {
             info.node_name for info in client.node.get_subscriptions_info_by_topic(topic)}
 
-    def missing():
+    def missing() -> str:
         return ', '.join(what for what, ok in (
             (f'service {client.service.srv_name}', client.ready()),
             (f'{interface.LOGGER_NODE} subscribed to {topic}', logger_subscribed())) if not ok)
@@ -125,7 +134,8 @@ def wait_ready(client, processes, tick):
                             'ROS_DOMAIN_ID (another demo or test?): pass --domain-id')
 
 
-def plan(client, case, sample_interval_s):
+def plan(client: 'PlanRouteClient', case: Case, sample_interval_s: float
+         ) -> 'PlanRoute.Response':
     """Call the service for a case: its fields and models, all else the node's defaults."""
     from cruise_planner.conversion.messages import message_with
     from cruise_planner_msgs.msg import Waypoint
@@ -142,7 +152,7 @@ def plan(client, case, sample_interval_s):
     return response
 
 
-def describe(case):
+def describe(case: Case) -> str:
     """Return a short description of a case's request fields, for the progress line."""
     east, north = case.wind_mps()
     parts = [f'aircraft {case.fields["aircraft"]}'] if 'aircraft' in case.fields else []
@@ -161,7 +171,7 @@ def describe(case):
     return ', '.join(parts + [', '.join(case.models)])
 
 
-def stop_nodes(processes, progress, ready):
+def stop_nodes(processes: Sequence['NodeProcess'], progress: Progress, ready: bool) -> List[str]:
     """Stop the nodes with SIGINT and print one line; return what did not stop cleanly."""
     begin = time.monotonic()
     # A node still starting may miss a SIGINT: then SIGTERM comes sooner.
@@ -174,7 +184,7 @@ def stop_nodes(processes, progress, ready):
             if code != 0 or p.how_stopped != 'SIGINT']
 
 
-def run(arguments, domain_id):
+def run(arguments: argparse.Namespace, domain_id: int) -> Dict[str, Any]:
     """Run every step; return the summary data. Raises DemoError naming a failed step."""
     from cruise_planner.demo import optimal, recording, replays, summary
     from cruise_planner.nodes.planner_client import PlanRouteClient
@@ -188,6 +198,7 @@ def run(arguments, domain_id):
         raise DemoError(f'parameters file {params_file} not found')
     prepare_out(out_dir)
     timings = {}
+    processes: List['NodeProcess']  # for mypy; a local annotation is never evaluated
     processes, client, responses, ready, bad = [], None, {}, False, []
     with progress.stage('writing the forecast field (synthetic jet stream, GRIB2)') as stage:
         weather_file = write_weather(weather_dir)
@@ -258,7 +269,7 @@ def _interrupt(signum, frame):
     raise KeyboardInterrupt(signal.Signals(signum).name)
 
 
-def main(arguments):
+def main(arguments: argparse.Namespace) -> int:
     """Run the demo with parsed options; return 0 on success, 1 (with a message) on failure."""
     from cruise_planner.nodes.domains import claim_domain_id
     for signum in (signal.SIGTERM, signal.SIGHUP):
