@@ -18,6 +18,7 @@ Example::
 """
 
 from pathlib import Path
+from typing import Any, Iterable, Optional, Tuple, Union
 
 from cruise_planner import interface
 from rosbags.highlevel import AnyReader
@@ -26,7 +27,7 @@ from rosbags.highlevel import AnyReader
 KIND_OF_TYPE = {msgtype: short for short, msgtype in interface.RECORDABLE_TOPICS.items()}
 
 
-def bag_path(path) -> Path:
+def bag_path(path: Union[str, Path]) -> Path:
     """Return path if it is a bag directory (has metadata.yaml) or an .mcap file; else raise."""
     path = Path(path)
     if (path / 'metadata.yaml').is_file() or (path.is_file() and path.suffix == '.mcap'):
@@ -36,7 +37,8 @@ def bag_path(path) -> Path:
     raise FileNotFoundError(f'{path}: not a rosbag2 bag (no metadata.yaml) nor an .mcap file')
 
 
-def read_recorded(path, topics=None) -> list:
+def read_recorded(path: Union[str, Path],
+                  topics: Optional[Iterable[str]] = None) -> list:
     """
     Read every message of a bag: a list of (topic, message type, timestamp_ns, message).
 
@@ -53,13 +55,14 @@ def read_recorded(path, topics=None) -> list:
                 for connection, timestamp_ns, raw in reader.messages(connections=connections)]
 
 
-def read_plan_messages(path, topics=None) -> list:
+def read_plan_messages(path: Union[str, Path],
+                       topics: Optional[Iterable[str]] = None) -> list:
     """Read every message of a bag: a list of (topic, timestamp_ns, decoded message)."""
     return [(topic, timestamp_ns, message)
             for topic, _, timestamp_ns, message in read_recorded(path, topics)]
 
 
-def latest_plan(path) -> dict:
+def latest_plan(path: Union[str, Path]) -> dict:
     """
     Return the newest recorded plan: ``{earth_model: {'trajectory': msg, 'heading': msg, ...}}``.
 
@@ -71,7 +74,7 @@ def latest_plan(path) -> dict:
     if not messages:
         return {}
 
-    def stamp(msg):
+    def stamp(msg: Any) -> Tuple[int, int]:
         return (msg.header.stamp.sec, msg.header.stamp.nanosec)
     newest = max(stamp(msg) for _, msg in messages)
     plan: dict = {}

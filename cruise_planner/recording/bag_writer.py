@@ -31,7 +31,7 @@ import os
 from pathlib import Path
 import re
 import shutil
-from typing import Iterable, Sequence, Tuple
+from typing import Any, Iterable, Sequence, Tuple, Union
 
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness, QosReliability,
                                 QosTime)
@@ -56,7 +56,7 @@ class BagWriteError(Exception):
     """The bag cannot be written: rosbags refused, or DIR holds a bag of another kind."""
 
 
-def bag_qos(profile) -> Qos:
+def bag_qos(profile: Any) -> Qos:
     """Convert an rclpy QoS profile (or one with the same attributes) to rosbags' form."""
     return Qos(history=QosHistory(int(profile.history)), depth=int(profile.depth),
                reliability=QosReliability(int(profile.reliability)),
@@ -66,7 +66,7 @@ def bag_qos(profile) -> Qos:
                avoid_ros_namespace_conventions=False)
 
 
-def read_metadata(directory) -> dict:
+def read_metadata(directory: Union[str, Path]) -> dict:
     """Return the ``rosbag2_bagfile_information`` of DIR/metadata.yaml (OSError if none)."""
     path = Path(directory) / METADATA_FILE
     with open(path, encoding='utf-8') as stream:
@@ -87,7 +87,7 @@ def _topic_key(entry):
             json.dumps(meta.get('offered_qos_profiles'), sort_keys=True))
 
 
-def split_metadata(path) -> dict:
+def split_metadata(path: Union[str, Path]) -> dict:
     """
     Return the single-file ``rosbag2_bagfile_information`` stored inside a closed MCAP split.
 
@@ -184,7 +184,7 @@ class BagWriter:
             writer.abort()
             raise
 
-    def flush_metadata(self):
+    def flush_metadata(self) -> None:
         """Write metadata.yaml if a split is not yet in it (atomically: temporary + replace)."""
         if not self.metadata_pending:
             return
@@ -217,7 +217,7 @@ class BagWriter:
             'ros_distro': ROS_DISTRO,
         }
 
-    def close(self):
+    def close(self) -> None:
         """Write a pending metadata.yaml and remove the (empty) staging directory."""
         try:
             self.flush_metadata()

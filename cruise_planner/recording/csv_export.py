@@ -20,7 +20,7 @@ import io
 import os
 from pathlib import Path
 import re
-from typing import Any
+from typing import Any, Sequence, Union
 
 from cruise_planner import interface
 from rosbags.interfaces import Nodetype
@@ -48,7 +48,7 @@ def float_sequence_fields(typestore: Typestore, msgtype: str = TRAJECTORY_TYPE) 
             if node == Nodetype.SEQUENCE and detail[0] == (Nodetype.BASE, ('float64', 0))]
 
 
-def trajectory_csv_text(message, columns) -> str:
+def trajectory_csv_text(message: Any, columns: Sequence[str]) -> str:
     """Return the CSV text of a decoded Trajectory: a header row of columns, rows of samples."""
     arrays = [getattr(message, name) for name in columns]
     lengths = {len(array) for array in arrays}
@@ -69,7 +69,7 @@ def float_fields(typestore: Typestore, msgtype: str) -> list:
             if node == Nodetype.BASE and detail == ('float64', 0)]
 
 
-def nav_log_csv_text(message, numbers) -> str:
+def nav_log_csv_text(message: Any, numbers: Sequence[str]) -> str:
     """Return the CSV text of a decoded NavLog: a header row, one row per leg."""
     positions = ('from_latitude_deg', 'from_longitude_deg', 'to_latitude_deg',
                  'to_longitude_deg')
@@ -98,11 +98,11 @@ class TrajectoryCsvExport:
         self._columns = float_sequence_fields(typestore)
         self._taken: set = set()
 
-    def text(self, message) -> str:
+    def text(self, message: Any) -> str:
         """Return the CSV text of a decoded message."""
         return trajectory_csv_text(message, self._columns)
 
-    def write(self, recording_dir, data: bytes) -> Path:
+    def write(self, recording_dir: Union[str, Path], data: bytes) -> Path:
         """
         Write ``recording_dir/<FOLDER>/<route_id>_<earth_model>[_n].csv``; return its path.
 
@@ -137,6 +137,6 @@ class NavLogCsvExport(TrajectoryCsvExport):
         super().__init__(typestore)
         self._numbers = float_fields(typestore, f'{interface.MSG_PACKAGE}/msg/NavLogLeg')
 
-    def text(self, message) -> str:
+    def text(self, message: Any) -> str:
         """Return the CSV text of a decoded NavLog."""
         return nav_log_csv_text(message, self._numbers)

@@ -13,7 +13,7 @@ import errno
 import os
 from pathlib import Path
 import shutil
-from typing import Optional
+from typing import Optional, Union
 
 
 def _nearest_existing(path: Path) -> Path:
@@ -24,7 +24,7 @@ def _nearest_existing(path: Path) -> Path:
     return current
 
 
-def directory_problem(path) -> Optional[OSError]:
+def directory_problem(path: Union[str, Path]) -> Optional[OSError]:
     """Return an OSError (errno, path) saying why path cannot be written now, None if it can."""
     existing = _nearest_existing(Path(os.path.abspath(path)))
     try:
@@ -42,7 +42,7 @@ def directory_problem(path) -> Optional[OSError]:
     return OSError(code, os.strerror(code), str(existing))
 
 
-def free_disk_bytes(path) -> Optional[int]:
+def free_disk_bytes(path: Union[str, Path]) -> Optional[int]:
     """Return the bytes free to unprivileged users on path's file system; None if unknown."""
     try:
         return shutil.disk_usage(_nearest_existing(Path(os.path.abspath(path)))).free
