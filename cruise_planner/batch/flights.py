@@ -27,7 +27,7 @@ import csv
 from dataclasses import dataclass
 from datetime import datetime, timezone
 import os
-from typing import Callable, Dict, Iterator, Optional, Set, Tuple
+from typing import Callable, Dict, Iterator, Mapping, Optional, Set, Tuple
 
 from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.physics.errors import InvalidRequest
@@ -98,7 +98,7 @@ def _waypoints(value):
     return tuple(WaypointInput(text=text) for text in _cell_text(value).split())
 
 
-def parse_models(column, value) -> Optional[Tuple[str, ...]]:
+def parse_models(column: str, value: object) -> Optional[Tuple[str, ...]]:
     """Return the Earth models of a comma-separated cell (None when empty)."""
     text = _cell_text(value)
     if not text:
@@ -155,7 +155,7 @@ OPTION_COLUMNS: Dict[str, Tuple[str, Callable]] = {
 COLUMNS = (*REQUIRED_COLUMNS, VIA_COLUMN, *OPTION_COLUMNS)
 
 
-def request_of_row(row) -> RequestInputs:
+def request_of_row(row: Mapping[str, object]) -> RequestInputs:
     """
     Return the RequestInputs of one row (a mapping of column to cell).
 
@@ -172,7 +172,7 @@ def request_of_row(row) -> RequestInputs:
     return RequestInputs(**given)
 
 
-def weather_path(row) -> Optional[str]:
+def weather_path(row: Mapping[str, object]) -> Optional[str]:
     """Return the weather file a row names, as an absolute path (None when it names none)."""
     text = _cell_text(row.get(WEATHER_COLUMN))
     return os.path.abspath(text) if text else None

@@ -42,7 +42,7 @@ class BatchProgress:
         self._shown_at = None
         self._shown_counts: Optional[Tuple[int, int, int]] = None
 
-    def update(self, flights: int, failed: int, plans: int):
+    def update(self, flights: int, failed: int, plans: int) -> None:
         """Count a completed chunk: its flights, failed flights and model plans."""
         self.flights += flights
         self.failed += failed
@@ -70,7 +70,7 @@ class BatchProgress:
         return (f'{self.flights}/{self.total_flights} flights, {self.failed} failed, '
                 f'{self.plans_per_s():.0f} plans/s, ETA {eta}')
 
-    def tick(self, force: bool = False):
+    def tick(self, force: bool = False) -> None:
         """Redraw the bar, or print a line, if its period has passed (always with force)."""
         now = self._clock()
         period = BAR_PERIOD_S if self.terminal else LINE_PERIOD_S
@@ -88,7 +88,7 @@ class BatchProgress:
             self.stream.write(f'batch: {self.text()}\n')
         self.stream.flush()
 
-    def finish(self):
+    def finish(self) -> None:
         """Show the final counts unless just shown (and end the bar's line)."""
         if self.terminal or self._shown_counts != (self.flights, self.failed, self.plans):
             self.tick(force=True)

@@ -26,7 +26,7 @@ import os
 import signal
 import sys
 import time
-from typing import Optional, TextIO
+from typing import Any, Optional, TextIO
 
 from cruise_planner.batch.flights import check_flights_file
 from cruise_planner.batch.flights import FlightsFileError
@@ -101,7 +101,7 @@ class _WarmUp(WorkerPlugin):
     def __init__(self, context):
         self.context = context
 
-    def setup(self, worker):
+    def setup(self, worker: Any) -> None:
         """Plan one flight with every model in the worker's process."""
         from cruise_planner.batch.worker import warm_up
         warm_up(self.context)

@@ -36,6 +36,7 @@ from cruise_planner.physics import PlanningError
 from cruise_planner.physics.batch import BATCH_INTEGRATOR
 from cruise_planner.physics.batch import prepare
 from cruise_planner.physics.batch import run_plans
+from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.outputs import checked_series_mask
 from cruise_planner.physics.outputs import PLANNED
 from cruise_planner.physics.outputs import route_distances_m
@@ -105,7 +106,7 @@ def _weather_field(path, weather_id):
 
 
 def _weather_reader(path):
-    def weather_named(weather_id):
+    def weather_named(weather_id: str) -> WeatherField:
         return _weather_field(path, weather_id)
     return weather_named
 

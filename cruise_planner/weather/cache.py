@@ -103,7 +103,8 @@ class WeatherInfo:
     has_temperature: bool = False
 
 
-def field_info(weather_id, file_format, size_bytes, field: WeatherField) -> WeatherInfo:
+def field_info(weather_id: str, file_format: str, size_bytes: int,
+               field: WeatherField) -> WeatherInfo:
     """Return the WeatherInfo of a loaded field."""
     west, east = field.longitude_bounds_deg()
     lat = field.latitude_deg

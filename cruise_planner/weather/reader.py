@@ -24,7 +24,7 @@ levels and times they share. Anything missing or malformed is InvalidRequest nam
 """
 
 import os
-from typing import NoReturn, Optional
+from typing import NoReturn, Optional, Tuple
 import warnings
 
 from cruise_planner.physics.errors import InvalidRequest
@@ -294,7 +294,8 @@ def read_weather(path: str, name: Optional[str] = None) -> WeatherField:
     return _read(str(path), name or os.path.basename(str(path)), load=True)
 
 
-def read_weather_axes(path: str, name: Optional[str] = None):
+def read_weather_axes(path: str, name: Optional[str] = None
+                      ) -> Tuple[str, dict, np.ndarray, np.ndarray, bool]:
     """
     Return what a weather file covers without decoding its data.
 

@@ -15,9 +15,10 @@ real files use simple packing (e.g. 16 bits), which rounds.
 from datetime import datetime, timezone
 import math
 import os
-from typing import Optional
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 FORMAT_GRIB2 = 'grib2'
 FORMAT_NETCDF = 'netcdf'
@@ -28,7 +29,7 @@ _GRAVITY = 9.80665
 _LAPSE = -0.0065
 
 
-def isa_temperature_at_pressure_k(pressure_pa):
+def isa_temperature_at_pressure_k(pressure_pa: ArrayLike) -> np.ndarray:
     """Return the ISA temperature (K) at a pressure (Pa), troposphere and lower stratosphere."""
     pressure_pa = np.asarray(pressure_pa, dtype=float)
     troposphere = 288.15 * (pressure_pa / 101325.0) ** (-_LAPSE * _GAS_CONSTANT / _GRAVITY)
@@ -109,8 +110,10 @@ def _write_netcdf(path, latitude_deg, longitude_deg, pressure_hpa, unix_time_s, 
     dataset.to_netcdf(path, engine='netcdf4', encoding=encoding)
 
 
-def write_weather_file(path, latitude_deg, longitude_deg, pressure_pa, unix_time_s,
-                       wind_east_mps, wind_north_mps, temperature_k=None,
+def write_weather_file(path: Union[str, os.PathLike], latitude_deg: ArrayLike,
+                       longitude_deg: ArrayLike, pressure_pa: ArrayLike,
+                       unix_time_s: ArrayLike, wind_east_mps: ArrayLike,
+                       wind_north_mps: ArrayLike, temperature_k: Optional[ArrayLike] = None,
                        file_format: str = FORMAT_GRIB2,
                        bits_per_value: Optional[int] = None,
                        packing_type: str = 'grid_simple') -> str:
@@ -142,8 +145,9 @@ def write_weather_file(path, latitude_deg, longitude_deg, pressure_pa, unix_time
     return path
 
 
-def jet_stream_arrays(resolution_deg: float = 0.5, area_deg=(30.0, 70.0, -40.0, 40.0),
-                      hours=(0.0, 6.0)):
+def jet_stream_arrays(resolution_deg: float = 0.5,
+                      area_deg: Tuple[float, float, float, float] = (30.0, 70.0, -40.0, 40.0),
+                      hours: ArrayLike = (0.0, 6.0)) -> Dict[str, Any]:
     """
     Return a realistic synthetic field over the North Atlantic and Europe, as a dict.
 
@@ -182,9 +186,9 @@ def jet_stream_arrays(resolution_deg: float = 0.5, area_deg=(30.0, 70.0, -40.0, 
             'temperature_k': isa_k + front}
 
 
-def write_jet_stream_file(path, file_format: str = FORMAT_GRIB2,
+def write_jet_stream_file(path: Union[str, os.PathLike], file_format: str = FORMAT_GRIB2,
                           resolution_deg: float = 0.5,
-                          bits_per_value: Optional[int] = 16, **area) -> str:
+                          bits_per_value: Optional[int] = 16, **area: Any) -> str:
     """
     Write :func:`jet_stream_arrays` to ``path`` (16-bit packing, as real GRIB2); the path.
 
