@@ -25,6 +25,7 @@ from typing import Callable, Dict, Optional
 
 from cruise_planner import interface
 from cruise_planner.interface import ErrorCode, LoggerDiagnosticKey, PlannerDiagnosticKey
+from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 import numpy as np
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
@@ -33,7 +34,7 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 _NOT_REJECTED = (ErrorCode.NONE, ErrorCode.CANCELED)
 
 
-def seconds_text(nanoseconds):
+def seconds_text(nanoseconds: Optional[int]) -> str:
     """Return nanoseconds as seconds with 9 decimals (exact), '' for None."""
     if nanoseconds is None:
         return ''
@@ -175,7 +176,7 @@ def logger_status(node_name: str, hardware_id: str, health: LoggerHealth) -> Dia
                             message=message, hardware_id=hardware_id, values=_values(values))
 
 
-def diagnostic_array(stamp, *statuses: DiagnosticStatus) -> DiagnosticArray:
+def diagnostic_array(stamp: Time, *statuses: DiagnosticStatus) -> DiagnosticArray:
     """Return a DiagnosticArray of the statuses, its header stamped (builtin_interfaces/Time)."""
     array = DiagnosticArray(status=list(statuses))
     array.header.stamp = stamp
@@ -204,7 +205,7 @@ class DiagnosticsPublisher:
         self._timer = node.create_timer(interface.DIAGNOSTICS_PERIOD_S, self.publish,
                                         callback_group=MutuallyExclusiveCallbackGroup())
 
-    def publish(self):
+    def publish(self) -> None:
         """Publish the status now."""
         try:
             stamp = self._node.get_clock().now().to_msg()

@@ -20,7 +20,7 @@ from cruise_planner.nodes import stop_signals
 SOURCE_HINT = "run '. scripts/env.sh' (or source a ROS 2 Jazzy setup.bash) first"
 
 
-def environment_problem(error):
+def environment_problem(error: BaseException) -> Optional[str]:
     """Describe, in one line, an error that a sourced ROS environment cures; else None."""
     if isinstance(error, ImportError):
         text = f'cannot import {error.name or "a module"}: {error}'

@@ -13,18 +13,20 @@ time. ``~/get_state`` is served meanwhile (the lifecycle services are in a reent
 """
 
 import threading
-from typing import Optional
+from typing import Any, Dict, Optional
 
 from lifecycle_msgs.msg import Transition
+from lifecycle_msgs.srv import ChangeState
+from rclpy.lifecycle import LifecycleNodeMixin
 
 
-def available_transitions(state_machine):
+def available_transitions(state_machine: Any) -> Dict[int, str]:
     """Return {id: label} of the transitions available from the current state."""
     return {description[0]: description[1]
             for description in state_machine.available_transitions}
 
 
-def transition_problem(state_machine, transition: Transition) -> Optional[str]:
+def transition_problem(state_machine: Any, transition: Transition) -> Optional[str]:
     """Return why a requested transition (by label if given, else by id) is refused, or None."""
     state = state_machine.current_state[1]
     available = available_transitions(state_machine)
@@ -41,14 +43,15 @@ def transition_problem(state_machine, transition: Transition) -> Optional[str]:
             f'{offered or "none"}')
 
 
-def guard_change_state(node) -> None:
+def guard_change_state(node: LifecycleNodeMixin) -> None:
     """Wrap a lifecycle node's ``~/change_state`` handler as the module docstring says."""
     service = node._service_change_state       # rclpy 7.1.6's private names (module doc)
     handler = service.callback
     one_at_a_time = threading.Lock()
-    logger = node.get_logger()
+    logger = node.get_logger()  # type: ignore[attr-defined]  # mixed into a Node
 
-    def change_state(request, response):
+    def change_state(request: ChangeState.Request,
+                     response: ChangeState.Response) -> ChangeState.Response:
         with one_at_a_time:
             try:
                 problem = transition_problem(node._state_machine, request.transition)

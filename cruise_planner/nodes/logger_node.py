@@ -43,7 +43,7 @@ from pathlib import Path
 import struct
 import threading
 import time
-from typing import List, Optional
+from typing import Dict, Iterable, List, Optional, Tuple
 
 from cruise_planner import interface
 from cruise_planner.interface import plan_topic_qos
@@ -80,13 +80,13 @@ CLOSE_TIMEOUT_S = 30.0
 MAX_PATH_CHARS = 4096
 
 
-def default_output_dir(now=None):
+def default_output_dir(now: Optional[datetime.datetime] = None) -> str:
     """Return ``out/bags/<UTC timestamp to the microsecond>`` (relative to the working dir)."""
     now = now or datetime.datetime.now(datetime.timezone.utc)
     return os.path.join('out', 'bags', now.strftime('%Y_%m_%d-%H_%M_%S_%f'))
 
 
-def describe_os_error(error):
+def describe_os_error(error: BaseException) -> str:
     """Describe an OSError (or a bag error) in one line with its path and errno."""
     if isinstance(error, OSError) and error.errno is not None:
         code = errno.errorcode.get(error.errno, str(error.errno))
@@ -95,7 +95,7 @@ def describe_os_error(error):
     return str(error)
 
 
-def header_stamp(data):
+def header_stamp(data: bytes) -> Optional[Tuple[int, ...]]:
     """
     Return (sec, nanosec) of the std_msgs/Header that starts a serialized plan message.
 
@@ -108,12 +108,12 @@ def header_stamp(data):
     return struct.unpack_from('<iI' if data[1] & 1 else '>iI', data, 4)
 
 
-def topic_names(planner_node=interface.PLANNER_NODE):
+def topic_names(planner_node: str = interface.PLANNER_NODE) -> Dict[str, str]:
     """Return {short name: full topic name} of the recordable topics of a planner node."""
     return {short: interface.planner_endpoint(short, planner_node) for short in TOPIC_TYPES}
 
 
-def validate_output_dir(value):
+def validate_output_dir(value: object) -> Optional[str]:
     """Return None if value is an acceptable output_dir, else the reason."""
     if not isinstance(value, str):
         return 'must be a string'
@@ -126,7 +126,7 @@ def validate_output_dir(value):
     return None
 
 
-def validate_planner_node(value):
+def validate_planner_node(value: object) -> Optional[str]:
     """Return None if value names a node whose topics can be subscribed to, else the reason."""
     if not isinstance(value, str) or not value.strip('/'):
         return 'must be a node name such as cruise_planner or /fleet/cruise_planner'
@@ -138,7 +138,8 @@ def validate_planner_node(value):
     return None
 
 
-def normalize_topics(values, planner_node=interface.PLANNER_NODE):
+def normalize_topics(values: Iterable[str],
+                     planner_node: str = interface.PLANNER_NODE) -> List[str]:
     """
     Map topic names (short ``trajectory`` or full ``/cruise_planner/trajectory``) to keys.
 
@@ -227,7 +228,7 @@ class CruiseLogger(Node):
             f'(csv: {"on" if self._write_csv else "off"})')
 
     @property
-    def output_dir(self):
+    def output_dir(self) -> Path:
         """Absolute path of the current recording directory."""
         return self._output_dir
 
@@ -455,7 +456,7 @@ class CruiseLogger(Node):
         self._diagnostics = DiagnosticsPublisher(
             self, lambda name, hardware_id: logger_status(name, hardware_id, self.health()))
 
-    def health(self):
+    def health(self) -> LoggerHealth:
         """Return the recording's health now (LoggerHealth), the directory checked now."""
         with self._lock:
             output_dir = self._output_dir
@@ -470,7 +471,7 @@ class CruiseLogger(Node):
         return LoggerHealth(bag=str(output_dir), free_disk_bytes=free_disk_bytes(output_dir),
                             bag_problem=bag_problem, **figures)
 
-    def close(self):
+    def close(self) -> None:
         """Write every queued message, stop the writer thread (called after spinning stops)."""
         with self._lock:
             self._stopping = True

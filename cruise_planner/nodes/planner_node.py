@@ -78,7 +78,7 @@ import numpy as np
 import rclpy
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.lifecycle import LifecycleNodeMixin, TransitionCallbackReturn
+from rclpy.lifecycle import LifecycleNodeMixin, LifecycleState, TransitionCallbackReturn
 from rclpy.node import Node
 
 #: Executor threads beyond the largest allowed max_concurrent_requests.
@@ -227,30 +227,30 @@ class PlannerNode(LifecycleNodeMixin, Node):
 
     # --- lifecycle transitions (managed) --------------------------------------------------
 
-    def on_configure(self, state):
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Load the configuration and create the endpoints (publishers off, gate closed)."""
         return self._transition('configure', self._configure, self._create_endpoints)
 
-    def on_activate(self, state):
+    def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Switch the publishers on, then admit requests."""
         return self._transition('activate', lambda: self._check(super(
             PlannerNode, self).on_activate(state)), self._activate)
 
-    def on_deactivate(self, state):
+    def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Refuse new requests, finish the running ones, switch the publishers off."""
         return self._transition('deactivate', self._slots.close_gate, self._finish_running_plans,
                                 lambda: self._check(super(PlannerNode, self).on_deactivate(state)))
 
-    def on_cleanup(self, state):
+    def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
         """Release the endpoints and the configuration."""
         return self._transition('cleanup', self._release)
 
-    def on_shutdown(self, state):
+    def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
         """From any state: refuse new requests, finish the running ones, release everything."""
         return self._transition('shutdown', self._slots.close_gate, self._finish_running_plans,
                                 self._release)
 
-    def on_error(self, state):
+    def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:
         """After a failed transition: stop the running plans, release everything."""
         self._slots.close_gate()
         self._stop_plans.set()
@@ -443,7 +443,7 @@ class PlannerNode(LifecycleNodeMixin, Node):
                 pass
         return result
 
-    def close(self):
+    def close(self) -> None:
         """Refuse new requests and stop running integrations (spin.run_node calls this)."""
         self._slots.close_gate()
         self._stop_plans.set()

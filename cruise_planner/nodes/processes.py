@@ -58,7 +58,7 @@ def _parent_death_signal(signum):
     except (OSError, AttributeError):
         return None
 
-    def set_parent_death_signal():
+    def set_parent_death_signal() -> None:
         prctl(_PR_SET_PDEATHSIG, int(signum))
     return set_parent_death_signal
 

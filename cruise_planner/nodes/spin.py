@@ -8,16 +8,19 @@ goes in short slices (why: docs/design-notes.md, "Nodes").
 """
 
 import sys
+from typing import Callable, List, Optional
 
 from cruise_planner.nodes import stop_signals
 import rclpy
 from rclpy.executors import MultiThreadedExecutor
+from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 SPIN_SLICE_S = 0.25
 
 
-def run_node(node_factory, args=None, threads=4):
+def run_node(node_factory: Callable[[], Node], args: Optional[List[str]] = None,
+             threads: int = 4) -> int:
     """
     Create a node with node_factory(), spin it until a signal, destroy it; exit code.
 

@@ -20,7 +20,7 @@ def _request_stop(signum, frame):
     STOP_REQUESTED.set()
 
 
-def install():
+def install() -> threading.Event:
     """Route SIGINT and SIGTERM to STOP_REQUESTED (idempotent); return the event."""
     for sig in _SIGNALS:
         current = signal.getsignal(sig)
@@ -30,7 +30,7 @@ def install():
     return STOP_REQUESTED
 
 
-def restore():
+def restore() -> None:
     """Put back the handlers that were there before install()."""
     for sig, handler in list(_previous.items()):
         signal.signal(sig, handler)
