@@ -59,7 +59,7 @@ class DaskCluster:
             self.stop()
             raise
 
-    def add_worker(self, name):
+    def add_worker(self, name: str) -> NodeProcess:
         """Start one more worker (single-threaded, no nanny); return its process."""
         worker = NodeProcess(
             ['dask', 'worker', self.address, '--nthreads', '1', '--no-nanny', '--no-dashboard',
@@ -68,11 +68,11 @@ class DaskCluster:
         self.workers.append(worker)
         return worker
 
-    def kill_worker(self, index):
+    def kill_worker(self, index: int) -> int:
         """SIGKILL a worker, as a machine that is lost; return its exit code."""
         return self.workers[index].kill()
 
-    def stop(self):
+    def stop(self) -> None:
         """Stop every worker, then the scheduler."""
         for worker in self.workers:
             worker.stop()
@@ -88,7 +88,7 @@ class DaskCluster:
         return False
 
 
-def free_port(host=LOOPBACK):
+def free_port(host: str = LOOPBACK) -> int:
     """Return a port nothing listened on a moment ago."""
     with socket.socket() as probe:
         probe.bind((host, 0))

@@ -12,20 +12,21 @@ answer was received) returns a status that counts that answer.
 
 import threading
 import time
+from typing import Any, Callable, List, Optional, Sequence, Union
 
 from cruise_planner import interface
-from cruise_planner.nodes.processes import wait_until
+from cruise_planner.nodes.processes import NodeProcess, wait_until
 from diagnostic_msgs.msg import DiagnosticArray
 
 NANOSECONDS_PER_SECOND = 1_000_000_000
 
 
-def planner_status_name(planner_node=interface.PLANNER_NODE):
+def planner_status_name(planner_node: str = interface.PLANNER_NODE) -> str:
     """Return the DiagnosticStatus name of a planner node (``cruise_planner: planning``)."""
     return f'{planner_node.strip("/")}: {interface.PLANNER_DIAGNOSTIC_TASK}'
 
 
-def logger_status_name(logger_node=interface.LOGGER_NODE):
+def logger_status_name(logger_node: str = interface.LOGGER_NODE) -> str:
     """Return the DiagnosticStatus name of a logger node (``cruise_logger: recording``)."""
     return f'{logger_node.strip("/")}: {interface.LOGGER_DIAGNOSTIC_TASK}'
 
@@ -44,7 +45,7 @@ class Received:
         self.stamp_s = stamp_s
         self.received_s = received_s
 
-    def number(self, key):
+    def number(self, key: str) -> Union[int, float]:
         """Return a value as an int (or float when it has a decimal point)."""
         text = self.values[key]
         return float(text) if '.' in text else int(text)
@@ -72,18 +73,20 @@ class DiagnosticsMonitor:
         with self._lock:
             self._received.extend(Received(status, stamp_s, now) for status in array.status)
 
-    def statuses(self, name):
+    def statuses(self, name: str) -> List['Received']:
         """Return the statuses of that name received so far, oldest first."""
         with self._lock:
             return [r for r in self._received if r.name == name]
 
-    def latest(self, name):
+    def latest(self, name: str) -> Optional['Received']:
         """Return the last status of that name received, or None."""
         found = self.statuses(name)
         return found[-1] if found else None
 
-    def wait_for(self, name, timeout_s, predicate=lambda status: True, stamped_after=None,
-                 processes=()):
+    def wait_for(self, name: str, timeout_s: float,
+                 predicate: Callable[['Received'], Any] = lambda status: True,
+                 stamped_after: Optional[float] = None,
+                 processes: Sequence[NodeProcess] = ()) -> 'Received':
         """
         Wait for a status of that name that satisfies predicate; return it.
 
@@ -91,7 +94,7 @@ class DiagnosticsMonitor:
         TimeoutError names the last status received; ProcessExited if one of ``processes``
         has exited.
         """
-        def found():
+        def found() -> Optional['Received']:
             for status in reversed(self.statuses(name)):
                 if stamped_after is not None and status.stamp_s <= stamped_after:
                     return None

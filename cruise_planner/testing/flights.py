@@ -15,6 +15,7 @@ import csv
 import math
 from pathlib import Path
 import random
+from typing import Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 from cruise_planner.testing.reference import SPHERE_RADIUS_M
 
@@ -23,7 +24,8 @@ ZAGREB_DEG = (45.743, 16.069)
 ORIGIN_SPREAD_DEG = 3.0
 
 
-def destination_deg(lat_deg, lon_deg, course_deg, distance_m, radius_m=SPHERE_RADIUS_M):
+def destination_deg(lat_deg: float, lon_deg: float, course_deg: float, distance_m: float,
+                    radius_m: float = SPHERE_RADIUS_M) -> Tuple[float, float]:
     """Return the point at distance_m along the great circle leaving at course_deg (deg)."""
     lat, lon, course = map(math.radians, (lat_deg, lon_deg, course_deg))
     angle = distance_m / radius_m
@@ -34,9 +36,12 @@ def destination_deg(lat_deg, lon_deg, course_deg, distance_m, radius_m=SPHERE_RA
     return math.degrees(lat2), (math.degrees(lon2) + 180.0) % 360.0 - 180.0
 
 
-def random_flights(count, seed, min_km=1200.0, max_km=1500.0, mass_kg=(260000.0, 320000.0),
-                   mach=(0.86, 0.9), course_deg=(270.0, 320.0), centre_deg=ZAGREB_DEG,
-                   models=None, prefix='F', route_count=None):
+def random_flights(count: int, seed: int, min_km: float = 1200.0, max_km: float = 1500.0,
+                   mass_kg: Tuple[float, float] = (260000.0, 320000.0),
+                   mach: Tuple[float, float] = (0.86, 0.9),
+                   course_deg: Tuple[float, float] = (270.0, 320.0),
+                   centre_deg: Tuple[float, float] = ZAGREB_DEG, models: Optional[str] = None,
+                   prefix: str = 'F', route_count: Optional[int] = None) -> List[Dict[str, str]]:
     """
     Return count flights (dicts of text cells) with routes min_km..max_km long.
 
@@ -47,7 +52,7 @@ def random_flights(count, seed, min_km=1200.0, max_km=1500.0, mass_kg=(260000.0,
     """
     rng = random.Random(seed)
 
-    def route():
+    def route() -> Tuple[float, float, float, float]:
         lat = centre_deg[0] + rng.uniform(-ORIGIN_SPREAD_DEG, ORIGIN_SPREAD_DEG)
         lon = centre_deg[1] + rng.uniform(-ORIGIN_SPREAD_DEG, ORIGIN_SPREAD_DEG)
         return (lat, lon) + destination_deg(lat, lon, rng.uniform(*course_deg),
@@ -65,7 +70,8 @@ def random_flights(count, seed, min_km=1200.0, max_km=1500.0, mass_kg=(260000.0,
     return flights
 
 
-def write_flights(path, rows, columns=None):
+def write_flights(path: Union[str, Path], rows: Sequence[Mapping[str, object]],
+                  columns: Optional[Iterable[str]] = None) -> Path:
     """
     Write rows (mappings of column to text) to a .csv or .parquet file; return the path.
 

@@ -14,6 +14,10 @@ import json
 import os
 import subprocess
 import sys
+from typing import Tuple, TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
 
 KERNEL_SCRIPT = r"""
 import json, sys
@@ -30,7 +34,7 @@ out = []
 """
 
 
-def compiled_and_interpreted(script: str, argument: str):
+def compiled_and_interpreted(script: str, argument: str) -> Tuple['np.ndarray', ...]:
     """Return (compiled, interpreted): the script's printed JSON as numpy arrays, per run."""
     import numpy as np
     results = []

@@ -18,9 +18,18 @@ comparable across processes.
 import math
 import time
 import traceback
+from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING
 
 from cruise_planner.interface import ErrorCode
 from cruise_planner.testing.reference import haversine_m
+
+if TYPE_CHECKING:  # imported where used: a client process loads them after its start
+    from multiprocessing.process import BaseProcess
+    from multiprocessing.queues import Queue
+    from multiprocessing.synchronize import Barrier
+
+    from cruise_planner_msgs.srv import PlanRoute
 
 #: Zagreb and London as in config/routes.yaml (45 48 51 N 15 58 40 E; 51 30 35 N 0 07 05 W).
 ZAGREB_DEG = (45.0 + 48.0 / 60.0 + 51.0 / 3600.0, 15.0 + 58.0 / 60.0 + 40.0 / 3600.0)
@@ -29,7 +38,7 @@ ARRIVAL_TOLERANCE_M = 1000.0
 MODELS = ('flat', 'rotating_sphere')
 
 
-def zagreb_london_request(route_id):
+def zagreb_london_request(route_id: str) -> 'PlanRoute.Request':
     """Return an explicit Zagreb-London PlanRoute request (flat and rotating_sphere)."""
     from cruise_planner_msgs.srv import PlanRoute
     request = PlanRoute.Request(route_id=route_id, earth_models=list(MODELS))
@@ -41,7 +50,7 @@ def zagreb_london_request(route_id):
     return request
 
 
-def response_problem(response, route_id):
+def response_problem(response: 'PlanRoute.Response', route_id: str) -> Optional[str]:
     """Return what is wrong with a Zagreb-London response, or None if it is correct."""
     import numpy as np
     if not response.success or response.error_code != ErrorCode.NONE:
@@ -65,7 +74,8 @@ def response_problem(response, route_id):
     return None
 
 
-def run_client(index, count, timeout_s, barrier, queue):
+def run_client(index: int, count: int, timeout_s: float, barrier: 'Barrier',
+               queue: 'Queue') -> None:
     """Process target: send ``count`` Zagreb-London requests, put the records on the queue."""
     records = []
     error = None
@@ -104,7 +114,8 @@ def run_client(index, count, timeout_s, barrier, queue):
         queue.put((index, records, error))
 
 
-def start_clients(clients, count, timeout_s):
+def start_clients(clients: int, count: int, timeout_s: float
+                  ) -> Tuple[Sequence['BaseProcess'], 'Barrier', 'Queue']:
     """
     Start ``clients`` spawned processes; return (processes, barrier, queue).
 
@@ -124,10 +135,11 @@ def start_clients(clients, count, timeout_s):
     return processes, barrier, queue
 
 
-def collect(processes, queue, timeout_s):
+def collect(processes: Sequence['BaseProcess'], queue: 'Queue',
+            timeout_s: float) -> Dict[int, Tuple[list, Optional[str]]]:
     """Return {index: (records, error)} from the queue, waiting at most timeout_s in all."""
     import queue as queue_module
-    results = {}
+    results: Dict[int, Tuple[list, Optional[str]]] = {}
     deadline = time.monotonic() + timeout_s
     while len(results) < len(processes) and time.monotonic() < deadline:
         try:
@@ -138,7 +150,7 @@ def collect(processes, queue, timeout_s):
     return results
 
 
-def end_processes(processes, timeout_s=5.0):
+def end_processes(processes: Iterable['BaseProcess'], timeout_s: float = 5.0) -> None:
     """Join every process; terminate, then kill, the ones still running."""
     for process in processes:
         process.join(timeout=timeout_s)
@@ -150,7 +162,8 @@ def end_processes(processes, timeout_s=5.0):
             process.join(timeout=timeout_s)
 
 
-def run_load(clients, count, timeout_s, collect_timeout_s):
+def run_load(clients: int, count: int, timeout_s: float, collect_timeout_s: float
+             ) -> Tuple[Dict[int, Tuple[list, Optional[str]]], float]:
     """
     Run ``clients`` client processes of ``count`` requests each, released at once.
 
@@ -167,7 +180,7 @@ def run_load(clients, count, timeout_s, collect_timeout_s):
     return results, started
 
 
-def settled_rss_bytes(pid, samples=5, period_s=0.2):
+def settled_rss_bytes(pid: int, samples: int = 5, period_s: float = 0.2) -> int:
     """Return the smallest of a few RSS readings of a process (settles short spikes)."""
     import psutil
     process = psutil.Process(pid)
@@ -178,7 +191,7 @@ def settled_rss_bytes(pid, samples=5, period_s=0.2):
     return min(readings)
 
 
-def percentile(values, fraction):
+def percentile(values: Iterable[float], fraction: float) -> float:
     """Return the nearest-rank percentile of values (fraction in 0..1)."""
     ordered = sorted(values)
     if not ordered:
@@ -187,12 +200,12 @@ def percentile(values, fraction):
     return ordered[rank - 1]
 
 
-def figures(records, started):
+def figures(records: Sequence[tuple], started: float) -> Dict[str, Any]:
     """Return the load figures of records: counts, span, throughput (answered/s), latencies."""
     answered = [r for r in records if r[1] != 'timeout']
     latencies = [r[2] for r in answered]
     span_s = max(r[3] for r in records) - started if records else math.nan
-    statuses = {}
+    statuses: Dict[str, int] = {}
     for record in records:
         statuses[record[1]] = statuses.get(record[1], 0) + 1
     return {'requests': len(records), 'statuses': statuses, 'span_s': span_s,
@@ -201,7 +214,8 @@ def figures(records, started):
             'max_s': max(latencies) if latencies else math.nan}
 
 
-def describe(figures, clients, rss_warm=None, rss_after=None):
+def describe(figures: Mapping[str, Any], clients: int, rss_warm: Optional[int] = None,
+             rss_after: Optional[int] = None) -> str:
     """Return a one-paragraph text of load figures (and RSS before/after, if given)."""
     text = (f'{figures["requests"]} requests from {clients} client processes in '
             f'{figures["span_s"]:.2f} s: {figures["statuses"]}; throughput '

@@ -11,17 +11,19 @@ in sys.modules, so every test module that asks for it shares one module (and its
 import importlib.util
 from pathlib import Path
 import sys
+from types import ModuleType
+from typing import Union
 
 
-def import_beside(anchor_file, name):
+def import_beside(anchor_file: Union[str, Path], name: str) -> ModuleType:
     """Return the module ``<name>.py`` of anchor_file's folder, imported once as ``name``."""
     if name not in sys.modules:
         spec = importlib.util.spec_from_file_location(name, Path(anchor_file).with_name(
             f'{name}.py'))
-        module = importlib.util.module_from_spec(spec)
+        module = importlib.util.module_from_spec(spec)  # type: ignore[arg-type]  # a .py: a spec
         sys.modules[name] = module
         try:
-            spec.loader.exec_module(module)
+            spec.loader.exec_module(module)  # type: ignore[union-attr]  # and a loader
         except BaseException:
             del sys.modules[name]
             raise

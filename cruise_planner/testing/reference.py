@@ -13,7 +13,8 @@ import math
 SPHERE_RADIUS_M = 6371000.0
 
 
-def haversine_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg, radius_m=SPHERE_RADIUS_M):
+def haversine_m(lat1_deg: float, lon1_deg: float, lat2_deg: float, lon2_deg: float,
+                radius_m: float = SPHERE_RADIUS_M) -> float:
     """Return the great-circle distance (m) between two points by the haversine formula."""
     p1, p2 = math.radians(lat1_deg), math.radians(lat2_deg)
     dp, dl = p2 - p1, math.radians(lon2_deg - lon1_deg)
