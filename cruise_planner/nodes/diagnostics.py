@@ -23,9 +23,9 @@ import socket
 import threading
 from typing import Callable, Dict, Optional
 
+from builtin_interfaces.msg import Time
 from cruise_planner import interface
 from cruise_planner.interface import ErrorCode, LoggerDiagnosticKey, PlannerDiagnosticKey
-from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 import numpy as np
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
