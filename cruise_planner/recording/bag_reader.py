@@ -17,6 +17,7 @@ Example::
     plan = latest_plan('out/bags/...')   # {'flat': {'trajectory': msg, 'heading': msg, ...}}
 """
 
+import os
 from pathlib import Path
 from typing import Any, Iterable, Optional, Tuple, Union
 
@@ -27,7 +28,7 @@ from rosbags.highlevel import AnyReader
 KIND_OF_TYPE = {msgtype: short for short, msgtype in interface.RECORDABLE_TOPICS.items()}
 
 
-def bag_path(path: Union[str, Path]) -> Path:
+def bag_path(path: Union[str, 'os.PathLike[str]']) -> Path:
     """Return path if it is a bag directory (has metadata.yaml) or an .mcap file; else raise."""
     path = Path(path)
     if (path / 'metadata.yaml').is_file() or (path.is_file() and path.suffix == '.mcap'):
@@ -37,7 +38,7 @@ def bag_path(path: Union[str, Path]) -> Path:
     raise FileNotFoundError(f'{path}: not a rosbag2 bag (no metadata.yaml) nor an .mcap file')
 
 
-def read_recorded(path: Union[str, Path],
+def read_recorded(path: Union[str, 'os.PathLike[str]'],
                   topics: Optional[Iterable[str]] = None) -> list:
     """
     Read every message of a bag: a list of (topic, message type, timestamp_ns, message).
@@ -55,7 +56,7 @@ def read_recorded(path: Union[str, Path],
                 for connection, timestamp_ns, raw in reader.messages(connections=connections)]
 
 
-def read_plan_messages(path: Union[str, Path],
+def read_plan_messages(path: Union[str, 'os.PathLike[str]'],
                        topics: Optional[Iterable[str]] = None) -> list:
     """Read every message of a bag: a list of (topic, timestamp_ns, decoded message)."""
     return [(topic, timestamp_ns, message)
