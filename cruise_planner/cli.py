@@ -234,7 +234,7 @@ def format_table(route_plan: 'RoutePlan') -> str:
                      f'({r.end_cross_track_m / 1000:+.2f} km cross-track, '
                      f'{r.end_along_track_to_go_m / 1000:+.2f} km to go), max deviation from '
                      f'the geodesic {r.max_deviation_m / 1000:.2f} km')
-    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
+    request: RouteRequest = route_plan.request
     if request.weather_id or request.isa_deviation_k:
         lines.append(_air_line(request))
         for result in route_plan.models:

@@ -73,7 +73,7 @@ def _track_geometry(latitude_deg, longitude_deg):
 
 def plan_feature_collection(route_plan: 'RoutePlan') -> dict:
     """Return a RoutePlan as a GeoJSON FeatureCollection (a JSON-ready mapping)."""
-    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
+    request: RouteRequest = route_plan.request
     features = []
     for result in route_plan.models:
         summary, trajectory = result.summary, result.trajectory
@@ -121,7 +121,7 @@ def great_circle_line_deg(request: 'RouteRequest', earth_model: str,
 def optimized_features(route_plan: 'RoutePlan') -> list:
     """Return the ``optimal`` track's and the ``great_circle``'s LineString features."""
     optimized: OptimizedRoute = route_plan.optimized  # type: ignore[assignment]  # object
-    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
+    request: RouteRequest = route_plan.request
     flown = route_plan.model(optimized.earth_model).summary
     points = route_points(request)
     track_lat = [p.latitude_deg for p in points]

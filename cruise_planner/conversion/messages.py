@@ -336,7 +336,7 @@ def optimized_msg(optimized: Optional['PlanOptimizedRoute']) -> OptimizedRoute:
 
 def fill_result(result: Any, route_plan: 'RoutePlan', header: Header) -> Any:
     """Fill a PlanRoute response or action result with a successful plan; returns it."""
-    route_id = route_plan.request.route_id  # type: ignore[attr-defined]  # an object
+    route_id = route_plan.request.route_id
     result.success = True
     result.error_code = int(ErrorCode.NONE)
     result.message = NOTES_SEPARATOR.join(route_plan.notes)
@@ -346,7 +346,7 @@ def fill_result(result: Any, route_plan: 'RoutePlan', header: Header) -> Any:
     result.summaries = [summary_msg(m.summary, route_id, header) for m in route_plan.models]
     result.comparisons = [comparison_msg(c) for c in route_plan.comparisons]
     result.nav_logs = [nav_log_msg(m, route_id, header) for m in route_plan.models]
-    result.optimized = optimized_msg(route_plan.optimized)  # type: ignore[arg-type]  # object
+    result.optimized = optimized_msg(route_plan.optimized)
     return result
 
 

@@ -70,10 +70,10 @@ def plan_to_dict(route_plan: 'RoutePlan') -> Dict[str, Any]:
     if route_plan.replays:
         comparison[REPLAY_KEY] = {replay.model: replay.as_dict()
                                   for replay in route_plan.replays}
-    route = route_to_dict(route_plan.request)  # type: ignore[arg-type]  # typed object
+    route = route_to_dict(route_plan.request)
     if route_plan.optimized is not None:
-        route['route_objective'] = route_plan.optimized.objective  # type: ignore[attr-defined]
-        route['optimized'] = route_plan.optimized.as_dict()  # type: ignore[attr-defined]
+        route['route_objective'] = route_plan.optimized.objective
+        route['optimized'] = route_plan.optimized.as_dict()
     return {
         'route': route,
         'models': {result.earth_model: {

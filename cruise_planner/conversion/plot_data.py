@@ -193,7 +193,7 @@ def route_from_request(request: Union['RouteRequest', Dict[str, Any]],
         points = [(str(p['name']), float(p['latitude_deg']), float(p['longitude_deg']))
                   for p in request.get('waypoints') or []][1:-1]
     else:
-        def get(key: str) -> Any:  # type: ignore[misc]  # the other branch's reader
+        def get(key: str) -> Any:
             return getattr(request, key, '')
         points = [(w.name, float(w.latitude_deg), float(w.longitude_deg))
                   for w in request.waypoints]

@@ -86,7 +86,7 @@ def draw(responses: Mapping[str, 'PlanRoute.Response'], replays: Mapping[str, 'R
         files += plots.draw_all(plot_models(response), str(figure_dir), case.figure_prefix,
                                 route_of(response, case), figure_title(response, case))
     for route, route_plan in replays.items():
-        aircraft = route_plan.request.aircraft  # type: ignore[attr-defined]  # typed object
+        aircraft = route_plan.request.aircraft
         files.append(plots.draw_replays(route_plan, str(figure_dir), prefix=replay_prefix(route),
                                         title=f'{route}, {aircraft.upper()}'))
     return files

@@ -7,8 +7,12 @@ from dataclasses import dataclass
 from dataclasses import field
 from dataclasses import fields
 import math
+from typing import Optional, TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:  # the request module imports the results (a cycle at run time)
+    from cruise_planner.physics.request import RouteRequest
 
 #: Time series of a trajectory, in the order of cruise_planner_msgs/Trajectory.
 TRAJECTORY_FIELDS = (
@@ -252,13 +256,13 @@ class RoutePlan:
     then the request as flown (the track's waypoints, ``route_objective`` great_circle).
     """
 
-    request: object
+    request: 'RouteRequest'
     models: list
     comparisons: list
     replays: list = field(default_factory=list)
     notes: tuple = ()
     unavailable_series: tuple = ()
-    optimized: object = None
+    optimized: Optional[OptimizedRoute] = None
 
     def model(self, name: str) -> ModelResult:
         """Return the ModelResult of an Earth model by name."""

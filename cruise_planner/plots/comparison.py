@@ -37,7 +37,7 @@ def optimal_track_figure(route_plan: 'RoutePlan', title: str = '') -> Figure:
     ``great_circle``), each labelled with its flight time and fuel; the title gives the saving.
     """
     optimized: OptimizedRoute = route_plan.optimized  # type: ignore[assignment]  # object
-    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
+    request: RouteRequest = route_plan.request
     result = route_plan.model(optimized.earth_model)
     route = route_from_request(replace(request, waypoints=()))
     return searched_track_figure(optimized, result.trajectory, result.summary, route, title)

@@ -95,8 +95,8 @@ def draw_plan(route_plan: 'RoutePlan', out_dir: str, prefix: str = '', title: st
     (the track's waypoints are not labelled there) and adds optimal_track.png. Returns the
     files written.
     """
-    request: RouteRequest = route_plan.request  # type: ignore[assignment]  # typed object
-    optimized: Optional[OptimizedRoute] = route_plan.optimized  # type: ignore[assignment]
+    request: RouteRequest = route_plan.request
+    optimized: Optional[OptimizedRoute] = route_plan.optimized
     searched = optimized is not None and bool(optimized.waypoints)
     route = route_from_request(replace(request, waypoints=()) if searched else request)
     files = draw_all({m.earth_model: m for m in route_plan.models}, out_dir, prefix, route,
@@ -125,7 +125,7 @@ def draw_replays(replays: Union['RoutePlan', Sequence['Replay'], Dict[str, Any]]
     if route is None:
         if not hasattr(replays, 'request'):
             raise ValueError('draw_replays: give the route when replays are not a RoutePlan')
-        route = route_from_request(replays.request)  # type: ignore[arg-type]  # object
+        route = route_from_request(replays.request)
     route = with_place_names(route)
     return save(replay_figure(replays, route, title), out_dir, prefix, REPLAY_FIGURE_NAME)
 
