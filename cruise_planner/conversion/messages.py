@@ -164,22 +164,25 @@ def make_header(stamp: Optional[Time] = None, frame_id: str = '') -> Header:
     return Header(stamp=stamp if stamp is not None else Time(), frame_id=frame_id)
 
 
+def _series_msg(msg: Any, fields: Sequence[str], trajectory: 'PlanTrajectory') -> Any:
+    """Fill a message's float64[] fields from the trajectory's series of the same names."""
+    for name in fields:
+        setattr(msg, name, float_array(getattr(trajectory, name)))
+    return msg
+
+
 def trajectory_msg(trajectory: 'PlanTrajectory', route_id: str, earth_model: str,
                    header: Header) -> Trajectory:
     """Return a cruise_planner_msgs/Trajectory of a physics Trajectory."""
-    msg = Trajectory(header=header, route_id=route_id, earth_model=earth_model)
-    for name in TRAJECTORY_FIELDS:
-        setattr(msg, name, float_array(getattr(trajectory, name)))
-    return msg
+    return _series_msg(Trajectory(header=header, route_id=route_id, earth_model=earth_model),
+                       TRAJECTORY_FIELDS, trajectory)
 
 
 def heading_msg(trajectory: 'PlanTrajectory', route_id: str, earth_model: str,
                 header: Header) -> HeadingProfile:
     """Return a cruise_planner_msgs/HeadingProfile of a physics Trajectory."""
-    msg = HeadingProfile(header=header, route_id=route_id, earth_model=earth_model)
-    for name in HEADING_FIELDS:
-        setattr(msg, name, float_array(getattr(trajectory, name)))
-    return msg
+    return _series_msg(HeadingProfile(header=header, route_id=route_id,
+                                      earth_model=earth_model), HEADING_FIELDS, trajectory)
 
 
 def summary_msg(summary: 'Summary', route_id: str, header: Header) -> RouteSummary:
