@@ -114,9 +114,10 @@ def validated_legs(request: RouteRequest, aircraft: Aircraft, settings: PlannerS
     then the checks after them: every caller (a plan, a batch row) reports the same first
     error for the same request.
     """
-    validate_request(request, aircraft, settings.max_samples, weather)
+    checked = validate_request(request, aircraft, settings.max_samples, weather)
     legs = request_legs(request, settings)
-    validate_request(request, aircraft, settings.max_samples, weather, AFTER_LEGS_CHECKS)
+    validate_request(request, aircraft, settings.max_samples, weather, AFTER_LEGS_CHECKS,
+                     checked)
     return legs
 
 

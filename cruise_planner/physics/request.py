@@ -4,10 +4,9 @@
 The route request as plain values (SI units, degrees for positions) and its validation.
 
 Every range check of the project lives in :func:`validate_request` (the named checks of
-``CHECKS``, run in order), but for the fly-by turns of a route, checked where its legs are
-made (``route.request_legs``); the ROS node and the command line only convert their inputs
-into a RouteRequest. Field names in messages are the
-ROS request's (``origin.latitude``, ``wind_mps``, ...), so a client can find the culprit.
+``CHECKS``, run in order), but for the fly-by turns, checked where the legs are made
+(``route.request_legs``); the ROS node and the command line only convert their inputs into a
+RouteRequest. Field names in messages are the ROS request's (``origin.latitude``, ...).
 """
 
 from dataclasses import dataclass
@@ -483,7 +482,8 @@ AFTER_LEGS_CHECKS = (_check_start_thrust,)
 
 def validate_request(request: RouteRequest, aircraft: Aircraft, max_samples: int,
                      weather: Optional[WeatherField] = None,
-                     checks: Sequence[Callable[[_Checked], None]] = CHECKS) -> None:
+                     checks: Sequence[Callable[[_Checked], None]] = CHECKS,
+                     checked: Optional[_Checked] = None) -> _Checked:
     """
     Check every field of a RouteRequest; raise InvalidRequest or Infeasible naming the culprit.
 
@@ -491,9 +491,10 @@ def validate_request(request: RouteRequest, aircraft: Aircraft, max_samples: int
     unknown name); ``max_samples`` the cap on samples per trajectory. ``weather`` is the
     WeatherField the plan flies through (None: the ISA and the constant wind), which must
     cover the departure, both ends and the cruise level. ``checks`` are the checks to run
-    (``AFTER_LEGS_CHECKS`` after the legs: the fly-by turns of a route through waypoints are
-    checked where they are made, ``route.request_legs``).
+    (``AFTER_LEGS_CHECKS`` after the legs, whose fly-by turns ``route.request_legs`` checks).
+    Returns what the checks derived; passed back as ``checked``, later checks reuse it.
     """
-    checked = _Checked(request, aircraft, max_samples, weather)
+    checked = checked or _Checked(request, aircraft, max_samples, weather)
     for check in checks:
         check(checked)
+    return checked
