@@ -1,7 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The wind-optimal track search (physics/route_search.py) against independent results.
+The wind-optimal track search (physics/route_search/) against independent results.
 
 - calm air: the track is the WGS-84 geodesic (geographiclib), the saving 0, the time the
   geodesic's length at the cruise height over the TAS;

@@ -3,7 +3,7 @@
 """
 The search's entry point: a plan's corridor built, searched, and its candidates refined.
 
-:func:`optimal_track` takes the kernel's arrays of one plan (``planner.kernel_parameters``:
+:func:`optimal_track` takes the kernel's arrays of one plan (``packing.kernel_parameters``:
 the Earth model, the aircraft, the cruise level and Mach, the weather field in
 ``tables[FIELD]``), the route's ends and the start mass, and returns the track that minimises
 the flight time (``time``) or the fuel burned (``fuel``), with the time and fuel it predicts
@@ -152,7 +152,7 @@ def optimal_track(params: np.ndarray, tables: L.KernelTables, origin_deg: Sequen
     """
     Search the track that minimises ``objective`` ('time' or 'fuel'); see the module docstring.
 
-    ``params`` / ``tables``: the kernel's arrays of the plan (``planner.kernel_parameters``:
+    ``params`` / ``tables``: the kernel's arrays of the plan (``packing.kernel_parameters``:
     Earth model, aircraft, cruise altitude and Mach, the air; ``tables[FIELD]`` the weather
     field, or none: the ISA and the constant wind); ``origin_deg`` / ``destination_deg``
     (latitude, longitude); ``mass_kg`` the mass at the origin. ``weather`` is the WeatherField
