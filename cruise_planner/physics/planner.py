@@ -54,6 +54,7 @@ from cruise_planner.physics.route import true_airspeed_mps
 from cruise_planner.physics.route_search import optimal_track
 from cruise_planner.physics.route_search import waypoint_name
 from cruise_planner.physics.settings import PlannerSettings
+from cruise_planner.physics.vertical.plan import plan_auto_levels
 from cruise_planner.physics.whole_flight_request import COMPLETE_PROFILE
 import numpy as np
 
@@ -146,6 +147,9 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     great circle's flight besides the models.
     """
     checked_legs = validated_legs(request, aircraft, settings, weather)
+    if request.vertical.auto:
+        return plan_auto_levels(request, aircraft, settings, weather, plan,
+                                search_models(request.earth_models), progress, replays)
     if request.route_objective in SEARCH_OBJECTIVES:
         return _plan_optimized(request, aircraft, settings, weather, progress, replays)
     distances_m = route_distances_m(request)

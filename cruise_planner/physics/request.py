@@ -31,6 +31,8 @@ from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.integrate import INTEGRATORS
 from cruise_planner.physics.utc_time import format_time_utc
+from cruise_planner.physics.vertical.request import check_vertical
+from cruise_planner.physics.vertical.request import VerticalRequest
 from cruise_planner.physics.whole_flight_request import check_whole_flight
 from cruise_planner.physics.whole_flight_request import CRUISE_PROFILE
 from cruise_planner.physics.whole_flight_request import WholeFlightRequest
@@ -87,7 +89,8 @@ class RouteRequest:
     record; ``physics.plan`` takes the field itself); ``departure_unix_time_s`` is in seconds
     since the Unix epoch (UTC), None meaning the field's first time; ``isa_deviation_k`` is
     added to the ISA temperature where no field gives the temperature. ``flight_profile``
-    ``complete`` flies the whole flight with ``whole_flight``'s fields (``physics.flight``).
+    ``complete`` flies the whole flight with ``whole_flight``'s fields (``physics.flight``);
+    ``vertical``: fixed levels, or levels the planner chooses (``physics.vertical``).
     """
 
     origin_latitude_deg: float
@@ -113,6 +116,7 @@ class RouteRequest:
     route_objective: str = GREAT_CIRCLE
     flight_profile: str = CRUISE_PROFILE
     whole_flight: WholeFlightRequest = WholeFlightRequest()
+    vertical: VerticalRequest = VerticalRequest()
 
 
 def _finite(name, value):
@@ -432,7 +436,8 @@ CHECKS = (
     _check_route_id, _check_numbers_finite, _check_isa_deviation, _check_departure_time,
     _check_weather_id, _check_route_objective, _check_ends, _check_earth_models,
     _check_integrator, _check_ranges, _check_waypoints, _check_legs, _check_flat_latitude,
-    _check_weather, _check_wind, _check_sample_count, check_aircraft_limits, check_whole_flight)
+    _check_weather, _check_wind, _check_sample_count, check_aircraft_limits, check_whole_flight,
+    check_vertical)
 #: The checks after the route's fly-by turns, checked where its legs are made (``route.
 #: request_legs``): the order clients have seen errors in (``planner.validated_legs``).
 AFTER_LEGS_CHECKS = (check_start_thrust,)

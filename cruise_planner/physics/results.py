@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from dataclasses import field
 from dataclasses import fields
 import math
-from typing import Optional, TYPE_CHECKING
+from typing import Any, Optional, TYPE_CHECKING
 
 import numpy as np
 
@@ -271,6 +271,8 @@ class RoutePlan:
     notes: tuple = ()
     unavailable_series: tuple = ()
     optimized: Optional[OptimizedRoute] = None
+    #: With ``cruise_levels`` auto, the vertical plan (``physics.vertical.plan.VerticalPlan``).
+    vertical: Optional[Any] = None
 
     def model(self, name: str) -> ModelResult:
         """Return the ModelResult of an Earth model by name."""
