@@ -297,12 +297,17 @@ P_FUEL_SCALE = _aircraft.slot('P_FUEL_SCALE')
 P_LIFT_SLOPE_ASPECT = _aircraft.slot('P_LIFT_SLOPE_ASPECT')  # aspect ratio b^2 / S
 P_LIFT_SLOPE_TAN2_SWEEP = _aircraft.slot('P_LIFT_SLOPE_TAN2_SWEEP')  # tan^2 of the sweep
 P_LIFT_SLOPE_EFFICIENCY = _aircraft.slot('P_LIFT_SLOPE_EFFICIENCY')  # DATCOM airfoil eta
+P_MAXIMUM_OPERATING_MACH = _aircraft.slot('P_MAXIMUM_OPERATING_MACH')  # MMO (physics.econ)
 _cruise = PARAMETER_LAYOUT.block('commanded cruise and the air', 60, 20)
 P_MACH = _cruise.slot('P_MACH')                   # commanded Mach
 P_ALTITUDE = _cruise.slot('P_ALTITUDE')           # commanded altitude, m
 P_WIND_EAST = _cruise.slot('P_WIND_EAST')         # m/s, constant wind toward east
 P_WIND_NORTH = _cruise.slot('P_WIND_NORTH')       # m/s, constant wind toward north
 P_ISA_DEVIATION = _cruise.slot('P_ISA_DEVIATION')  # K, added to the ISA temperature
+# A cost index (physics.econ): 1.0 flies the cruise at the ECON Mach of P_COST_INDEX instead
+# of the legs' Mach; 0.0 (a plan without one) flies the legs' Mach.
+P_ECON = _cruise.slot('P_ECON')
+P_COST_INDEX = _cruise.slot('P_COST_INDEX')       # kg/s (the request's kg/min / 60)
 # Geometry of the first leg (the whole route for a one-leg plan): one leg row (LEG_* above) at
 # P_LEG. A plan's legs are read from the leg table (P_LEG_TABLE_OFFSET); this block is the leg
 # of a hand-made ``p`` without one (P_LEG_COUNT = 0) and the start of every plan. Sphere models

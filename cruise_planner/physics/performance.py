@@ -124,6 +124,7 @@ def pack_aircraft(p: np.ndarray, aircraft: Aircraft) -> np.ndarray:
     Also its thrust ratings of the flight-profile block (climb, idle, bypass ratio).
     """
     p[L.P_AREA] = aircraft.reference_area_m2
+    p[L.P_MAXIMUM_OPERATING_MACH] = aircraft.maximum_operating_mach
     phases = aircraft.whole_flight
     if phases is not None:
         p[L.P_CLIMB_THRUST_RATIO] = phases.climb_thrust_ratio
