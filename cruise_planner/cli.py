@@ -32,6 +32,8 @@ from typing import List, NoReturn, Optional, Sequence, TYPE_CHECKING
 
 from cruise_planner import fleet
 from cruise_planner import warm_up
+from cruise_planner.cli_vertical import add_vertical_arguments
+from cruise_planner.cli_vertical import vertical_inputs
 from cruise_planner.cli_whole_flight import add_whole_flight_arguments
 from cruise_planner.cli_whole_flight import whole_flight_inputs
 from cruise_planner.config import load_planner_defaults
@@ -157,6 +159,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan_parser.add_argument('--geojson', metavar='FILE',
                              help='also write the tracks and waypoints as a GeoJSON file')
     add_whole_flight_arguments(plan_parser)
+    add_vertical_arguments(plan_parser)
     add_batch_arguments(commands.add_parser(
         'batch', help='plan a CSV or Parquet file of flights on Dask, results to Parquet'))
     plot_parser = commands.add_parser('plot', help='draw the figures of a bag or a plan JSON')
@@ -223,7 +226,7 @@ def inputs_from_arguments(arguments: argparse.Namespace) -> RequestInputs:
         departure_unix_time_s=arguments.departure_time,
         isa_deviation_k=arguments.isa_deviation_k,
         route_objective=arguments.route_objective, route_string=arguments.route,
-        whole_flight=whole_flight_inputs(arguments))
+        whole_flight=whole_flight_inputs(arguments), **vertical_inputs(arguments))
 
 
 def format_table(route_plan: 'RoutePlan') -> str:

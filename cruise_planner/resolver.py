@@ -28,6 +28,7 @@ from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import Waypoint
+from cruise_planner.physics.vertical.request import VerticalRequest
 from cruise_planner.physics.whole_flight_request import Alternate
 from cruise_planner.physics.whole_flight_request import CRUISE_PROFILE
 from cruise_planner.physics.whole_flight_request import KNOT_MPS
@@ -120,6 +121,10 @@ class RequestInputs:
     route_objective: Optional[str] = None
     route_string: Optional[str] = None
     whole_flight: WholeFlightInputs = WholeFlightInputs()
+    #: The cruise levels (physics.vertical.request): fixed or auto, the rule, the steps' gap.
+    cruise_levels: Optional[str] = None
+    level_rule: Optional[str] = None
+    min_step_interval_min: Optional[float] = None
 
 
 @dataclass(frozen=True)
@@ -236,7 +241,10 @@ def resolve_inputs(inputs: RequestInputs, defaults: RequestDefaults,
         departure_unix_time_s=departure_s, isa_deviation_k=inputs.isa_deviation_k,
         route_objective=_given(inputs.route_objective, defaults.route_objective),
         flight_profile=_given(inputs.whole_flight.flight_profile, CRUISE_PROFILE),
-        whole_flight=_whole_flight(inputs.whole_flight, origin, destination))
+        whole_flight=_whole_flight(inputs.whole_flight, origin, destination),
+        vertical=VerticalRequest.from_inputs(inputs.cruise_levels, inputs.level_rule,
+                                             inputs.min_step_interval_min,
+                                             inputs.cruise_altitude_m is not None))
     if inputs.route_string is not None or request.route_objective in AIRWAY_OBJECTIVES:
         from cruise_planner.navdata.database import load_database
         from cruise_planner.navdata.routing import routed_request

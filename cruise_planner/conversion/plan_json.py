@@ -21,6 +21,9 @@ A plan with a route objective has ``route.optimized`` (``OptimizedRoute.as_dict`
 ``saving_kg``, the search's ``predicted_*`` figures, ``corridor_half_width_m``,
 ``search_time_s``); its ``route_objective`` is the objective asked, ``via`` and
 ``waypoints`` the track flown.
+A plan whose levels the planner chose (``--levels auto``) has ``vertical_plan`` and, beside
+it, ``fixed_level_plan`` (the request's own level and Mach flown; null if it cannot be):
+``physics.vertical.plan.VerticalPlan.as_dict``, docs/vertical-plan.md.
 A complete flight (``route.flight_profile`` ``complete``, with ``route.whole_flight``) has per
 model ``fuel_plan`` (``FuelPlan.as_dict``: taxi, trip, contingency, alternate, final reserve,
 extra and block fuel, the masses, ``limits`` {name: {value_kg, limit_kg, margin_kg}},
@@ -128,7 +131,7 @@ def plan_to_dict(route_plan: 'RoutePlan') -> Dict[str, Any]:
     if route_plan.optimized is not None:
         route['route_objective'] = route_plan.optimized.objective
         route['optimized'] = route_plan.optimized.as_dict()
-    return {
+    data = {
         'route': route,
         'models': {result.earth_model: _model_dict(result, route_plan.unavailable_series,
                                                    leg_airways(route_plan.request))
@@ -137,6 +140,10 @@ def plan_to_dict(route_plan: 'RoutePlan') -> Dict[str, Any]:
         'notes': list(route_plan.notes),
         'unavailable_series': list(route_plan.unavailable_series),
     }
+    if route_plan.vertical is not None:
+        # The chosen levels ('vertical_plan') and the request's own beside them.
+        data.update(route_plan.vertical.as_dict())
+    return data
 
 
 def models_from_dict(data: Mapping[str, Any]) -> Dict[str, Tuple[Trajectory, Summary]]:

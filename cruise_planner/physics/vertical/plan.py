@@ -22,6 +22,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.flight_levels import altitude_flight_level
 from cruise_planner.physics.flight_levels import level_altitude_m
 from cruise_planner.physics.packing import kernel_parameters
@@ -150,18 +151,30 @@ def plan_auto_levels(request: RouteRequest, aircraft: Aircraft, settings: Planne
     """
     searched_in, compared = models
     objective = objective_of(request)
-    reference = plan_fn(_fixed_mach(fixed_levels(request)), aircraft, settings, weather,
-                        progress, replays=False)
+    fixed = _fixed_mach(fixed_levels(request))
+    try:
+        reference = plan_fn(fixed, aircraft, settings, weather, progress, replays=False)
+    except Infeasible:
+        # The request's own level cannot be flown (the thrust): nothing to compare with.
+        reference = None
     base = request
     if request.route_objective in SEARCH_OBJECTIVES:
-        base = replace(request, waypoints=reference.request.waypoints,
+        if reference is None:
+            # The track is searched at the first level chosen along the great circle.
+            first = choose_levels(replace(request, route_objective=GREAT_CIRCLE), aircraft,
+                                  settings, searched_in, weather, objective)[0]
+            track = plan_fn(replace(fixed, cruise_altitude_m=first.cruise_altitude_m),
+                            aircraft, settings, weather, progress, replays=False)
+        base = replace(request, waypoints=(reference or track).request.waypoints,
                        route_objective=GREAT_CIRCLE)
     flown_request, levels = choose_levels(base, aircraft, settings, searched_in, weather,
                                           objective)
     result = plan_fn(flown_request, aircraft, settings, weather, progress, replays)
-    result.optimized = reference.optimized
+    if request.route_objective in SEARCH_OBJECTIVES:
+        result.optimized = (reference or track).optimized
     result.vertical = vertical_plan(request, levels, result.model(compared).summary,
-                                    reference.model(compared).summary)
+                                    None if reference is None
+                                    else reference.model(compared).summary)
     return result
 
 

@@ -12,7 +12,7 @@ the request's levels as given (today's plans); ``auto`` lets the planner choose 
 
 from dataclasses import dataclass
 import math
-from typing import Any
+from typing import Any, Optional
 
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.flight_levels import LEVEL_RULES
@@ -39,6 +39,19 @@ class VerticalRequest:
     def auto(self) -> bool:
         """Whether the planner chooses the levels."""
         return self.cruise_levels == AUTO_LEVELS
+
+    @classmethod
+    def from_inputs(cls, cruise_levels: Optional[str], level_rule: Optional[str],
+                    min_step_interval_min: Optional[float],
+                    altitude_given: bool) -> 'VerticalRequest':
+        """Return the fields a caller gave (None: the default), unchecked (``check_vertical``)."""
+        default = cls()
+        return cls(cruise_levels=default.cruise_levels if cruise_levels is None
+                   else cruise_levels,
+                   level_rule=default.level_rule if level_rule is None else level_rule,
+                   min_step_interval_min=default.min_step_interval_min
+                   if min_step_interval_min is None else min_step_interval_min,
+                   altitude_given=altitude_given)
 
 
 def check_vertical(checked: Any) -> None:

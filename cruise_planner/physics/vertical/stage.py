@@ -30,6 +30,7 @@ from cruise_planner.physics.atmosphere import geopotential_altitude_m
 from cruise_planner.physics.atmosphere import HEAT_CAPACITY_RATIO
 from cruise_planner.physics.atmosphere import TROPOPAUSE_GEOPOTENTIAL_M
 from cruise_planner.physics.atmosphere import TROPOSPHERE_LAPSE_KPM
+from cruise_planner.physics.econ import econ_mach_at
 from cruise_planner.physics.field_interpolation import level_weather_at
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.layout import G_HEIGHT
@@ -96,8 +97,22 @@ def stage_mach(a, b, time_s, mass_kg, cost_index_kg_s, econ, geometry, p, field,
 
 @njit(cache=True, error_model='numpy')
 def econ_mach_at_node(a, b, time_s, mass_kg, cost_index_kg_s, geometry, p, field, level):
-    """Return ECON Mach at the start of the edge a-b (placeholder until physics.econ)."""
-    return p[L.P_MACH]
+    """
+    Return the ECON Mach at the start of the edge a-b (``econ.econ_mach_at``).
+
+    At the mass, in the air of the level there (pressure, the temperature's density and
+    speed of sound, normal gravity) and the wind's components along and across the edge.
+    """
+    latitude, longitude, sc, cc = edge_heading(a, b, geometry)
+    wind_e, wind_n, temperature = air_at_node(latitude, longitude, time_s, geometry, p, field,
+                                              level)
+    pressure = geometry[G_PRESSURE]
+    return econ_mach_at(mass_kg, geometry[G_HEIGHT], pressure,
+                        pressure / (GAS_CONSTANT_JPKGK * temperature),
+                        math.sqrt(HEAT_CAPACITY_RATIO * GAS_CONSTANT_JPKGK * temperature),
+                        normal_gravity_mps2(latitude, geometry[G_HEIGHT]),
+                        wind_e * sc + wind_n * cc, wind_e * cc - wind_n * sc,
+                        cost_index_kg_s, p)
 
 
 @njit(cache=True, error_model='numpy')
