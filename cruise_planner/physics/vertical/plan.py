@@ -81,14 +81,16 @@ def _initial_level(request: RouteRequest) -> Optional[int]:
 
 def choose_levels(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
                   model: str, weather: Any = None, objective: Optional[Objective] = None,
-                  vertical: VerticalSettings = VerticalSettings()
+                  vertical: VerticalSettings = VerticalSettings(),
+                  start_mass_kg: Optional[float] = None, below_fl: Optional[int] = None
                   ) -> Tuple[RouteRequest, LevelPlan]:
     """
     Search the request's levels along its track in ``model``; (the request to fly, the plan).
 
     A waypoint's own level wins from that waypoint on (until the next step); the caller's
     cruise altitude (``vertical.altitude_given``) wins as the initial level. ``objective``:
-    the request's (``objective_of``) when None.
+    the request's (``objective_of``) when None. ``start_mass_kg``: the mass the search
+    starts with (None: the request's); ``below_fl``: the first level must be below it.
     """
     params, tables = kernel_parameters(request, aircraft, model, settings, weather=weather)
     waypoints = _waypoints(request)
@@ -111,9 +113,10 @@ def choose_levels(request: RouteRequest, aircraft: Aircraft, settings: PlannerSe
     wind_mps = (weather.max_wind_speed_mps if weather is not None
                 else math.hypot(request.wind_east_mps, request.wind_north_mps))
     plan = least_cost_levels(
-        params, tables, corridor, levels, request.vertical.level_rule, request.mass_kg,
+        params, tables, corridor, levels, request.vertical.level_rule,
+        request.mass_kg if start_mass_kg is None else start_mass_kg,
         objective or objective_of(request), request.vertical.min_step_interval_min,
-        aircraft.maximum_operating_mach, wind_mps, points[0], initial_fl, forced)
+        aircraft.maximum_operating_mach, wind_mps, points[0], initial_fl, forced, below_fl)
     return _flown_request(request, waypoints, plan, point_station), plan
 
 
@@ -167,15 +170,48 @@ def plan_auto_levels(request: RouteRequest, aircraft: Aircraft, settings: Planne
                             aircraft, settings, weather, progress, replays=False)
         base = replace(request, waypoints=(reference or track).request.waypoints,
                        route_objective=GREAT_CIRCLE)
-    flown_request, levels = choose_levels(base, aircraft, settings, searched_in, weather,
-                                          objective)
-    result = plan_fn(flown_request, aircraft, settings, weather, progress, replays)
+    result, levels = _fly_chosen(base, aircraft, settings, weather, plan_fn, searched_in,
+                                 objective, _takeoff_mass_kg(reference, compared), progress,
+                                 replays)
     if request.route_objective in SEARCH_OBJECTIVES:
         result.optimized = (reference or track).optimized
     result.vertical = vertical_plan(request, levels, result.model(compared).summary,
                                     None if reference is None
                                     else reference.model(compared).summary)
     return result
+
+
+#: A complete flight's first level is lowered at most this many times when its climb
+#: cannot reach the chosen one (the search's climb rate is the start mass's estimate).
+_TOP_OF_CLIMB_RETRIES = 3
+
+
+def _fly_chosen(base, aircraft, settings, weather, plan_fn, model, objective, mass_kg,
+                progress, replays):
+    """Return (the chosen levels' RoutePlan, their LevelPlan) as flown."""
+    below_fl = None
+    for attempt in range(_TOP_OF_CLIMB_RETRIES + 1):
+        flown_request, levels = choose_levels(base, aircraft, settings, model, weather,
+                                              objective, start_mass_kg=mass_kg,
+                                              below_fl=below_fl)
+        try:
+            return plan_fn(flown_request, aircraft, settings, weather, progress,
+                           replays), levels
+        except Infeasible as error:
+            # The complete flight's climb could not reach the first level (300 ft/min).
+            if (error.field != 'cruise_altitude_m' or base.vertical.altitude_given
+                    or attempt == _TOP_OF_CLIMB_RETRIES):
+                raise
+            below_fl = int(levels.flight_level[0])
+    raise AssertionError('unreachable')
+
+
+def _takeoff_mass_kg(reference: Any, model: str) -> Optional[float]:
+    """Return a complete flight's take-off mass (the fuel plan's), None for a cruise."""
+    if reference is None:
+        return None
+    fuel_plan = reference.model(model).fuel_plan
+    return None if fuel_plan is None else float(fuel_plan.takeoff_mass_kg)
 
 
 def _fixed_mach(request: RouteRequest) -> RouteRequest:

@@ -237,11 +237,12 @@ def step_gap(station_m: np.ndarray, levels: Sequence[int], params: np.ndarray,
 def start_levels_mask(levels: Sequence[int], corridor: Corridor, mass_kg: float,
                       objective: Objective, geometries: np.ndarray, params: np.ndarray,
                       field: np.ndarray, tables: np.ndarray,
-                      initial_fl: Optional[int]) -> np.ndarray:
+                      initial_fl: Optional[int], below_fl: Optional[int] = None) -> np.ndarray:
     """
     Return the levels the flight may start at: a climb of 300 ft/min left at the start mass.
 
-    ``initial_fl``: the one level the request fixes (it wins, checked by the flight itself).
+    ``initial_fl``: the one level the request fixes (it wins, checked by the flight itself);
+    ``below_fl``: the start must be below it (a complete flight's climb could not reach it).
     """
     if initial_fl is not None:
         return np.array([level == initial_fl for level in levels])
@@ -252,7 +253,8 @@ def start_levels_mask(levels: Sequence[int], corridor: Corridor, mass_kg: float,
     for k in range(len(levels)):
         rate, _ = step_climb(a, b, 0.0, mass_kg, k, k, objective.cost_index_kg_s,
                              objective.econ, geometries, work, field, tables)
-        mask[k] = rate >= MIN_STEP_CLIMB_RATE_MPS
+        mask[k] = rate >= MIN_STEP_CLIMB_RATE_MPS and (below_fl is None
+                                                       or levels[k] < below_fl)
     return mask
 
 
@@ -261,12 +263,14 @@ def least_cost_levels(params: np.ndarray, tables: L.KernelTables, corridor: Corr
                       min_step_interval_min: float, max_mach: float,
                       max_wind_mps: float, origin_deg: Sequence[float],
                       initial_fl: Optional[int] = None,
-                      forced: Optional[np.ndarray] = None) -> LevelPlan:
+                      forced: Optional[np.ndarray] = None,
+                      below_fl: Optional[int] = None) -> LevelPlan:
     """
     Search the least-cost levels (and node per station) through a corridor; its LevelPlan.
 
     ``initial_fl``: the level the flight must start at (None: any the search allows);
-    ``forced[k]``: the index in ``levels`` the stage out of station k must fly, or -1.
+    ``forced[k]``: the index in ``levels`` the stage out of station k must fly, or -1;
+    ``below_fl``: the first level must be below it.
 
     Infeasible (``cruise_levels``) if no level sequence of the rule reaches the destination
     (every level too high for the thrust, or the wind faster than the airspeed).
@@ -278,7 +282,7 @@ def least_cost_levels(params: np.ndarray, tables: L.KernelTables, corridor: Corr
     gap = step_gap(corridor.station_m, levels, params, min_step_interval_min, max_mach,
                    max_wind_mps)
     start = start_levels_mask(levels, corridor, mass_kg, objective, geometries, params, field,
-                              field_tables, initial_fl)
+                              field_tables, initial_fl, below_fl)
     if not start.any():
         raise Infeasible('cruise_levels', f'no level from FL{levels[0]} to FL{levels[-1]} '
                          f'leaves a climb of 300 ft/min at {mass_kg:g} kg')
