@@ -6,18 +6,24 @@ The navigation log as a readable fixed-width table (the command line, the demo).
 :func:`format_nav_log` takes one model's log: ``physics.navlog.NavLogEntry`` objects or their
 JSON form (``plan --json``'s ``models.<model>.nav_log``); a NavLog message's legs convert with
 ``conversion.plot_data.nav_log_from_message``. With the legs' airways (given, or the JSON form's
-``airway``) an ``airway`` column follows ``to`` (DCT for a direct leg).
+``airway``) an ``airway`` column follows ``to`` (DCT for a direct leg). ``FL`` is the leg's
+commanded altitude as a flight level (its ISA pressure altitude, ``physics.flight_levels``).
 """
 
 import math
 from typing import Iterable, Optional, Sequence
+
+from cruise_planner.physics.flight_levels import altitude_flight_level
+from cruise_planner.physics.flight_levels import flight_level_text
 
 #: (header, key of the JSON form, format) of each column.
 COLUMNS = (
     ('from', 'from', '{}'), ('to', 'to', '{}'),
     ('dist [km]', 'distance_m', lambda v: f'{v / 1000:.1f}'),
     ('course [deg]', 'initial_course_deg', '{:.1f}'),
-    ('alt [m]', 'altitude_m', '{:.0f}'), ('Mach', 'mach', '{:.3f}'),
+    ('alt [m]', 'altitude_m', '{:.0f}'),
+    ('FL', 'altitude_m', lambda v: flight_level_text(altitude_flight_level(v))),
+    ('Mach', 'mach', '{:.3f}'),
     ('time [min]', 'time_s', lambda v: f'{v / 60:.1f}'),
     ('elapsed [min]', 'elapsed_s', lambda v: f'{v / 60:.1f}'),
     ('fuel [kg]', 'fuel_kg', '{:.0f}'), ('total [kg]', 'fuel_total_kg', '{:.0f}'),

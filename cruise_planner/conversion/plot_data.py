@@ -72,7 +72,8 @@ class PlotSet:
     its ``route.optimized`` (a ``results.OptimizedRoute``) when the track was searched (the
     route is then its ends alone, the track's waypoints being drawn by the optimal map);
     ``profiles`` ``{earth_model: FlightProfile}`` of its complete flights (a plan JSON's
-    ``models.<m>.profile``).
+    ``models.<m>.profile``); ``steps`` (at_distance_m, from_fl, to_fl) of the step climbs
+    the planner chose (a plan JSON's ``vertical_plan.steps``).
     """
 
     prefix: str
@@ -82,6 +83,7 @@ class PlotSet:
     replays: object = None
     optimized: object = None
     profiles: dict = field(default_factory=dict)
+    steps: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -301,7 +303,9 @@ def load_plan_json(path: Union[str, 'os.PathLike[str]']) -> list:
     replays = data.get('comparison', {}).get('replay') or None
     profiles = {name: profile_from_dict(entry['profile'])
                 for name, entry in data['models'].items() if entry.get('profile')}
-    return [PlotSet('', models, route, title, replays, optimized, profiles)]
+    steps = tuple((step['at_distance_m'], step['from_fl'], step['to_fl'])
+                  for step in (data.get('vertical_plan') or {}).get('steps', ()))
+    return [PlotSet('', models, route, title, replays, optimized, profiles, steps)]
 
 
 def profile_from_dict(data: Mapping[str, Any]) -> FlightProfile:

@@ -109,21 +109,23 @@ def draw_plan(route_plan: 'RoutePlan', out_dir: str, prefix: str = '', title: st
         files.append(draw_optimal_track(route_plan, out_dir, prefix, title))
     profiles = {m.earth_model: m.profile for m in route_plan.models if m.profile is not None}
     if profiles:
+        steps = () if route_plan.vertical is None else route_plan.vertical.steps
         files.append(draw_vertical_profile({m.earth_model: m for m in route_plan.models},
-                                           profiles, out_dir, route, prefix, title))
+                                           profiles, out_dir, route, prefix, title, steps))
     return files
 
 
 def draw_vertical_profile(models: Mapping, profiles: Mapping, out_dir: str,
                           route: Optional[RouteEnds] = None, prefix: str = '',
-                          title: str = '') -> str:
+                          title: str = '', steps: Sequence = ()) -> str:
     """
     Write <prefix>vertical_profile.png (:func:`vertical.vertical_profile_figure`); its path.
 
-    ``profiles``: ``{earth_model: FlightProfile}`` of the complete flights among ``models``.
+    ``profiles``: ``{earth_model: FlightProfile}`` of the complete flights among ``models``;
+    ``steps``: the step climbs the planner chose, (at_distance_m, from_fl, to_fl).
     """
     route = with_place_names(route or route_from_trajectories(models))
-    figure, _ = vertical_profile_figure(models, profiles, route, title)
+    figure, _ = vertical_profile_figure(models, profiles, route, title, steps)
     return save(figure, out_dir, prefix, VERTICAL_FIGURE_NAME)
 
 
@@ -167,5 +169,5 @@ def plot_command(source_path: str, out_dir: str) -> list:
         if plot_set.profiles:
             files.append(draw_vertical_profile(plot_set.models, plot_set.profiles, out_dir,
                                                plot_set.route, plot_set.prefix,
-                                               plot_set.title))
+                                               plot_set.title, plot_set.steps))
     return files

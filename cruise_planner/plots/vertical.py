@@ -1,7 +1,7 @@
 # Copyright 2026 The cruise_planner authors
 # SPDX-License-Identifier: Apache-2.0
 """
-The vertical profile of a complete flight beside its map: altitude and speed, TOC and TOD.
+The vertical profile of a complete flight beside its map: altitude and speed, TOC, TOD, steps.
 
 :func:`vertical_profile_figure` draws the ground tracks on the map (left, TOC and TOD marked
 where they lie on the track) and, against the distance flown (right): the altitude, the true
@@ -9,10 +9,11 @@ airspeed and ground speed, and the Mach number, one line per model, the top of c
 descent marked on each panel at the distance of the model's ``FlightProfile``
 (``top_of_climb`` / ``top_of_descent``; the profile's distances are flown from 1,500 ft above
 the departure, as the trajectory's ``distance_m``). It returns the figure and the marks'
-positions, so that a caller (a test) can check where they are drawn.
+positions, so that a caller (a test) can check where they are drawn. The step climbs the
+planner chose (``--levels auto``) are marked as TOC and TOD, named by their levels.
 """
 
-from typing import Dict, Mapping, Tuple
+from typing import Any, Dict, Mapping, Sequence, Tuple
 
 from cruise_planner.conversion.plot_data import RouteEnds, split_models
 from cruise_planner.physics.flight_results import FlightProfile
@@ -66,8 +67,24 @@ def _mark_map(ax, name, index, trajectory, marks):
                     color=style['color'])
 
 
+def step_marks(trajectory: Any, steps: Sequence[Tuple[float, int, int]]
+               ) -> Dict[str, Tuple[float, float]]:
+    """
+    Return {'FL350-370': (distance km, altitude m)} of a plan's step climbs on a trajectory.
+
+    At the step's distance along the route (``vertical_plan.steps``' ``at_distance_m``), the
+    altitude the trajectory has there (the step's start).
+    """
+    x = distance_km(trajectory)
+    return {f'FL{a:03d}-{b:03d}': (at_m / 1000.0, float(np.interp(at_m / 1000.0, x,
+                                                                  trajectory.altitude_m)))
+            for at_m, a, b in steps}
+
+
 def vertical_profile_figure(models: Mapping, profiles: Mapping[str, FlightProfile],
-                            route: RouteEnds, title: str = '') -> Tuple[Figure, Marks]:
+                            route: RouteEnds, title: str = '',
+                            steps: Sequence[Tuple[float, int, int]] = ()
+                            ) -> Tuple[Figure, Marks]:
     """
     Return the figure (map left; altitude, speeds and Mach right) and its marks.
 
@@ -75,7 +92,8 @@ def vertical_profile_figure(models: Mapping, profiles: Mapping[str, FlightProfil
     ModelResult}``), ``profiles`` ``{earth_model: FlightProfile}`` of the complete flights
     among them (a model without one is drawn unmarked). The marks are ``{earth_model:
     {'TOC'/'TOD': (distance flown km, altitude m)}}`` (TOC left out where the climb did not
-    reach the level).
+    reach the level), and each step climb of ``steps`` ((at_distance_m, from_fl, to_fl), the
+    planner's choice: ``VerticalPlan.steps``) as ``'FL350-370'``.
     """
     trajectories, summaries = split_models(models)
     fig = Figure(figsize=(15.0, 7.6), layout='constrained')
@@ -96,7 +114,7 @@ def vertical_profile_figure(models: Mapping, profiles: Mapping[str, FlightProfil
                       linestyle=':', label=style['label'] + ' ground speed')
         ax_mach.plot(x, trajectory.mach, linewidth=1.6, **style)
         if name in profiles:
-            marks[name] = profile_marks(profiles[name])
+            marks[name] = dict(profile_marks(profiles[name]), **step_marks(trajectory, steps))
             _mark_panels((ax_alt, ax_speed, ax_mach), name, index, marks[name])
             _mark_map(ax_map, name, index, trajectory, marks[name])
     ax_alt.margins(y=0.12)   # room above the level for the marks' names
