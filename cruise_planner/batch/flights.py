@@ -10,7 +10,9 @@ optional ``via`` (the waypoints, separated by spaces, each as ``plan --via``:
 ``earth_models`` (comma-separated), ``wind_east_mps``, ``wind_north_mps``, ``isa_deviation_k``,
 ``weather`` (a GRIB2 or NetCDF file, as ``plan --weather``), ``departure_time`` (UTC, e.g.
 ``2017-10-18T12:00Z``), ``route_objective`` (as ``plan --route-objective``) and ``route`` (a
-field-15 route string, as ``plan --route``, through bluesky-navdata's airways); the whole
+field-15 route string, as ``plan --route``, through bluesky-navdata's airways),
+``cruise_levels``, ``level_rule`` and ``min_step_interval_min`` (as ``plan --levels``,
+``--level-rule``, ``--min-step-interval-min``); the whole
 flight's (:data:`WHOLE_FLIGHT_COLUMNS`, as ``plan --profile complete`` and its options):
 ``flight_profile`` (``cruise`` or ``complete``), ``payload_kg`` or ``zero_fuel_mass_kg``,
 ``alternate`` (an airport code or point, as ``plan --alternate``; its errors name the request
@@ -160,6 +162,9 @@ OPTION_COLUMNS: Dict[str, Tuple[str, Callable]] = {
     WEATHER_COLUMN: ('weather_id', _weather_id),
     'route_objective': ('route_objective', _text),
     'route': ('route_string', _text),
+    'cruise_levels': ('cruise_levels', _text),
+    'level_rule': ('level_rule', _text),
+    'min_step_interval_min': ('min_step_interval_min', _number),
 }
 #: The whole flight's columns: column -> (WholeFlightInputs field, converter), as OPTION_COLUMNS.
 WHOLE_FLIGHT_COLUMNS: Dict[str, Tuple[str, Callable]] = {

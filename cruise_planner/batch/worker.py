@@ -148,11 +148,12 @@ def _resolve(flight, row, context, aircraft_named, groups):
     validated_legs(request, aircraft, context.settings, resolved.weather)
     if (request.integrator != BATCH_INTEGRATOR or request.waypoints
             or request.route_objective in SEARCH_OBJECTIVES
-            or request.flight_profile == COMPLETE_PROFILE):
+            or request.flight_profile == COMPLETE_PROFILE or request.vertical.auto):
         # The compiled batch flies direct cruises with rk4; a route through waypoints (its
         # legs, turns, levels and nav log), a route search (its track is such a route),
         # another integrator or a complete flight (its phases, top-of-descent shooting and
-        # mass iteration: physics.complete_flight) takes the single-plan path.
+        # mass iteration: physics.complete_flight) or levels to choose (physics.vertical)
+        # takes the single-plan path.
         flight.outcomes = _single_plan(resolved, context.settings)
         return
     checked = checked_series_mask(aircraft)

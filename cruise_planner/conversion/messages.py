@@ -136,7 +136,10 @@ def to_inputs(request: Any) -> RequestInputs:
         isa_deviation_k=float(request.isa_deviation_k),
         route_objective=given(request.route_objective),
         route_string=given(request.route_string),
-        whole_flight=whole_flight_inputs(request))
+        whole_flight=whole_flight_inputs(request),
+        cruise_levels=given(request.cruise_levels), level_rule=given(request.level_rule),
+        min_step_interval_min=(None if request.min_step_interval_min < 0.0
+                               else float(request.min_step_interval_min)))
 
 
 def duration_msg(seconds: float) -> Duration:
