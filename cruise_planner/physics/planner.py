@@ -39,6 +39,7 @@ from cruise_planner.physics.packing import kernel_arrays
 from cruise_planner.physics.packing import kernel_parameters
 from cruise_planner.physics.replay import replay_in_ellipsoid
 from cruise_planner.physics.request import AFTER_LEGS_CHECKS
+from cruise_planner.physics.request import COST_OBJECTIVE
 from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import SEARCH_OBJECTIVES
@@ -144,10 +145,12 @@ def plan(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
     (``route_search``) and flown as a route through its waypoints; the great circle is flown
     too, for the comparison (``RoutePlan.optimized``, :func:`search_models`). ``progress``
     then hears ``SEARCH_STAGE`` during the search and ``COMPARISON_STAGE`` during the
-    great circle's flight besides the models.
+    great circle's flight besides the models. With ``cruise_levels`` auto, or the objective
+    ``cost`` (the track, levels and speeds of least fuel + CI x time), the planner chooses
+    the levels (``physics.vertical.plan``): ``RoutePlan.vertical``.
     """
     checked_legs = validated_legs(request, aircraft, settings, weather)
-    if request.vertical.auto:
+    if request.vertical.auto or request.route_objective == COST_OBJECTIVE:
         return plan_auto_levels(request, aircraft, settings, weather, plan,
                                 search_models(request.earth_models), progress, replays)
     if request.route_objective in SEARCH_OBJECTIVES:

@@ -38,9 +38,11 @@ from cruise_planner.physics.whole_flight_request import CRUISE_PROFILE
 from cruise_planner.physics.whole_flight_request import WholeFlightRequest
 import numpy as np
 
-#: The route objectives: the great circle (no search), least time, least fuel, the airways.
+#: The route objectives: the great circle (no search), least time, least fuel, the airways,
+#: least fuel + CI x time over the track, the levels and the speeds (``physics.vertical``).
 GREAT_CIRCLE = 'great_circle'
-OBJECTIVES = (GREAT_CIRCLE, 'time', 'fuel', 'airways', 'airways_time')
+COST_OBJECTIVE = 'cost'
+OBJECTIVES = (GREAT_CIRCLE, 'time', 'fuel', 'airways', 'airways_time', COST_OBJECTIVE)
 #: The objectives the route search minimises (``physics.route_search``); the airway ones are
 #: resolved into waypoints before the plan (``cruise_planner.navdata``).
 SEARCH_OBJECTIVES = OBJECTIVES[1:3]
@@ -241,7 +243,7 @@ def _check_route_objective(c: _Checked) -> None:
     if objective not in OBJECTIVES:
         raise InvalidRequest('route_objective', f'unknown objective '
                              f'{_shorten(str(objective))!r}; known: {", ".join(OBJECTIVES)}')
-    if objective in SEARCH_OBJECTIVES and c.request.waypoints:
+    if objective in (*SEARCH_OBJECTIVES, COST_OBJECTIVE) and c.request.waypoints:
         raise InvalidRequest('route_objective', f'{objective}: the search places the '
                              'waypoints itself; give no via waypoints (or great_circle)')
 

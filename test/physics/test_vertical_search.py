@@ -33,7 +33,7 @@ import pytest
 JFK = (40.6413, -73.7781)
 LHR = (51.4700, -0.4543)
 MACH = 0.84
-HEAVY_KG = 343200.0
+HEAVY_KG = 330000.0
 LIGHT_KG = 250000.0
 FOOT = 0.3048
 ISA_RADIUS_M = 6356766.0
@@ -76,18 +76,20 @@ def fuel_of(route_plan):
     return route_plan.models[0].summary.fuel_burned_kg
 
 
-def climb_rate_fpm(mass_kg, flight_level):
+def climb_rate_fpm(mass_kg, flight_level, reserve):
     """
-    Return the climb rate (ft/min) at climb thrust at a level and Mach, by OpenAP itself.
+    Return the climb rate (ft/min) a level change can have at a level and Mach, by OpenAP.
 
-    OpenAP's Thrust.climb and Drag.clean (lift = weight at 9.80665 m/s^2), the energy
-    equation at constant Mach in the ISA (below the tropopause the TAS falls as it cools).
+    As the cruise's level-change law: OpenAP's maximum cruise thrust (Thrust.cruise) less the
+    planner's thrust reserve, minus OpenAP's Drag.clean (lift = weight at 9.80665 m/s^2),
+    the energy equation at constant Mach in the ISA (below the tropopause the TAS falls as
+    it cools).
     """
     altitude_ft = flight_level * 100.0
     altitude_m = altitude_ft * FOOT
     tas_mps = aero.mach2tas(MACH, altitude_m)
     tas_kt = tas_mps / aero.kts
-    thrust = THRUST.climb(tas=tas_kt, alt=altitude_ft, roc=300.0)
+    thrust = (1.0 - reserve) * THRUST.cruise(tas=tas_kt, alt=altitude_ft)
     drag = DRAG.clean(mass=mass_kg, tas=tas_kt, alt=altitude_ft)
     temperature_k = max(216.65, 288.15 - 0.0065 * altitude_m)
     lapse = -0.0065 if altitude_m < 11000.0 else 0.0
@@ -103,7 +105,8 @@ def fly_fixed(request, aircraft, settings, first_fl, step=None):
     mass there) the aircraft cannot climb to at 300 ft/min (with 5 % margin: the planner's
     own rule, which these brute-force profiles must keep to compete).
     """
-    if climb_rate_fpm(request.mass_kg, first_fl) < 315.0:
+    reserve = settings.thrust_reserve_fraction
+    if climb_rate_fpm(request.mass_kg, first_fl, reserve) < 315.0:
         return None
     waypoints = ()
     if step is not None:
@@ -119,7 +122,7 @@ def fly_fixed(request, aircraft, settings, first_fl, step=None):
     except Exception:     # a level the thrust cannot hold: no competitor
         return None
     if step is not None and climb_rate_fpm(route_plan.models[0].nav_log[0].mass_end_kg,
-                                           step[1]) < 315.0:
+                                           step[1], reserve) < 315.0:
         return None
     return fuel_of(route_plan)
 
@@ -148,7 +151,7 @@ def test_chosen_levels_beat_every_constant_level_and_single_step(heavy, b744, se
                 brute[(first, fraction, to_fl)] = fly_fixed(request, b744, settings, first,
                                                             (fraction, to_fl))
     flown = {key: value for key, value in brute.items() if value is not None}
-    assert len(flown) >= 6
+    assert len(flown) >= 5
     best = min(flown.values())
     assert chosen <= best * 1.002, (chosen, min(flown, key=flown.get), best)
     # The plan's own report is the flight's, and beside it the request's fixed level.

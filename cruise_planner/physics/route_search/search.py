@@ -177,6 +177,14 @@ def optimal_track(params: np.ndarray, tables: L.KernelTables, origin_deg: Sequen
                      destination_deg)
 
 
+def search_corridor(params: np.ndarray, field: np.ndarray, origin_deg: Sequence[float],
+                    destination_deg: Sequence[float],
+                    search: SearchSettings = SearchSettings(),
+                    weather: Optional['WeatherField'] = None) -> _Corridor:
+    """Return the corridor a search of these ends builds (its nodes, the field checked)."""
+    return _corridor(params, field, origin_deg, destination_deg, search, weather)
+
+
 def _report(progress, phase, fraction):
     """Tell progress (if any) the phase and its fraction done; Canceled if it returns False."""
     if progress is not None and progress(phase, fraction) is False:

@@ -15,7 +15,7 @@ allows the level:
 - cruise on at lv (c + 1);
 - a step climb to a step target of lv (``step_*[lv, lv2]``: the rule's next level above or
   2,000 ft above), only where c = gap, the station is not the first, and the climb rate at
-  climb thrust at lv2 is at least 300 ft/min (``stage.step_climb``, its extra fuel counted);
+  thrust available at lv2 is at least 300 ft/min (``stage.step_climb``, its extra fuel counted);
   c becomes 0;
 - a change of semicircle (the edge's track no longer allows lv): to an adjacent level
   (1,000 ft above or below, ``adjacent[lv, lv2]``) the new semicircle allows, c kept;
@@ -26,6 +26,10 @@ The cost of a track is the sum of its stages' costs and climbs' costs, each depe
 two states and the time and mass at its start, so Bellman's principle holds as in the
 corridor search (``route_search.graph``): the search is exhaustive over every track of the
 grid, every level sequence of the rule and every placement of the steps at the stations.
+The labels of one (station, node, level) differ only in their counter and by the fuel of a
+step (a few hundred kg of hundreds of tonnes): a stage without a climb out of them is
+evaluated once, at the first label's time and mass, and shared (the fuel flow's change with
+such a mass difference is ~0.03 % of the stage's fuel).
 """
 
 import math
@@ -68,6 +72,11 @@ def vertical_search(nodes, allowed, reach, start_levels, forced, level_east, lev
             mass[0, centre, lv, gap] = start_mass_kg
     work = p.copy()
     y = np.zeros(L.STATE_SIZE)
+    cached = np.zeros(nl, dtype=np.bool_)
+    cached_value = np.zeros(nl)
+    cached_dt = np.zeros(nl)
+    cached_df = np.zeros(nl)
+    cached_mach = np.zeros(nl)
     for k in range(stations - 1):
         for i in range(count):
             if not allowed[k, i]:
@@ -80,6 +89,7 @@ def vertical_search(nodes, allowed, reach, start_levels, forced, level_east, lev
                 east = edge_eastbound(a, b, geometries[0])
                 for lv in range(nl):
                     here_ok = level_east[lv] if east else level_west[lv]
+                    cached[:] = False
                     for c in range(g):
                         here = cost[k, i, lv, c]
                         if here == math.inf:
@@ -118,10 +128,20 @@ def vertical_search(nodes, allowed, reach, start_levels, forced, level_east, lev
                                         continue
                             else:
                                 continue
-                            value, dt, df, m = stage_cost(
-                                a, b, t0, m0 - extra, sub_intervals, w_fuel, w_time,
-                                cost_index_kg_s, econ, geometries[lv2], work, field,
-                                levels[lv2], y)
+                            if extra == 0.0 and cached[lv2]:
+                                # The labels of one state differ by a step's few hundred kg
+                                # at most: their stage without a climb is the first's.
+                                value, dt, df, m = (cached_value[lv2], cached_dt[lv2],
+                                                    cached_df[lv2], cached_mach[lv2])
+                            else:
+                                value, dt, df, m = stage_cost(
+                                    a, b, t0, m0 - extra, sub_intervals, w_fuel, w_time,
+                                    cost_index_kg_s, econ, geometries[lv2], work, field,
+                                    levels[lv2], y)
+                                if extra == 0.0:
+                                    cached[lv2] = True
+                                    cached_value[lv2], cached_dt[lv2] = value, dt
+                                    cached_df[lv2], cached_mach[lv2] = df, m
                             total = here + value + w_fuel * extra
                             if total < cost[k + 1, j, lv2, c2]:
                                 cost[k + 1, j, lv2, c2] = total

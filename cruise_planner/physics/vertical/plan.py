@@ -26,12 +26,14 @@ from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.flight_levels import altitude_flight_level
 from cruise_planner.physics.flight_levels import level_altitude_m
 from cruise_planner.physics.packing import kernel_parameters
+from cruise_planner.physics.request import COST_OBJECTIVE
 from cruise_planner.physics.request import GREAT_CIRCLE
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import SEARCH_OBJECTIVES
 from cruise_planner.physics.request import Waypoint
 from cruise_planner.physics.route_search.naming import waypoint_name
 from cruise_planner.physics.settings import PlannerSettings
+from cruise_planner.physics.vertical.lateral import cost_track
 from cruise_planner.physics.vertical.request import FIXED_LEVELS
 from cruise_planner.physics.vertical.search import chain_corridor
 from cruise_planner.physics.vertical.search import least_cost_levels
@@ -82,7 +84,8 @@ def _initial_level(request: RouteRequest) -> Optional[int]:
 def choose_levels(request: RouteRequest, aircraft: Aircraft, settings: PlannerSettings,
                   model: str, weather: Any = None, objective: Optional[Objective] = None,
                   vertical: VerticalSettings = VerticalSettings(),
-                  start_mass_kg: Optional[float] = None, below_fl: Optional[int] = None
+                  start_mass_kg: Optional[float] = None, below_fl: Optional[int] = None,
+                  extra_reserve: float = 0.0
                   ) -> Tuple[RouteRequest, LevelPlan]:
     """
     Search the request's levels along its track in ``model``; (the request to fly, the plan).
@@ -90,9 +93,12 @@ def choose_levels(request: RouteRequest, aircraft: Aircraft, settings: PlannerSe
     A waypoint's own level wins from that waypoint on (until the next step); the caller's
     cruise altitude (``vertical.altitude_given``) wins as the initial level. ``objective``:
     the request's (``objective_of``) when None. ``start_mass_kg``: the mass the search
-    starts with (None: the request's); ``below_fl``: the first level must be below it.
+    starts with (None: the request's); ``below_fl``: the first level must be below it;
+    ``extra_reserve``: a fraction of the thrust the search leaves unused besides the
+    guidance's reserve.
     """
     params, tables = kernel_parameters(request, aircraft, model, settings, weather=weather)
+    params[L.P_THRUST_RESERVE] += extra_reserve
     waypoints = _waypoints(request)
     points = ([(request.origin_latitude_deg, request.origin_longitude_deg)]
               + [(w.latitude_deg, w.longitude_deg) for w in waypoints]
@@ -155,6 +161,9 @@ def plan_auto_levels(request: RouteRequest, aircraft: Aircraft, settings: Planne
     searched_in, compared = models
     objective = objective_of(request)
     fixed = _fixed_mach(fixed_levels(request))
+    if request.route_objective == COST_OBJECTIVE:
+        return _plan_cost(request, aircraft, settings, weather, plan_fn, models, objective,
+                          progress, replays)
     try:
         reference = plan_fn(fixed, aircraft, settings, weather, progress, replays=False)
     except Infeasible:
@@ -181,28 +190,65 @@ def plan_auto_levels(request: RouteRequest, aircraft: Aircraft, settings: Planne
     return result
 
 
-#: A complete flight's first level is lowered at most this many times when its climb
-#: cannot reach the chosen one (the search's climb rate is the start mass's estimate).
-_TOP_OF_CLIMB_RETRIES = 3
+def _plan_cost(request, aircraft, settings, weather, plan_fn, models, objective, progress,
+               replays):
+    """
+    Plan the objective ``cost``: the 4-D track (``lateral.cost_track``), its levels, flown.
+
+    Beside it the request's own level and Mach on the least-fuel lateral track (``fuel``),
+    or the great circle without a field.
+    """
+    searched_in, compared = models
+    fixed = _fixed_mach(fixed_levels(replace(
+        request, route_objective='fuel' if weather is not None else GREAT_CIRCLE)))
+    try:
+        reference = plan_fn(fixed, aircraft, settings, weather, progress, replays=False)
+    except Infeasible:
+        reference = None
+    mass_kg = _takeoff_mass_kg(reference, compared) or request.mass_kg
+    base = replace(request, route_objective=GREAT_CIRCLE)
+    if weather is not None:
+        waypoints, _ = cost_track(request, aircraft, settings, searched_in, weather, objective,
+                                  mass_kg)
+        base = replace(base, waypoints=waypoints)
+    result, levels = _fly_chosen(base, aircraft, settings, weather, plan_fn, searched_in,
+                                 objective, mass_kg, progress, replays)
+    result.vertical = vertical_plan(request, levels, result.model(compared).summary,
+                                    None if reference is None
+                                    else reference.model(compared).summary)
+    return result
+
+
+#: The chosen plan is searched again at most this many times when its flight finds it
+#: infeasible: a complete flight's climb that cannot reach the first level (the search's
+#: climb rate is the start mass's estimate), or a thrust required above the available (the
+#: flight's accelerations in changing wind need more than level flight's drag): the first
+#: level lowered, or the search's thrust reserve raised by ``_RESERVE_STEP``.
+_RETRIES = 3
+_RESERVE_STEP = 0.02
 
 
 def _fly_chosen(base, aircraft, settings, weather, plan_fn, model, objective, mass_kg,
                 progress, replays):
     """Return (the chosen levels' RoutePlan, their LevelPlan) as flown."""
     below_fl = None
-    for attempt in range(_TOP_OF_CLIMB_RETRIES + 1):
+    reserve = 0.0
+    for attempt in range(_RETRIES + 1):
         flown_request, levels = choose_levels(base, aircraft, settings, model, weather,
                                               objective, start_mass_kg=mass_kg,
-                                              below_fl=below_fl)
+                                              below_fl=below_fl, extra_reserve=reserve)
         try:
             return plan_fn(flown_request, aircraft, settings, weather, progress,
                            replays), levels
         except Infeasible as error:
-            # The complete flight's climb could not reach the first level (300 ft/min).
-            if (error.field != 'cruise_altitude_m' or base.vertical.altitude_given
-                    or attempt == _TOP_OF_CLIMB_RETRIES):
+            if attempt == _RETRIES:
                 raise
-            below_fl = int(levels.flight_level[0])
+            if 'thrust required' in str(error):
+                reserve += _RESERVE_STEP
+            elif error.field == 'cruise_altitude_m' and not base.vertical.altitude_given:
+                below_fl = int(levels.flight_level[0])
+            else:
+                raise
     raise AssertionError('unreachable')
 
 

@@ -57,11 +57,15 @@ class VerticalSettings:
     The vertical search's grid (design constants; see the module docstring).
 
     ``stage_m``: the longest stage along a fixed track; ``lowest_fl``: the lowest cruise
-    level searched (a request's lower level is searched too).
+    level searched (a request's lower level is searched too); the corridor's 4-D search
+    starts at ``corridor_lowest_fl`` (its levels are then placed along its track from
+    ``lowest_fl`` up).
     """
 
     stage_m: float = 100000.0
     lowest_fl: int = 200
+    #: The 4-D search over the corridor (``lateral``) searches from this level up.
+    corridor_lowest_fl: int = 290
 
 
 @dataclass(frozen=True)

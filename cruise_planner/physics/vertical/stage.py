@@ -11,12 +11,13 @@ or ECON for the cost index at the stage's start (``physics.econ.econ_mach_at`` a
 air and wind there). Its cost is ``w_fuel`` x fuel + ``w_time`` x time (kg: fuel + CI x time
 with w_time = CI in kg/s; ``fuel``: 1, 0; ``time``: 0, 1).
 
-A step climb from level a to level b at a node, at climb thrust (``performance.
-climb_thrust_at``), the speed held: the climb rate at b is
-``ROC = (T_climb - D) V / (m g (1 + V dV/dh / g))`` (the energy equation at constant Mach:
+A step climb from level a to level b at a node, as the cruise's level-change law flies it
+(``guidance``: the thrust available less the reserve ``P_THRUST_RESERVE``, T), the Mach
+held: the climb rate at b is
+``ROC = (T - D) V / (m g (1 + V dV/dh / g))`` (the energy equation at constant Mach:
 below the tropopause the TAS falls with the temperature); a step is allowed
 only where ROC >= 300 ft/min (``MIN_STEP_CLIMB_RATE_MPS``), and its extra fuel over cruising
-the same distance level is ``(ff(T_climb) - ff(D)) x (h_b - h_a) / ROC`` (the climb flies the
+the same distance level is ``(ff(T) - ff(D)) x (h_b - h_a) / ROC`` (the climb flies the
 same airspeed, so it takes no extra time). Both are evaluated at the upper level, where the
 rate is least: a conservative estimate of a few tens of kilograms that the flown plan
 measures exactly.
@@ -36,7 +37,6 @@ from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.layout import G_HEIGHT
 from cruise_planner.physics.layout import G_ISA_TEMPERATURE
 from cruise_planner.physics.layout import G_PRESSURE
-from cruise_planner.physics.performance import climb_thrust_at
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.performance import thrust_available_at
@@ -48,7 +48,7 @@ from cruise_planner.physics.units import FOOT_M
 from numba import njit
 import numpy as np
 
-#: The least climb rate a step climb must have at climb thrust (m/s): 300 ft/min.
+#: The least climb rate a step climb must have (m/s): 300 ft/min.
 MIN_STEP_CLIMB_RATE_MPS = 300.0 * FOOT_M / 60.0
 
 
@@ -71,10 +71,10 @@ def air_at_node(latitude, longitude, time_s, geometry, p, field, level):
 
 
 @njit(cache=True, error_model='numpy')
-def edge_heading(a, b, geometry):
-    """Return (latitude, longitude, sin_course, cos_course) at the start of the edge a-b."""
+def edge_heading(a, b, geometry, u=0.0):
+    """Return (latitude, longitude, sin_course, cos_course) at u of the edge a-b (0: start)."""
     tx, ty, tz, angle = edge_frame(a, b, geometry)
-    latitude, longitude, sc, cc, _ = point_on_edge(a, tx, ty, tz, angle, 0.0, geometry)
+    latitude, longitude, sc, cc, _ = point_on_edge(a, tx, ty, tz, angle, u, geometry)
     return latitude, longitude, sc, cc
 
 
@@ -116,9 +116,9 @@ def econ_mach_at_node(a, b, time_s, mass_kg, cost_index_kg_s, geometry, p, field
 
 
 @njit(cache=True, error_model='numpy')
-def _drag_and_air(a, b, time_s, mass_kg, mach, geometry, p, field, level):
-    """Return (drag_n, airspeed_mps, density_kgpm3, weight_n) of level flight at a."""
-    latitude, longitude, _, _ = edge_heading(a, b, geometry)
+def _drag_and_air(a, b, time_s, mass_kg, mach, geometry, p, field, level, u=0.0):
+    """Return (drag_n, airspeed_mps, density_kgpm3, weight_n) of level flight at u of a-b."""
+    latitude, longitude, _, _ = edge_heading(a, b, geometry, u)
     _, _, temperature = air_at_node(latitude, longitude, time_s, geometry, p, field, level)
     density = geometry[G_PRESSURE] / (GAS_CONSTANT_JPKGK * temperature)
     airspeed = mach * math.sqrt(HEAT_CAPACITY_RATIO * GAS_CONSTANT_JPKGK * temperature)
@@ -129,15 +129,15 @@ def _drag_and_air(a, b, time_s, mass_kg, mach, geometry, p, field, level):
 
 
 @njit(cache=True, error_model='numpy')
-def level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level):
+def level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level, u=0.0):
     """
-    Return the thrust margin (N) of level flight at the start of a-b: available less drag.
+    Return the thrust margin (N) of level flight at u of a-b (0: start): available less drag.
 
     The thrust available less the guidance's reserve (``p[P_THRUST_RESERVE]``), as the
     cruise hold law can use it; negative: the level cannot be held at this mass and Mach.
     """
     drag, _, density, _ = _drag_and_air(a, b, time_s, mass_kg, mach, geometry, p, field,
-                                        level)
+                                        level, u)
     available = thrust_available_at(geometry[G_PRESSURE], density, mach, geometry[G_HEIGHT], p)
     return (1.0 - p[L.P_THRUST_RESERVE]) * available - drag
 
@@ -151,7 +151,10 @@ def stage_cost(a, b, time_s, mass_kg, sub_intervals, w_fuel, w_time, cost_index_
     ``p`` is a work copy of the plan's parameters: its ``P_MACH`` is set to the stage's Mach.
     """
     mach = stage_mach(a, b, time_s, mass_kg, cost_index_kg_s, econ, geometry, p, field, level)
-    if level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level) < 0.0:
+    # Both ends: the air (a warmer stretch lowers the thrust) changes along the stage.
+    if min(level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level),
+           level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level,
+                                 1.0)) < 0.0:
         return math.inf, math.inf, math.inf, mach
     p[L.P_MACH] = mach
     dt, df = fly_edge(a, b, time_s, mass_kg, sub_intervals, True, geometry, p, field, level, y)
@@ -165,7 +168,7 @@ def step_climb(a, b, time_s, mass_kg, lower, upper, cost_index_kg_s, econ, geome
     Return (climb_rate_mps, extra_fuel_kg) of a step from level ``lower`` to ``upper`` at a.
 
     At the upper level (its geometry and field table), the stage a-b's Mach there; the climb
-    rate is 0 where the climb thrust cannot exceed the drag.
+    rate is 0 where the thrust (less the reserve) cannot exceed the drag.
     """
     geometry = geometries[upper]
     level = levels[upper]
@@ -174,7 +177,9 @@ def step_climb(a, b, time_s, mass_kg, lower, upper, cost_index_kg_s, econ, geome
                                                     field, level)
     height = geometry[G_HEIGHT]
     pressure = geometry[G_PRESSURE]
-    thrust = climb_thrust_at(pressure, density, mach, height, MIN_STEP_CLIMB_RATE_MPS, p)
+    # The cruise's level-change law (``guidance``): the thrust available less the reserve.
+    thrust = (1.0 - p[L.P_THRUST_RESERVE]) * thrust_available_at(pressure, density, mach,
+                                                                  height, p)
     # The energy equation at constant Mach: in the troposphere the TAS falls as the air
     # cools, (V / g) dV/dh = V^2 dT/dh / (2 g T), and that kinetic energy helps the climb.
     lapse = TROPOSPHERE_LAPSE_KPM if geopotential_altitude_m(height) < (
