@@ -50,6 +50,7 @@ from cruise_planner.physics import MODEL_NAMES
 from cruise_planner.physics import plan
 from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import PlanningError
+from cruise_planner.physics.cost_index_summary import format_cost_index
 from cruise_planner.physics.request import OBJECTIVES
 from cruise_planner.physics.utc_time import format_time_utc
 from cruise_planner.resolver import RequestDefaults
@@ -144,6 +145,9 @@ def build_parser() -> argparse.ArgumentParser:
     plan_parser.add_argument('--isa-deviation-k', type=float, default=0.0, metavar='DT',
                              help='ISA temperature deviation, K (where no weather file gives '
                                   'the temperature)')
+    plan_parser.add_argument('--cost-index', type=float, metavar='CI', dest='cost_index',
+                             help='cost index, kg/min (0-999): cruise at ECON, climb and '
+                                  'descent speeds by CI (docs/cost-index.md)')
     plan_parser.add_argument('--route-objective', metavar='OBJECTIVE',
                              help=f'the track: {" | ".join(OBJECTIVES)} (least time or fuel '
                              'through the weather file; default: planner.yaml '
@@ -223,7 +227,7 @@ def inputs_from_arguments(arguments: argparse.Namespace) -> RequestInputs:
         departure_unix_time_s=arguments.departure_time,
         isa_deviation_k=arguments.isa_deviation_k,
         route_objective=arguments.route_objective, route_string=arguments.route,
-        whole_flight=whole_flight_inputs(arguments))
+        whole_flight=whole_flight_inputs(arguments), cost_index_kg_per_min=arguments.cost_index)
 
 
 def format_table(route_plan: 'RoutePlan') -> str:
@@ -263,6 +267,9 @@ def format_table(route_plan: 'RoutePlan') -> str:
                          ' m/s')
     if route_plan.optimized is not None:
         lines.append(format_optimized(route_plan))
+    if request.cost_index_kg_per_min is not None:
+        lines.extend(format_cost_index(result, request.cost_index_kg_per_min)
+                     for result in route_plan.models)
     lines.extend(f'note: {note}' for note in route_plan.notes)
     return '\n'.join(lines)
 

@@ -234,14 +234,40 @@ def wrap_schedule(directory: str, code: str) -> Optional[Dict[str, float]]:
     ``cl_v_mach_const``, ``de_v_mach_const`` and ``de_v_cas_const``, as ``openap.WRAP``'s
     ``climb_const_vcas()['default']`` and the like give them.
     """
+    table = _wrap_table(directory, code)
+    if table is None:
+        return None
+    rows, columns = table
+    opt = columns.index('opt') - len(columns)     # counted from the end: names have spaces
+    return {key: float(rows[variable][opt]) for key, variable in _WRAP_SCHEDULE.items()}
+
+
+def _wrap_table(directory, code):
+    # ({variable: its row's words}, the header's words) of data/wrap/<code>.txt, or None.
     path = os.path.join(directory, 'wrap', f'{code}.txt')
     if not os.path.exists(path):
         return None
     with open(path, encoding='utf-8') as stream:
         rows = {line.split()[0]: line.split() for line in stream if line.strip()}
-    columns = rows.pop('variable')
-    opt = columns.index('opt') - len(columns)     # counted from the end: names have spaces
-    return {key: float(rows[variable][opt]) for key, variable in _WRAP_SCHEDULE.items()}
+    return rows, rows.pop('variable')
+
+
+def wrap_schedule_ranges(directory: str, code: str
+                         ) -> Optional[Tuple[Tuple[float, float], ...]]:
+    """
+    Return the (min, max) of the WRAP schedule speeds (SI), None without WRAP data.
+
+    In ``WholeFlightData``'s order (climb CAS, climb Mach, descent Mach, descent CAS): the
+    ``min`` and ``max`` columns of the variables :func:`wrap_schedule` reads (the range of
+    the cost index's climb and descent speeds, ``physics.cost_index_speeds``).
+    """
+    table = _wrap_table(directory, code)
+    if table is None:
+        return None
+    rows, columns = table
+    low, high = (columns.index(name) - len(columns) for name in ('min', 'max'))
+    return tuple((float(rows[variable][low]), float(rows[variable][high]))
+                 for variable in _WRAP_SCHEDULE.values())
 
 
 def _whole_flight_data(directory, code, data, engine, engine_count, cruise_mach):
@@ -260,7 +286,7 @@ def _whole_flight_data(directory, code, data, engine, engine_count, cruise_mach)
     capacity_l = data.get('mfc')
     landing = data.get('mlw')
     return WholeFlightData(
-        **schedule, speed_source=source,
+        **schedule, speed_source=source, schedule_ranges=wrap_schedule_ranges(directory, code),
         idle_fuel_flow_kgps=float(engine['ff_idl']) * engine_count,
         idle_thrust_ratio=IDLE_THRUST_RATIO, bypass_ratio=float(engine['bpr']),
         maximum_landing_mass_kg=None if landing is None else float(landing),

@@ -96,7 +96,7 @@ class RequestInputs:
 
     An end is ``origin_point`` / ``destination_point`` (an airport code, ``LAT,LON`` or
     field-15 text, resolved here) or else ``origin_deg`` / ``destination_deg``; ``via`` the
-    waypoints in order.
+    waypoints in order; ``cost_index_kg_per_min`` None flies the fixed Mach.
     """
 
     route_id: Optional[str] = None
@@ -120,6 +120,7 @@ class RequestInputs:
     route_objective: Optional[str] = None
     route_string: Optional[str] = None
     whole_flight: WholeFlightInputs = WholeFlightInputs()
+    cost_index_kg_per_min: Optional[float] = None
 
 
 @dataclass(frozen=True)
@@ -236,7 +237,8 @@ def resolve_inputs(inputs: RequestInputs, defaults: RequestDefaults,
         departure_unix_time_s=departure_s, isa_deviation_k=inputs.isa_deviation_k,
         route_objective=_given(inputs.route_objective, defaults.route_objective),
         flight_profile=_given(inputs.whole_flight.flight_profile, CRUISE_PROFILE),
-        whole_flight=_whole_flight(inputs.whole_flight, origin, destination))
+        whole_flight=_whole_flight(inputs.whole_flight, origin, destination),
+        cost_index_kg_per_min=inputs.cost_index_kg_per_min)
     if inputs.route_string is not None or request.route_objective in AIRWAY_OBJECTIVES:
         from cruise_planner.navdata.database import load_database
         from cruise_planner.navdata.routing import routed_request

@@ -9,8 +9,9 @@ optional ``via`` (the waypoints, separated by spaces, each as ``plan --via``:
 ``POINT[:ALTITUDE_M[:MACH]]``), ``aircraft``, ``mass_kg``, ``cruise_altitude_m``, ``mach``,
 ``earth_models`` (comma-separated), ``wind_east_mps``, ``wind_north_mps``, ``isa_deviation_k``,
 ``weather`` (a GRIB2 or NetCDF file, as ``plan --weather``), ``departure_time`` (UTC, e.g.
-``2017-10-18T12:00Z``), ``route_objective`` (as ``plan --route-objective``) and ``route`` (a
-field-15 route string, as ``plan --route``, through bluesky-navdata's airways); the whole
+``2017-10-18T12:00Z``), ``route_objective`` (as ``plan --route-objective``), ``route`` (a
+field-15 route string, as ``plan --route``, through bluesky-navdata's airways) and
+``cost_index`` (kg/min, as ``plan --cost-index``); the whole
 flight's (:data:`WHOLE_FLIGHT_COLUMNS`, as ``plan --profile complete`` and its options):
 ``flight_profile`` (``cruise`` or ``complete``), ``payload_kg`` or ``zero_fuel_mass_kg``,
 ``alternate`` (an airport code or point, as ``plan --alternate``; its errors name the request
@@ -160,6 +161,7 @@ OPTION_COLUMNS: Dict[str, Tuple[str, Callable]] = {
     WEATHER_COLUMN: ('weather_id', _weather_id),
     'route_objective': ('route_objective', _text),
     'route': ('route_string', _text),
+    'cost_index': ('cost_index_kg_per_min', _number),
 }
 #: The whole flight's columns: column -> (WholeFlightInputs field, converter), as OPTION_COLUMNS.
 WHOLE_FLIGHT_COLUMNS: Dict[str, Tuple[str, Callable]] = {

@@ -136,7 +136,9 @@ def to_inputs(request: Any) -> RequestInputs:
         isa_deviation_k=float(request.isa_deviation_k),
         route_objective=given(request.route_objective),
         route_string=given(request.route_string),
-        whole_flight=whole_flight_inputs(request))
+        whole_flight=whole_flight_inputs(request),
+        # Negative (the message default) is not given; NaN passes, named by the check.
+        cost_index_kg_per_min=None if request.cost_index < 0.0 else float(request.cost_index))
 
 
 def duration_msg(seconds: float) -> Duration:

@@ -27,12 +27,16 @@ extra and block fuel, the masses, ``limits`` {name: {value_kg, limit_kg, margin_
 ``iterations``) and ``profile`` (``FlightProfile.as_dict``: ``top_of_climb`` and
 ``top_of_descent`` {distance_m, time_s, altitude_m, fuel_kg}, fuel per phase, the speeds,
 ``holding_speed_mps``).
+A plan with a cost index (``route.cost_index_kg_per_min``) has per model ``cost_index``
+(``CostIndexSummary.as_dict``: the cost index, the cruise's ECON Mach mean/min/max, fuel,
+time and ``cost_kg`` = fuel + CI x time).
 """
 
 from dataclasses import asdict
-from typing import Any, Dict, List, Mapping, Sequence, Tuple, TYPE_CHECKING
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, TYPE_CHECKING
 
 from cruise_planner.navdata.route_text import request_route_string
+from cruise_planner.physics.cost_index_summary import cost_index_summary
 from cruise_planner.physics.navlog import NavLogEntry
 from cruise_planner.physics.navlog import TOP_OF_CLIMB
 from cruise_planner.physics.navlog import TOP_OF_DESCENT
@@ -58,6 +62,8 @@ def route_to_dict(request: 'RouteRequest') -> Dict[str, Any]:
     if request.flight_profile == 'cruise':
         # A cruise's JSON stays what it was: the whole flight's fields do not apply.
         del data['flight_profile'], data['whole_flight']
+    if request.cost_index_kg_per_min is None:
+        del data['cost_index_kg_per_min']     # a fixed-Mach plan's JSON stays what it was
     data['earth_models'] = list(request.earth_models)
     data['via'] = data.pop('waypoints')
     airways = leg_airways(request)
@@ -103,9 +109,10 @@ def row_airways(nav_log: Sequence[NavLogEntry], airways: Sequence[str]) -> List[
     return rows
 
 
-def _model_dict(result: 'ModelResult', unavailable_series,
-                airways: Sequence[str]) -> Dict[str, Any]:
-    # One model's entry; a complete flight's has its fuel plan and vertical profile too.
+def _model_dict(result: 'ModelResult', unavailable_series, airways: Sequence[str],
+                cost_index: Optional[float] = None) -> Dict[str, Any]:
+    # One model's entry; a complete flight's has its fuel plan and vertical profile too, a
+    # plan with a cost index its ECON figures.
     data = {'summary': result.summary.as_dict(),
             'nav_log': [dict(entry.as_dict(), airway=airway) for entry, airway in zip(
                 result.nav_log, row_airways(result.nav_log, airways))],
@@ -114,6 +121,8 @@ def _model_dict(result: 'ModelResult', unavailable_series,
         data['fuel_plan'] = result.fuel_plan.as_dict()
     if result.profile is not None:
         data['profile'] = result.profile.as_dict()
+    if cost_index is not None:
+        data['cost_index'] = cost_index_summary(result, cost_index).as_dict()
     return data
 
 
@@ -130,9 +139,9 @@ def plan_to_dict(route_plan: 'RoutePlan') -> Dict[str, Any]:
         route['optimized'] = route_plan.optimized.as_dict()
     return {
         'route': route,
-        'models': {result.earth_model: _model_dict(result, route_plan.unavailable_series,
-                                                   leg_airways(route_plan.request))
-                   for result in route_plan.models},
+        'models': {result.earth_model: _model_dict(
+            result, route_plan.unavailable_series, leg_airways(route_plan.request),
+            route_plan.request.cost_index_kg_per_min) for result in route_plan.models},
         'comparison': comparison,
         'notes': list(route_plan.notes),
         'unavailable_series': list(route_plan.unavailable_series),

@@ -112,6 +112,9 @@ class WholeFlightData:
     maximum_landing_mass_kg: Optional[float] = None
     maximum_zero_fuel_mass_kg: Optional[float] = None
     fuel_capacity_kg: Optional[float] = None
+    #: (low, high) of each schedule speed, in the order above (the type's WRAP min and max;
+    #: None: ``physics.cost_index_speeds``'s default band): the cost index's range.
+    schedule_ranges: Optional[Tuple[Tuple[float, float], ...]] = None
 
 
 @dataclass(frozen=True)

@@ -262,7 +262,7 @@ def _alternate_request(request: RouteRequest, aircraft: Aircraft, params: np.nda
 
     A direct complete flight from the destination to the alternate at a level suited to its
     distance (``_ALTITUDE_PER_DISTANCE``, at most the trip's level), at the climb schedule's
-    speed there (250 kt below FL100) as its cruise Mach.
+    speed there (250 kt below FL100) as its cruise Mach (no cost index: that fixed speed).
     """
     whole = request.whole_flight
     alternate = whole.alternate
@@ -287,7 +287,7 @@ def _alternate_request(request: RouteRequest, aircraft: Aircraft, params: np.nda
         destination_longitude_deg=alternate.longitude_deg, cruise_altitude_m=level_m,
         mach=cruise_mach, waypoints=(), route_objective=GREAT_CIRCLE,
         origin_name=request.destination_name, destination_name=alternate.name,
-        route_id=f'{request.route_id}_alternate',
+        route_id=f'{request.route_id}_alternate', cost_index_kg_per_min=None,
         whole_flight=replace(whole, origin_elevation_m=whole.destination_elevation_m,
                              destination_elevation_m=alternate.elevation_m, alternate=None,
                              payload_kg=None, zero_fuel_mass_kg=None))

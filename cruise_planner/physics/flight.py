@@ -31,6 +31,7 @@ from cruise_planner.physics import layout as L
 from cruise_planner.physics.air import air_at
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.atmosphere import geometric_altitude_m
+from cruise_planner.physics.cost_index_speeds import cost_index_schedule
 from cruise_planner.physics.descent_estimate import descent_distance_m
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.flight_results import FlightProfile
@@ -81,14 +82,22 @@ class CompleteFlight:
 
 
 def schedule(request: RouteRequest, aircraft: Aircraft) -> Tuple[float, float, float, float]:
-    """Return the (climb CAS, climb Mach, descent Mach, descent CAS) flown: m/s and Mach."""
+    """
+    Return the (climb CAS, climb Mach, descent Mach, descent CAS) flown: m/s and Mach.
+
+    The request's overrides, else the type's schedule, or with a cost index its speeds
+    (``cost_index_speeds``).
+    """
     data, whole = aircraft.whole_flight, request.whole_flight
     if data is None:
         raise Infeasible('flight_profile', f'aircraft {aircraft.name} has no climb and descent '
                          'data')
-    return (whole.climb_cas_mps or data.climb_cas_mps, whole.climb_mach or data.climb_mach,
-            whole.descent_mach or data.descent_mach,
-            whole.descent_cas_mps or data.descent_cas_mps)
+    speeds = (data.climb_cas_mps, data.climb_mach, data.descent_mach, data.descent_cas_mps)
+    if request.cost_index_kg_per_min is not None:
+        speeds = cost_index_schedule(data, aircraft.maximum_operating_mach,
+                                     request.cost_index_kg_per_min)
+    return (whole.climb_cas_mps or speeds[0], whole.climb_mach or speeds[1],
+            whole.descent_mach or speeds[2], whole.descent_cas_mps or speeds[3])
 
 
 def pack_profile(params: np.ndarray, tables: L.KernelTables, request: RouteRequest,

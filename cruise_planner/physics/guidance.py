@@ -18,6 +18,11 @@ holds a great circle against Coriolis in the northern hemisphere).
 The path, its course and its turn rate are the active leg's (``legs.path_geometry``): its
 great circle, geodesic or straight line in each model, or the fly-by arc at its start.
 
+With a cost index (``p[P_ECON]``, ``physics.econ``) the cruise's Mach reference is the ECON
+Mach at the level, air and wind, in place of the leg's (a waypoint's Mach included), at the
+mass ``P_TAU_SPEED`` ahead: the speed law's first-order lag then holds the ECON Mach of the
+current mass as it slowly falls with the fuel burnt.
+
 Level and speed changes (a leg with another altitude or Mach than the one before): constant
 Mach (the leg's) at a vertical speed of at most ``P_CLIMB_RATE`` up or ``P_DESCENT_RATE``
 down, approaching the new level as (h_ref - h) / tau_h. A climb or a speed increase is
@@ -59,6 +64,7 @@ from cruise_planner.physics.aerodynamics import dynamic_pressure_pa
 from cruise_planner.physics.air import air_and_rates_at
 from cruise_planner.physics.dynamics import model_accelerations
 from cruise_planner.physics.dynamics import state_derivative
+from cruise_planner.physics.econ import econ_mach_at
 from cruise_planner.physics.legs import leg_references
 from cruise_planner.physics.legs import path_geometry
 from cruise_planner.physics.legs import route_to_go_m
@@ -131,9 +137,20 @@ def _hold_accelerations(y, p, tables, cg, cc, sc, air, path, gravity, q, mach):
     grav_t, grav_n, _ = gravity
     # Desired accelerations (first-order approach to the references).
     altitude_ref, mach_ref = leg_references(y, p, tables)
-    airspeed_ref = mach_ref * sound_speed
     wind_along = wind_e * sc + wind_n * cc
     wind_cross = wind_e * cc - wind_n * sc
+    if p[L.P_ECON] != 0.0:
+        # A cost index: the ECON Mach at this level, air and wind replaces the leg's, taken
+        # at the mass tau_speed ahead (the fuel flow of level flight now): the first-order
+        # speed law lags its reference by tau_speed, so the Mach flown is the ECON Mach of
+        # the current mass rather than of the mass a minute ago.
+        weight_per_mass = max(0.0, -grav_n)
+        level_drag = q * p[L.P_AREA] * drag_coefficient_at(
+            mass * weight_per_mass / (q * p[L.P_AREA]), mach, p)
+        mass_ahead = mass - fuel_flow_at(level_drag, mach, altitude, p) * p[L.P_TAU_SPEED]
+        mach_ref = econ_mach_at(mass_ahead, altitude, pressure, density, sound_speed,
+                                weight_per_mass, wind_along, wind_cross, p[L.P_COST_INDEX], p)
+    airspeed_ref = mach_ref * sound_speed
     speed_ref = wind_along + math.sqrt(max(0.0, airspeed_ref * airspeed_ref
                                            - wind_cross * wind_cross))
     acc_t = (speed_ref - speed) / p[L.P_TAU_SPEED]

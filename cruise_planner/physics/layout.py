@@ -304,9 +304,7 @@ P_ALTITUDE = _cruise.slot('P_ALTITUDE')           # commanded altitude, m
 P_WIND_EAST = _cruise.slot('P_WIND_EAST')         # m/s, constant wind toward east
 P_WIND_NORTH = _cruise.slot('P_WIND_NORTH')       # m/s, constant wind toward north
 P_ISA_DEVIATION = _cruise.slot('P_ISA_DEVIATION')  # K, added to the ISA temperature
-# A cost index (physics.econ): 1.0 flies the cruise at the ECON Mach of P_COST_INDEX instead
-# of the legs' Mach; 0.0 (a plan without one) flies the legs' Mach.
-P_ECON = _cruise.slot('P_ECON')
+P_ECON = _cruise.slot('P_ECON')  # 1.0: cruise at ECON (physics.econ), not the legs' Mach
 P_COST_INDEX = _cruise.slot('P_COST_INDEX')       # kg/s (the request's kg/min / 60)
 # Geometry of the first leg (the whole route for a one-leg plan): one leg row (LEG_* above) at
 # P_LEG. A plan's legs are read from the leg table (P_LEG_TABLE_OFFSET); this block is the leg

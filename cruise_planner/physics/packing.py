@@ -18,6 +18,8 @@ from cruise_planner.physics.air import air_at
 from cruise_planner.physics.air import air_parameters
 from cruise_planner.physics.aircraft import Aircraft
 from cruise_planner.physics.earth_models import earth_model
+from cruise_planner.physics.econ import cost_index_kg_s
+from cruise_planner.physics.econ import econ_mach_of_state
 from cruise_planner.physics.forecast_field import WeatherField
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.performance import pack_aircraft
@@ -96,6 +98,9 @@ def kernel_arrays(request: RouteRequest, aircraft: Aircraft, model: str,
     p[L.P_CLIMB_RATE] = settings.level_change_vertical_speed_mps
     p[L.P_DESCENT_RATE] = settings.level_change_vertical_speed_mps
     p[L.P_THRUST_RESERVE] = settings.thrust_reserve_fraction
+    if request.cost_index_kg_per_min is not None:
+        p[L.P_ECON] = 1.0
+        p[L.P_COST_INDEX] = cost_index_kg_s(request.cost_index_kg_per_min)
     if legs is None:
         legs = model_legs(request, model, settings, radius_m, flattening)
     return p, L.kernel_tables(pack_legs(p, legs), field_table), legs
@@ -105,6 +110,8 @@ def initial_state(request: RouteRequest, params: np.ndarray,
                   tables: KernelTables = L.NO_TABLES) -> np.ndarray:
     """
     Level flight at the origin on the great-circle course, airspeed at the commanded Mach.
+
+    With a cost index (``params[P_ECON]``) the airspeed is the ECON Mach's there.
 
     The airspeed and the wind are those of the air the kernel sees there at departure
     (``air.air_at``): the field's temperature and wind when params/tables carry one.
@@ -117,8 +124,13 @@ def initial_state(request: RouteRequest, params: np.ndarray,
     y[L.ALTITUDE] = request.cruise_altitude_m
     y[L.MASS] = request.mass_kg
     _, _, _, sound_speed, wind_e, wind_n = air_at(y, params, tables)
-    airspeed = request.mach * sound_speed
     wind_along = wind_e * math.sin(course) + wind_n * math.cos(course)
     wind_cross = wind_e * math.cos(course) - wind_n * math.sin(course)
+    mach = request.mach
+    if params[L.P_ECON] != 0.0:
+        # A cost index: at the ECON Mach the hold law will ask for (its weight takes the speed).
+        y[L.SPEED] = wind_along + math.sqrt((mach * sound_speed) ** 2 - wind_cross ** 2)
+        mach = econ_mach_of_state(y, params, tables)
+    airspeed = mach * sound_speed
     y[L.SPEED] = wind_along + math.sqrt(airspeed ** 2 - wind_cross ** 2)
     return y

@@ -23,6 +23,7 @@ from cruise_planner.physics.aircraft_checks import check_start_thrust
 from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.atmosphere import MAX_ALTITUDE_M
 from cruise_planner.physics.atmosphere import MIN_ALTITUDE_M
+from cruise_planner.physics.cost_index_request import check_cost_index
 from cruise_planner.physics.earth import EARTH_RADIUS_M
 from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.physics.earth_models import MODEL_NAMES
@@ -88,6 +89,7 @@ class RouteRequest:
     since the Unix epoch (UTC), None meaning the field's first time; ``isa_deviation_k`` is
     added to the ISA temperature where no field gives the temperature. ``flight_profile``
     ``complete`` flies the whole flight with ``whole_flight``'s fields (``physics.flight``).
+    ``cost_index_kg_per_min`` (0-999, None: the fixed Mach) flies ECON (``physics.econ``).
     """
 
     origin_latitude_deg: float
@@ -113,6 +115,7 @@ class RouteRequest:
     route_objective: str = GREAT_CIRCLE
     flight_profile: str = CRUISE_PROFILE
     whole_flight: WholeFlightRequest = WholeFlightRequest()
+    cost_index_kg_per_min: Optional[float] = None
 
 
 def _finite(name, value):
@@ -432,7 +435,8 @@ CHECKS = (
     _check_route_id, _check_numbers_finite, _check_isa_deviation, _check_departure_time,
     _check_weather_id, _check_route_objective, _check_ends, _check_earth_models,
     _check_integrator, _check_ranges, _check_waypoints, _check_legs, _check_flat_latitude,
-    _check_weather, _check_wind, _check_sample_count, check_aircraft_limits, check_whole_flight)
+    _check_weather, _check_wind, _check_sample_count, check_aircraft_limits, check_whole_flight,
+    check_cost_index)
 #: The checks after the route's fly-by turns, checked where its legs are made (``route.
 #: request_legs``): the order clients have seen errors in (``planner.validated_legs``).
 AFTER_LEGS_CHECKS = (check_start_thrust,)
