@@ -97,7 +97,7 @@ class RequestInputs:
 
     An end is ``origin_point`` / ``destination_point`` (an airport code, ``LAT,LON`` or
     field-15 text, resolved here) or else ``origin_deg`` / ``destination_deg``; ``via`` the
-    waypoints in order.
+    waypoints in order; ``cost_index_kg_per_min`` None flies the fixed Mach.
     """
 
     route_id: Optional[str] = None
@@ -121,6 +121,7 @@ class RequestInputs:
     route_objective: Optional[str] = None
     route_string: Optional[str] = None
     whole_flight: WholeFlightInputs = WholeFlightInputs()
+    cost_index_kg_per_min: Optional[float] = None
     #: The cruise levels (physics.vertical.request): fixed or auto, the rule, the steps' gap.
     cruise_levels: Optional[str] = None
     level_rule: Optional[str] = None
@@ -242,6 +243,7 @@ def resolve_inputs(inputs: RequestInputs, defaults: RequestDefaults,
         route_objective=_given(inputs.route_objective, defaults.route_objective),
         flight_profile=_given(inputs.whole_flight.flight_profile, CRUISE_PROFILE),
         whole_flight=_whole_flight(inputs.whole_flight, origin, destination),
+        cost_index_kg_per_min=inputs.cost_index_kg_per_min,
         vertical=VerticalRequest.from_inputs(inputs.cruise_levels, inputs.level_rule,
                                              inputs.min_step_interval_min,
                                              inputs.cruise_altitude_m is not None))

@@ -137,6 +137,8 @@ def to_inputs(request: Any) -> RequestInputs:
         route_objective=given(request.route_objective),
         route_string=given(request.route_string),
         whole_flight=whole_flight_inputs(request),
+        # Negative (the message default) is not given; NaN passes, named by the check.
+        cost_index_kg_per_min=None if request.cost_index < 0.0 else float(request.cost_index),
         cruise_levels=given(request.cruise_levels), level_rule=given(request.level_rule),
         min_step_interval_min=(None if request.min_step_interval_min < 0.0
                                else float(request.min_step_interval_min)))
