@@ -272,6 +272,21 @@ def _row_22b(r):
             f'**{_x(b["ratio"])}** (one process, `plan_chunk`)')
 
 
+def _row_26a(r):
+    cases = r['bench_integrators']['cases']
+    parts = [f'{case}: {_pair(c["integration_ms"]["rk4"], c["integration_ms"]["dp54"], 3)} ms '
+             f'= {_x(c["time_ratio"])}, right-hand sides {c["evaluations"]["rk4"]:,} / '
+             f'{c["evaluations"]["dp54"]:,}' for case, c in cases.items()]
+    return '; '.join(parts) + f'; worst **{_x(r["bench_integrators"]["least_time_ratio"])}**'
+
+
+def _row_26b(r):
+    g = r['bench_integrators']
+    return (f'**{_n(g["rhs_ns"]["derivative"]["median"], 0)} ns** '
+            f'({_range(g["rhs_ns"]["derivative"], 0)}); guidance.evaluate (with the aux '
+            f'outputs) {_n(g["rhs_ns"]["evaluate"]["median"], 0)} ns')
+
+
 #: Row key -> (the bench script it reads, its renderer).
 ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '3a': ('bench_seed', _row_3a), '3b': ('bench_accuracy', _row_3b),
@@ -285,6 +300,7 @@ ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '14c': ('bench_airways', _row_14c), '14d': ('bench_airways', _row_14d),
         '14e': ('bench_airways', _row_14e),
         '22a': ('bench_whole_flight', _row_22a), '22b': ('bench_whole_flight', _row_22b),
+        '26a': ('bench_integrators', _row_26a), '26b': ('bench_integrators', _row_26b),
         'R': ('bench_recording', _row_r), 'L': ('bench_lifecycle', _row_l)}
 
 

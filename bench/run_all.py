@@ -25,7 +25,7 @@ SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
            'bench_routes', 'bench_batch_dask', 'bench_optimal', 'bench_airways',
-           'bench_whole_flight', 'bench_viewer')
+           'bench_whole_flight', 'bench_viewer', 'bench_integrators')
 
 
 def machine():
@@ -263,6 +263,14 @@ def table_rows(r):
     figure('22', f'  {b["flights"]["cruise"]} cruise flights', b['plans_per_s']['cruise'],
            'plans/s')
     single('22', '  complete / cruise', b['ratio'], 'x')
+    g = r['bench_integrators']
+    for case, c in g['cases'].items():
+        figure('26', f'integration {case}, rk4', c['integration_ms']['rk4'], 'ms')
+        figure('26', '  dp54', c['integration_ms']['dp54'], 'ms')
+        single('26', '  rk4 / dp54 time, right-hand sides',
+               _triple(c['time_ratio'], c['evaluation_ratio']), 'x')
+    for key in ('evaluate', 'derivative'):
+        figure('26', f'one guidance.{key}', g['rhs_ns'][key], 'ns')
     return rows
 
 
@@ -293,6 +301,8 @@ def target_values(r):
         '14e': r['bench_airways']['plan_ratio'],
         '22a': r['bench_whole_flight']['plan']['ratio'],
         '22b': r['bench_whole_flight']['batch']['ratio'],
+        '26a': r['bench_integrators']['least_time_ratio'],
+        '26b': r['bench_integrators']['rhs_ns']['derivative']['median'],
     }
 
 

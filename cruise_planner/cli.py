@@ -150,7 +150,8 @@ def build_parser() -> argparse.ArgumentParser:
                              'default_route_objective)')
     plan_parser.add_argument('--models', type=_models,
                              help=f'comma-separated Earth models of {", ".join(MODEL_NAMES)}')
-    plan_parser.add_argument('--integrator', help='rk4 (fast, default) or adaptive (DOP853)')
+    plan_parser.add_argument('--integrator', help='rk4 (fast, default), adaptive (DOP853) or '
+                             'dp54 (compiled Dormand-Prince 5(4) with step control)')
     plan_parser.add_argument('--sample-interval-s', type=float, help='output sample interval, s')
     plan_parser.add_argument('--route-id', default=None, help='name of the route in the output')
     plan_parser.add_argument('--json', action='store_true', help='print one JSON object')

@@ -10,7 +10,7 @@ node's first plan compiles for tens of seconds of CPU (minutes on a busy 2-core 
 or benchmark loads the compiled kernels in a fraction of a second.
 
 The workloads are ordinary requests through the command line's own path, so they compile
-exactly the specialisations users reach: the four Earth models with both integrators, a route
+exactly the specialisations users reach: the four Earth models with each integrator, a route
 through waypoints with a level and Mach change, an OpenAP type, a plan through a (synthetic)
 GRIB2 forecast with the least-time and least-fuel searches, a route string and the least-time
 airway search (the A* kernel; it also writes the navigation database's cache file), and a batch
@@ -39,6 +39,9 @@ def _plan_workloads(weather_file: str) -> List[Tuple[str, List[str]]]:
         ('four models, rk4', ['plan', '--json', '--models', ALL_MODELS]),
         ('four models, adaptive', ['plan', '--json', '--models', ALL_MODELS,
                                    '--integrator', 'adaptive']),
+        ('route with a step climb, dp54', ['plan', '--json', '--origin', 'LDZA',
+                                           '--destination', 'EGLL', '--via', 'EDDF:12000:0.86',
+                                           '--models', ALL_MODELS, '--integrator', 'dp54']),
         ('route with a step climb', ['plan', '--json', '--origin', 'LDZA', '--destination',
                                      'EGLL', '--via', 'LOWW', '--via', 'EDDF:12000:0.86',
                                      '--models', ALL_MODELS, '--wind-east-mps', '10']),

@@ -110,6 +110,13 @@ def fake_results():
                             'split_ms_first': stats(18.4), 'split_ms_at_size': stats(45.1),
                             'splits_in_bag': 500, 'metadata_rewrite_ms_at_size': stats(19.2),
                             'csv_ms_per_trajectory': stats(3.2)},
+        'bench_integrators': {
+            'cases': {'zagreb_london flat': {
+                'integration_ms': {'rk4': stats(0.5), 'dp54': stats(0.1)},
+                'evaluations': {'rk4': 680, 'dp54': 90}, 'time_ratio': 5.0,
+                'evaluation_ratio': 7.6}},
+            'least_time_ratio': 5.0, 'least_evaluation_ratio': 7.6,
+            'rhs_ns': {'evaluate': stats(600.0), 'derivative': stats(520.0)}},
         'bench_lifecycle': {'transition_ms': {'configure': stats(22.4, 16.3, 98.5),
                                               'activate': stats(3.2)},
                             'goal_rejected_ms': stats(5.3, 3.2, 8.1),
@@ -168,6 +175,10 @@ def test_every_row_is_rendered_with_its_figures_target_and_verdict(page, results
     assert rows['22a'][1:] == ['21.00 / 3.50 ms = **6.00×** (3 mass iterations, each flying '
                                'the trip and the alternate)', '≤ 4×', 'missed']
     assert rows['22b'][2:] == ['≥ 0.5×', 'missed']
+    assert rows['26a'][1:] == ['zagreb_london flat: 0.500 / 0.100 ms = 5.00×, right-hand sides '
+                               '680 / 90; worst **5.00×**', '≥ 5×', 'met']
+    assert rows['26b'][1:] == ['**520 ns** (520-520); guidance.evaluate (with the aux outputs) '
+                               '600 ns', '≤ 1,000 ns', 'met']
     assert rows['R'][2:] == ['—', 'no target']
     assert rows['R'][1].startswith('a split of one plan (6 messages, 105 kB) 18.4 ms')
     assert rows['L'][1].endswith('when the plan had finished (it succeeded)')

@@ -197,9 +197,14 @@ def model_accelerations(y, p):
 
 
 @njit(cache=True, error_model='numpy')
-def state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt):
-    """Fill dydt for specific forces (f_t, f_n, f_l) in m/s^2 and a fuel flow in kg/s."""
-    a_t, a_n, a_l = model_accelerations(y, p)
+def state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt, accelerations):
+    """
+    Fill dydt for specific forces (f_t, f_n, f_l) in m/s^2 and a fuel flow in kg/s.
+
+    ``accelerations`` is :func:`model_accelerations` at y, which the caller (the guidance)
+    has computed already: passed, not evaluated twice per right-hand side.
+    """
+    a_t, a_n, a_l = accelerations
     speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
     latitude = y[L.LATITUDE]
     if int(p[L.P_MODEL]) == L.MODEL_ROTATING_ELLIPSOID:

@@ -311,19 +311,14 @@ def _history_controls(y, p, tables, q, mach):
     return tangential, lift_per_mass, bank, lift, cl, cd, drag, thrust, fuel_flow
 
 
-@njit(cache=True, error_model='numpy')
-def evaluate(y, p, tables, dydt, aux):
-    """
-    Guidance, aerodynamics, propulsion and equations of motion at one state.
-
-    Fills dydt (the state derivative) and aux (the controls and coefficients, see layout).
-    """
+@njit(cache=True, error_model='numpy', inline='always')
+def _state_rates(y, p, tables, dydt):
+    # What evaluate and derivative share: dydt, and what the aux outputs need of it.
     speed, gamma, course = y[L.SPEED], y[L.GAMMA], y[L.COURSE]
-    altitude = y[L.ALTITUDE]
     cg, sg = math.cos(gamma), math.sin(gamma)
     cc, sc = math.cos(course), math.sin(course)
     air = air_and_rates_at(y, p, tables)
-    temperature, pressure, density, sound_speed, wind_e, wind_n, _, _, _ = air
+    _, _, density, sound_speed, wind_e, wind_n, _, _, _ = air
 
     # Ground-velocity frame (east, north, up): along, normal-up, right.
     t_e, t_n, t_u = cg * sc, cg * cc, sg
@@ -340,7 +335,6 @@ def evaluate(y, p, tables, dydt, aux):
     ar_u = a_e * an_n - a_n * an_e
 
     path = path_geometry(y, p, tables)
-    cross, along, _, _ = path
     gravity = model_accelerations(y, p)
 
     controls = int(p[L.P_CONTROLS])
@@ -356,7 +350,6 @@ def evaluate(y, p, tables, dydt, aux):
     else:
         forces = _history_controls(y, p, tables, q, mach)
     tangential, lift_per_mass, bank, lift, cl, cd, drag, thrust, fuel_flow = forces
-    alpha, elevator = trim_at(cl, mach, p)
 
     # Force actually produced, back in the ground-velocity frame.
     cb, sb = math.cos(bank), math.sin(bank)
@@ -366,8 +359,35 @@ def evaluate(y, p, tables, dydt, aux):
     f_t = fe * t_e + fn * t_n + fu * t_u
     f_n = fe * n_e + fn * n_n + fu * n_u
     f_l = fe * l_e + fn * l_n + fu * l_u
-    state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt)
+    state_derivative(y, p, f_t, f_n, f_l, fuel_flow, dydt, gravity)
+    return (air, path, airspeed, mach, a_e, a_n, bank, cl, cd, thrust, fuel_flow, lift, drag)
 
+
+@njit(cache=True, error_model='numpy')
+def derivative(y, p, tables, dydt):
+    """
+    Fill dydt, the state derivative, alone: the integrators' right-hand side.
+
+    The same arithmetic as :func:`evaluate` (dydt is identical to the last bit) without the
+    outputs only the published samples need (the trim, the thrust available, the heading,
+    the route left).
+    """
+    _state_rates(y, p, tables, dydt)
+
+
+@njit(cache=True, error_model='numpy')
+def evaluate(y, p, tables, dydt, aux):
+    """
+    Guidance, aerodynamics, propulsion and equations of motion at one state.
+
+    Fills dydt (the state derivative) and aux (the controls and coefficients, see layout).
+    """
+    (air, path, airspeed, mach, a_e, a_n, bank, cl, cd, thrust, fuel_flow, lift,
+     drag) = _state_rates(y, p, tables, dydt)
+    temperature, pressure, density, _, wind_e, wind_n, _, _, _ = air
+    cross, along, _, _ = path
+    speed, sg, altitude = y[L.SPEED], math.sin(y[L.GAMMA]), y[L.ALTITUDE]
+    alpha, elevator = trim_at(cl, mach, p)
     aux[L.AUX_AIRSPEED] = airspeed
     aux[L.AUX_MACH] = mach
     aux[L.AUX_HEADING] = math.atan2(a_e, a_n) % (2.0 * math.pi)

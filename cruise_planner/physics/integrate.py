@@ -3,7 +3,8 @@
 """
 Integrators with the arrival event: the seed's fixed-step RK4 and scipy's adaptive DOP853.
 
-Both integrate the same right-hand side (``guidance.evaluate``) and stop where the distance
+Both integrate the same right-hand side (``guidance.derivative``, RK4's compiled; the third,
+``dp54``, is ``physics.embedded_rk``'s compiled Dormand-Prince pair) and stop where the distance
 to go along the model's own path crosses zero (an event, not a fixed end time; the route's
 events are ``route_events``).
 
@@ -21,7 +22,7 @@ Both advance the route's leg index (``layout.LEG``) where the next leg's fly-by 
 (the leg switch event, located like the arrival, then ``route_events.switch_leg``); a one-leg
 plan never switches.
 
-The compiled RK4 inlines ``guidance.evaluate`` and everything it calls. numba's on-disk cache
+The compiled RK4 inlines ``guidance.derivative`` and everything it calls. numba's on-disk cache
 checks only the source file of the function it compiled: after a change to a kernel in
 another file (air, field_interpolation, guidance, legs, route_events, dynamics, ...), clear
 the cache (``make clean``) or a stale ``rk4_advance`` keeps running the old right-hand side.
@@ -33,6 +34,7 @@ from typing import Callable, Optional, Union
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.errors import Canceled
 from cruise_planner.physics.errors import Infeasible
+from cruise_planner.physics.guidance import derivative
 from cruise_planner.physics.guidance import evaluate
 from cruise_planner.physics.legs import leg_value
 from cruise_planner.physics.legs import on_arc
@@ -66,40 +68,45 @@ EVENT_TOLERANCE_M = 1e-3
 
 @njit(cache=True, error_model='numpy')
 def _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, out):
-    evaluate(y, p, tables, k1, aux)
+    derivative(y, p, tables, k1)
     for i in range(L.STATE_SIZE):
         stage[i] = y[i] + 0.5 * h * k1[i]
-    evaluate(stage, p, tables, k2, aux)
+    derivative(stage, p, tables, k2)
     for i in range(L.STATE_SIZE):
         stage[i] = y[i] + 0.5 * h * k2[i]
-    evaluate(stage, p, tables, k3, aux)
+    derivative(stage, p, tables, k3)
     for i in range(L.STATE_SIZE):
         stage[i] = y[i] + h * k3[i]
-    evaluate(stage, p, tables, k4, aux)
+    derivative(stage, p, tables, k4)
     for i in range(L.STATE_SIZE):
         out[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
 
 
-_ARRIVAL, _SWITCH, _ARC_END, _PASSAGE, _PHASE_CHANGE = 0, 1, 2, 3, 4
+#: The events' kinds (``event_value``).
+EVENT_ARRIVAL, EVENT_SWITCH, EVENT_ARC_END, EVENT_PASSAGE, EVENT_PHASE_CHANGE = 0, 1, 2, 3, 4
 
 
 @njit(cache=True, error_model='numpy')
-def _event(kind, y, p, tables):
-    if kind == _SWITCH:
+def event_value(kind, y, p, tables):
+    """Return the event function of a kind (EVENT_*) at y: its zero is the event."""
+    if kind == EVENT_SWITCH:
         return distance_to_switch_m(y, p, tables)
-    if kind == _ARC_END:
+    if kind == EVENT_ARC_END:
         return distance_to_arc_end_m(y, p, tables)
-    if kind == _PASSAGE:
+    if kind == EVENT_PASSAGE:
         return -passage_rate_m(y, p, tables)
-    if kind == _PHASE_CHANGE:
+    if kind == EVENT_PHASE_CHANGE:
         return distance_to_phase_change_m(y, p, tables)
     return distance_to_go_m(y, p, tables)
 
 
 @njit(cache=True, error_model='numpy')
-def _route_event_crossed(y, p, tables, last_leg):
-    # Whether a route event (arc end, leg switch, arrival) lies between the step's start and
-    # y: a phase change located in the step is taken only when it comes before them.
+def route_event_crossed(y, p, tables, last_leg):
+    """
+    Whether a route event (arc end, leg switch, arrival) lies between a step's start and y.
+
+    A phase change located in the step is taken only when it comes before them.
+    """
     along = path_geometry(y, p, tables)[1]
     if last_leg > 0.0 and on_arc(y) and leg_value(y, p, tables,
                                                   L.LEG_TURN_ANTICIPATION) - along <= 0.0:
@@ -113,12 +120,12 @@ def _route_event_crossed(y, p, tables, last_leg):
 @njit(cache=True, error_model='numpy')
 def _locate(y, p, tables, h_full, f_before, f_after, kind, k1, k2, k3, k4, stage, aux,
             trial):
-    # Secant (regula falsi) on the step length for the zero of an event (_ARRIVAL, _SWITCH,
-    # _ARC_END) within a step of h_full; trial holds the state there.
+    # Secant (regula falsi) on the step length for the zero of an event (EVENT_ARRIVAL,
+    # EVENT_SWITCH, EVENT_ARC_END) within a step of h_full; trial holds the state there.
     # The route's events use the Illinois variant (an end kept twice has its value halved),
     # which converges where plain regula falsi crawls on a curved event function (the arc);
     # the arrival keeps the plain one (a direct plan's figures stay what they were).
-    illinois = kind != _ARRIVAL
+    illinois = kind != EVENT_ARRIVAL
     lo, hi = 0.0, h_full
     f_lo, f_hi = f_before, f_after
     h = h_full * f_lo / (f_lo - f_hi)
@@ -127,7 +134,7 @@ def _locate(y, p, tables, h_full, f_before, f_after, kind, k1, k2, k3, k4, stage
     for _ in range(30):
         _rk4_step(y, p, tables, h, k1, k2, k3, k4, stage, aux, trial)
         steps += 1
-        f_h = _event(kind, trial, p, tables)
+        f_h = event_value(kind, trial, p, tables)
         if abs(f_h) < (EVENT_TOLERANCE_M if illinois else ARRIVAL_TOLERANCE_M):
             break
         if f_h > 0.0:
@@ -177,8 +184,8 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                     passage_after = passage_rate_m(trial, p, tables)
                     if passage_after >= 0.0:
                         _, located = _locate(y, p, tables, h_rest, -passage_rate_m(y, p, tables),
-                                             -passage_after, _PASSAGE, k1, k2, k3, k4, stage,
-                                             aux, trial)
+                                             -passage_after, EVENT_PASSAGE, k1, k2, k3, k4,
+                                             stage, aux, trial)
                         steps += located + 1
                         record_passage(trial, p, tables)
                         _rk4_step(y, p, tables, h_rest, k1, k2, k3, k4, stage, aux, trial)
@@ -188,9 +195,10 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                     phase_before = distance_to_phase_change_m(y, p, tables)
                     if phase_after <= 0.0 < phase_before:
                         h, located = _locate(y, p, tables, h_rest, phase_before, phase_after,
-                                             _PHASE_CHANGE, k1, k2, k3, k4, stage, aux, trial)
+                                             EVENT_PHASE_CHANGE, k1, k2, k3, k4, stage, aux,
+                                             trial)
                         steps += located
-                        if not _route_event_crossed(trial, p, tables, last_leg):
+                        if not route_event_crossed(trial, p, tables, last_leg):
                             y[:] = trial
                             change_phase(y, p, tables)
                             done_s += h
@@ -206,7 +214,8 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                         arc_before = distance_to_arc_end_m(y, p, tables)
                         if arc_before > -1.0:
                             h, located = _locate(y, p, tables, h_rest, arc_before, arc_after,
-                                                 _ARC_END, k1, k2, k3, k4, stage, aux, trial)
+                                                 EVENT_ARC_END, k1, k2, k3, k4, stage, aux,
+                                                 trial)
                             steps += located
                             y[:] = trial
                             y[L.LEG] = math.floor(y[L.LEG])
@@ -218,7 +227,7 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                     if switch_after <= 0.0:
                         h, located = _locate(y, p, tables, h_rest,
                                              distance_to_switch_m(y, p, tables), switch_after,
-                                             _SWITCH, k1, k2, k3, k4, stage, aux, trial)
+                                             EVENT_SWITCH, k1, k2, k3, k4, stage, aux, trial)
                         steps += located
                         y[:] = trial
                         switch_leg(y, p, tables)
@@ -235,7 +244,7 @@ def rk4_advance(y, p, tables, step_s, steps_per_sample, sample_count, samples):
                     break
                 # Arrival inside this step: shorten it to land on the event.
                 h, located = _locate(y, p, tables, h_rest, to_go_before, to_go_after,
-                                     _ARRIVAL, k1, k2, k3, k4, stage, aux, trial)
+                                     EVENT_ARRIVAL, k1, k2, k3, k4, stage, aux, trial)
                 steps += located
                 y[:] = trial
                 samples[written, :] = y
@@ -442,7 +451,14 @@ def _adaptive_method(y0, params, tables, sample_interval_s, max_time_s, settings
                               progress=progress)
 
 
+def _embedded_method(y0, params, tables, sample_interval_s, max_time_s, settings, progress):
+    # Imported here: embedded_rk imports this module's event kernels.
+    from cruise_planner.physics.embedded_rk import integrate_embedded
+    return integrate_embedded(y0, params, tables, sample_interval_s, settings.max_samples,
+                              tolerance=settings.embedded_tolerance, progress=progress)
+
+
 #: The integrators by request name, each called as (y0, params, tables, sample_interval_s,
 #: max_time_s, settings, progress) -> (times_s, states, step_count); the validation checks a
 #: request's name against these keys once.
-INTEGRATORS = {'rk4': _rk4_method, 'adaptive': _adaptive_method}
+INTEGRATORS = {'rk4': _rk4_method, 'adaptive': _adaptive_method, 'dp54': _embedded_method}

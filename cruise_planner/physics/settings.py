@@ -28,6 +28,9 @@ class PlannerSettings:
     bank_limit_deg: float
     level_change_vertical_speed_mps: float
     adaptive_rtol: float = 1e-10
+    # The dp54 integrator's tolerance, a multiple of its absolute tolerances per state
+    # (physics.embedded_rk: which, and why they are enough).
+    embedded_tolerance: float = 1.0
     turn_bank_margin_deg: float = 2.5
     thrust_reserve_fraction: float = 0.03
     # Soft on purpose: the feed-forward of the hold laws holds the references exactly, the
