@@ -5,11 +5,11 @@ Benchmark 26a/26b: the integration per plan (rk4 vs dp54) and the right-hand sid
 
 26a: the seed's case (Zagreb-London, flat and rotating sphere, 30 s samples) and the longest
 scaling route (ATH-SYD, 15 300 km, benchlib.SCALING_CRUISE at the maximum mass): per model,
-``planner.integrate_model`` with ``rk4`` at the planner's default step (rk4_max_step_s of
-config/planner.yaml) and with ``dp54`` (physics.embedded_rk, its default tolerance), interleaved
-in one loop; the integration time per plan and the right-hand-side evaluations (rk4: four per
-step, its located steps included; dp54: counted by the kernel, rejected steps included), and
-their ratios. 26b: nanoseconds per call of ``guidance.evaluate`` (the right-hand side and the
+the integrator alone (``integrate.INTEGRATORS``, on arrays packed beforehand) with ``rk4`` at
+the planner's default step (rk4_max_step_s of config/planner.yaml) and with ``dp54``
+(physics.embedded_rk, its default tolerance), interleaved in one loop; the integration time
+and the right-hand-side evaluations (rk4: four per step, its located steps included; dp54:
+counted by the kernel, rejected steps included), and their ratios. 26b: nanoseconds per call of ``guidance.evaluate`` (the right-hand side and the
 published aux outputs) and of ``guidance.derivative`` (the right-hand side alone, what both
 integrators now call) at the seed's cruise state, each in a compiled loop of 20 000 calls.
 """
@@ -51,24 +51,29 @@ def _loop_kernels():
 
 
 def _integration(request, aircraft, settings, integrator, model):
+    """Return (seconds, right-hand-side evaluations) of one model's integration alone."""
     import dataclasses
     import time
 
     from cruise_planner.physics import embedded_rk
+    from cruise_planner.physics.integrate import INTEGRATORS
     from cruise_planner.physics.packing import initial_state
     from cruise_planner.physics.packing import kernel_parameters
-    from cruise_planner.physics.planner import integrate_model
+    from cruise_planner.physics.planner import time_limit_s
     flown = dataclasses.replace(request, integrator=integrator)
+    params, tables = kernel_parameters(flown, aircraft, model, settings)
+    y0 = initial_state(flown, params, tables)
+    limit_s = time_limit_s(flown, params)
     started = time.perf_counter()
-    steps = integrate_model(flown, aircraft, model, settings)[3]
+    steps = INTEGRATORS[integrator](y0, params, tables, flown.sample_interval_s, limit_s,
+                                    settings, None)[2]
     seconds = time.perf_counter() - started
     if integrator == 'rk4':
         return seconds, 4 * steps
-    params, tables = kernel_parameters(flown, aircraft, model, settings)
     statistics: dict = {}
-    embedded_rk.integrate_embedded(initial_state(flown, params, tables), params, tables,
-                                   flown.sample_interval_s, settings.max_samples,
-                                   tolerance=settings.embedded_tolerance, statistics=statistics)
+    embedded_rk.integrate_embedded(y0, params, tables, flown.sample_interval_s,
+                                   settings.max_samples, tolerance=settings.embedded_tolerance,
+                                   statistics=statistics)
     return seconds, statistics['evaluations']
 
 
@@ -100,8 +105,8 @@ def run(profile=False):
                 spent, count = _integration(request, aircraft, settings, integrator, model)
                 seconds[case][integrator].append(spent)
                 evaluations[case][integrator] = count
-    results = {'rk4_max_step_s': settings.rk4_max_step_s, 'dp54_tolerance': settings.embedded_tolerance,
-               'repeats': REPEATS, 'cases': {}}
+    results = {'rk4_max_step_s': settings.rk4_max_step_s,
+               'dp54_tolerance': settings.embedded_tolerance, 'repeats': REPEATS, 'cases': {}}
     for case in cases:
         ms = {i: benchlib.scaled(benchlib.stats(seconds[case][i]), 1e3) for i in integrators}
         results['cases'][case] = {

@@ -177,7 +177,7 @@ def test_every_row_is_rendered_with_its_figures_target_and_verdict(page, results
     assert rows['22b'][2:] == ['≥ 0.5×', 'missed']
     assert rows['26a'][1:] == ['zagreb_london flat: 0.500 / 0.100 ms = 5.00×, right-hand sides '
                                '680 / 90; worst **5.00×**', '≥ 5×', 'met']
-    assert rows['26b'][1:] == ['**520 ns** (520-520); guidance.evaluate (with the aux outputs) '
+    assert rows['26b'][1:] == ['**520 ns** (468-624); guidance.evaluate (with the aux outputs) '
                                '600 ns', '≤ 1,000 ns', 'met']
     assert rows['R'][2:] == ['—', 'no target']
     assert rows['R'][1].startswith('a split of one plan (6 messages, 105 kB) 18.4 ms')

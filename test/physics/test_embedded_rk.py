@@ -46,7 +46,7 @@ def arrival_m(a, b):
 
 
 def assert_within(result, reference, what=''):
-    """The planner's stated accuracy: arrival 1 m, fuel 1e-5, time 1e-4 s."""
+    """Assert the planner's stated accuracy: arrival 1 m, fuel 1e-5, time 1e-4 s."""
     s, r = result.summary, reference.summary
     assert arrival_m(s, r) <= ARRIVAL_M, (what, result.earth_model, arrival_m(s, r))
     assert abs(s.fuel_burned_kg - r.fuel_burned_kg) <= FUEL_RELATIVE * r.fuel_burned_kg, (
@@ -66,7 +66,7 @@ def dp54(request, aircraft, settings, **planned):
 
 
 def test_the_seed_case_in_both_models_is_within_the_stated_accuracy(zagreb_london, b747,
-                                                                     settings):
+                                                                    settings):
     reference = dop853(zagreb_london, b747, settings)
     result = dp54(zagreb_london, b747, settings)
     for ours, theirs in zip(result.models, reference.models):
@@ -107,8 +107,8 @@ def test_a_route_with_turns_and_a_step_climb_keeps_its_event_times(zagreb_london
         assert ours.trajectory.altitude_m.max() > 11900.0
 
 
-def test_a_weather_field_plan_is_within_the_accuracy_its_references_agree_to(zagreb_london,
-                                                                            b747, settings):
+def test_a_weather_field_plan_is_within_what_its_references_agree_to(zagreb_london, b747,
+                                                                     settings):
     # Through a field the right-hand side is discontinuous at the grid's cell faces (the
     # trilinear wind's rates, which the speed law feeds forward, jump there): no integrator
     # here converges fast there, and the references spread: DOP853 at rtol 1e-11 and 1e-12
@@ -154,8 +154,8 @@ def test_a_complete_flight_is_within_what_its_top_of_descent_placement_allows(se
         assert ours.profile.level_reached and abs(ours.profile.descent_end_miss_m) < 200.0
 
 
-def test_halving_the_tolerance_moves_the_arrival_less_than_the_stated_error(zagreb_london,
-                                                                         b747, settings):
+def test_halving_the_tolerance_moves_the_arrival_less_than_the_stated_error(
+        zagreb_london, b747, settings):
     for name in ('athens_sydney',):
         (lat1, lon1), (lat2, lon2) = SCALING[name]
         request = dataclasses.replace(
