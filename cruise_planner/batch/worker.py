@@ -25,6 +25,7 @@ import time
 from typing import Dict, List, Optional, Tuple
 
 from cruise_planner import fleet
+from cruise_planner.batch import chunk_arrays
 from cruise_planner.batch.flights import ID_COLUMN
 from cruise_planner.batch.flights import parse_models
 from cruise_planner.batch.flights import request_of_row
@@ -53,6 +54,7 @@ from cruise_planner.physics.whole_flight_request import COMPLETE_PROFILE
 from cruise_planner.resolver import RequestDefaults
 from cruise_planner.resolver import resolve_inputs
 from cruise_planner.resolver import ResolvedRequest
+import numpy as np
 import pyarrow as pa
 
 #: Weather fields a worker keeps loaded (a global 0.25 deg field takes hundreds of MB).
@@ -62,17 +64,23 @@ _weather_fields: Dict[str, Tuple[tuple, object]] = {}
 
 @dataclass(frozen=True)
 class BatchContext:
-    """What every chunk of a batch shares: the planner's defaults and settings."""
+    """
+    What every chunk of a batch shares: the planner's defaults and settings.
+
+    ``per_row``: every row resolved, packed and written one by one (the way before
+    ``chunk_arrays``; the benchmark's comparison), not the plain rows with arrays.
+    """
 
     defaults: RequestDefaults
     settings: PlannerSettings
+    per_row: bool = False
 
     @classmethod
-    def from_config(cls) -> 'BatchContext':
+    def from_config(cls, per_row: bool = False) -> 'BatchContext':
         """Return the context of config/planner.yaml and config/routes.yaml (as ``plan``)."""
         parameters = load_planner_defaults()
         return cls(RequestDefaults.from_parameters(parameters, load_routes()[0]),
-                   PlannerSettings.from_parameters(parameters))
+                   PlannerSettings.from_parameters(parameters), per_row)
 
 
 @dataclass
@@ -166,11 +174,34 @@ def _resolve(flight, row, context, aircraft_named, groups):
 def plan_chunk(rows: pa.Table, context: BatchContext) -> ChunkResult:
     """Plan every row of a chunk; return its result rows (one per flight and model)."""
     started = time.perf_counter()
-    flights: List[_Flight] = []
-    groups: Dict[int, list] = {}
     # fleet.aircraft_named, with the default fleet found once per chunk, not per row.
     aircraft_named = fleet.fleet().aircraft_named
-    for row in rows.to_pylist():
+    if context.per_row or not chunk_arrays.defaults_allow_arrays(context.defaults,
+                                                                 context.settings):
+        flights = _plan_rows(rows.to_pylist(), context, aircraft_named)
+        return _result(flights, time.perf_counter() - started)
+    plain = chunk_arrays.plain_flights(rows, context.defaults, context.settings,
+                                       aircraft_named)
+    outcome = chunk_arrays.plan_plain(plain, context.settings)
+    # A flight failing in the kernel takes the per-row path, which says why (plan's words).
+    arrays, array_rows = chunk_arrays.result_table(plain, outcome, context.defaults.integrator)
+    done = np.zeros(rows.num_rows, dtype=bool)
+    done[array_rows] = True
+    others = np.flatnonzero(~done)
+    flights = _plan_rows(rows.take(pa.array(others)).to_pylist(), context, aircraft_named)
+    result = _result(flights, 0.0)
+    table = chunk_arrays.order_rows([arrays, result.table], [
+        array_rows, np.repeat(others, [len(flight.models) for flight in flights])])
+    plans = result.plans + arrays.num_rows
+    return ChunkResult(table, rows.num_rows, result.failed_flights, plans,
+                       time.perf_counter() - started)
+
+
+def _plan_rows(rows, context, aircraft_named):
+    """Plan rows (dicts of cells) one by one: resolved, validated, packed by model."""
+    flights: List[_Flight] = []
+    groups: Dict[int, list] = {}
+    for row in rows:
         flight = _Flight(str(row[ID_COLUMN]))
         flights.append(flight)
         try:
@@ -194,7 +225,7 @@ def plan_chunk(rows: pa.Table, context: BatchContext) -> ChunkResult:
                 flight.outcomes = _single_plan(flight.resolved, context.settings)
             except Exception as error:
                 flight.error = _message(error)
-    return _result(flights, time.perf_counter() - started)
+    return flights
 
 
 def _result(flights, seconds):
