@@ -78,6 +78,12 @@ def airport_positions() -> Dict[str, Position]:
     return table
 
 
+def warm_up() -> None:
+    """Load what the plain rows need once per process: the airport table and PROJ."""
+    airport_positions()
+    route_distances_m(np.array([[45.7, 16.1]]), np.array([[51.5, -0.5]]))
+
+
 def _end(text: object, field: str) -> Optional[Position]:
     # An end as points.resolve_point resolves it; None when it cannot (the per-row path says
     # why: an unknown code's close matches, bad coordinates).

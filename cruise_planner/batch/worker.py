@@ -266,10 +266,12 @@ def warm_up(context: BatchContext) -> float:
     """
     Plan one flight with every Earth model, as a cruise and complete; return seconds.
 
-    That loads the compiled kernels of both paths (the chunk's and the complete flight's).
+    That loads the compiled kernels of both paths (the chunk's and the complete flight's) and
+    the airport table of the plain rows' codes.
     """
     from cruise_planner.physics.earth_models import MODEL_NAMES
     started = time.perf_counter()
+    chunk_arrays.warm_up()
     origin, destination = context.defaults.origin_deg, context.defaults.destination_deg
     ends = (f'{origin[0]},{origin[1]}', f'{destination[0]},{destination[1]}')
     plan_chunk(pa.table({ID_COLUMN: ['warm-up', 'warm-up-complete'], 'origin': [ends[0]] * 2,
