@@ -235,6 +235,12 @@ TARGETS = {
             'plan, same run', '<=', 4.0, 'x'),
     '22b': ('batch chunk: complete flights / cruise flights, plans per second', '>=', 0.5,
             'x'),
+    '26c': ('batch on Dask, 20,000 unique city pairs (500-12,000 km, 26 types, flat and '
+            'sphere models), 2 workers, planning phase', '>=', 5000.0, 'plans/s'),
+    '26d': ('Python per flight of a batch chunk (CPU less the compiled kernel), unique pairs',
+            '<=', 0.1, 'ms'),
+    '26e': ('Python around the kernels of the in-process Zagreb-London plan, both models',
+            '<=', 0.4, 'ms'),
 }
 
 

@@ -272,6 +272,34 @@ def _row_22b(r):
             f'**{_x(b["ratio"])}** (one process, `plan_chunk`)')
 
 
+def _row_26c(r):
+    u = r['bench_batch_unique']
+    t = u['throughput']
+    rate = t['plans_per_s_arrays']
+    return (f'**{_n(rate["median"], 0)} plans/s** ({_range(rate, 0)}; '
+            f'{u["schedule"]["model_plans"]:,} model plans, '
+            f'{u["schedule"]["length_km"]["mean"]:,.0f} km mean) = '
+            f'{_x(u["throughput_ratio"])} the per-row path '
+            f'({_n(t["plans_per_s_per_row"]["median"], 0)} plans/s, same run); start-up '
+            f'{_n(t["start_s_arrays"]["median"], 1)} s apart')
+
+
+def _row_26d(r):
+    u = r['bench_batch_unique']
+    p = u['python_ms_per_flight']
+    e = u['python_ms_per_flight_with_ellipsoid']
+    return (f'**{_n(p["arrays"]["median"], 3)} ms** ({_range(p["arrays"], 3)}); one by one '
+            f'{_n(p["per_row"]["median"], 3)} ms ({_x(u["python_ratio"])}); with a seventh '
+            f'of the flights on the rotating ellipsoid {_n(e["arrays"], 3)} ms')
+
+
+def _row_26e(r):
+    s = r['bench_batch_unique']['single_plan']
+    return (f'**{_n(s["python_around_ms"]["median"])} ms** '
+            f'({_range(s["python_around_ms"])}) of a {_n(s["plan_ms"]["median"])} ms plan '
+            f'(integration {_n(s["integration_ms"]["median"])} ms)')
+
+
 #: Row key -> (the bench script it reads, its renderer).
 ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '3a': ('bench_seed', _row_3a), '3b': ('bench_accuracy', _row_3b),
@@ -285,6 +313,8 @@ ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '14c': ('bench_airways', _row_14c), '14d': ('bench_airways', _row_14d),
         '14e': ('bench_airways', _row_14e),
         '22a': ('bench_whole_flight', _row_22a), '22b': ('bench_whole_flight', _row_22b),
+        '26c': ('bench_batch_unique', _row_26c), '26d': ('bench_batch_unique', _row_26d),
+        '26e': ('bench_batch_unique', _row_26e),
         'R': ('bench_recording', _row_r), 'L': ('bench_lifecycle', _row_l)}
 
 

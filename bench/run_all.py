@@ -25,7 +25,7 @@ SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
            'bench_routes', 'bench_batch_dask', 'bench_optimal', 'bench_airways',
-           'bench_whole_flight', 'bench_viewer')
+           'bench_whole_flight', 'bench_viewer', 'bench_batch_unique')
 
 
 def machine():
@@ -263,6 +263,24 @@ def table_rows(r):
     figure('22', f'  {b["flights"]["cruise"]} cruise flights', b['plans_per_s']['cruise'],
            'plans/s')
     single('22', '  complete / cruise', b['ratio'], 'x')
+    u = r['bench_batch_unique']
+    t = u['throughput']
+    figure('26', f'batch {u["schedule"]["flights"]:,} unique city pairs, 2 workers, arrays',
+           t['plans_per_s_arrays'], 'plans/s')
+    figure('26', '  the same, every row one by one (before)', t['plans_per_s_per_row'],
+           'plans/s')
+    single('26', '  arrays / one by one', u['throughput_ratio'], 'x')
+    figure('26', '  cluster start and warm-up', t['start_s_arrays'], 's')
+    p = u['python_ms_per_flight']
+    figure('26', f'Python per flight, chunk of {p["flights"]:,}, arrays', p['arrays'], 'ms')
+    figure('26', '  the same, one by one', p['per_row'], 'ms')
+    e = u['python_ms_per_flight_with_ellipsoid']
+    single('26', '  with rotating-ellipsoid flights, arrays, one by one',
+           _triple(e['arrays'], e['per_row']), 'ms')
+    s = u['single_plan']
+    figure('26', 'plan Zagreb-London, both models, Python around the kernels',
+           s['python_around_ms'], 'ms')
+    figure('26', '  the whole plan', s['plan_ms'], 'ms')
     return rows
 
 
@@ -293,6 +311,9 @@ def target_values(r):
         '14e': r['bench_airways']['plan_ratio'],
         '22a': r['bench_whole_flight']['plan']['ratio'],
         '22b': r['bench_whole_flight']['batch']['ratio'],
+        '26c': r['bench_batch_unique']['throughput']['plans_per_s_arrays']['median'],
+        '26d': r['bench_batch_unique']['python_ms_per_flight']['arrays']['median'],
+        '26e': r['bench_batch_unique']['single_plan']['python_around_ms']['median'],
     }
 
 
@@ -332,7 +353,9 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '12a': [('bench_batch_dask', 'profile')],
             '13': [('bench_optimal', 'profile')], '14e': [('bench_airways', 'profile')],
             '22a': [('bench_whole_flight', 'profile_plan')],
-            '22b': [('bench_whole_flight', 'profile_batch')]}
+            '22b': [('bench_whole_flight', 'profile_batch')],
+            '26c': [('bench_batch_unique', 'profile_chunk')],
+            '26e': [('bench_batch_unique', 'profile_single_plan')]}
 
 
 def main():

@@ -106,6 +106,19 @@ def fake_results():
                      'mass_iterations': 3, 'aircraft': 'a320'},
             'batch': {'plans_per_s': {'complete': stats(40.0), 'cruise': stats(2000.0)},
                       'ratio': 0.02, 'flights': {'complete': 40, 'cruise': 1000}}},
+        'bench_batch_unique': {
+            'schedule': {'flights': 20000, 'model_plans': 30000,
+                         'length_km': {'mean': 5200.0}},
+            'throughput': {'plans_per_s_arrays': stats(5600.0, 5500.0, 5700.0),
+                           'plans_per_s_per_row': stats(1400.0),
+                           'start_s_arrays': stats(7.5)},
+            'throughput_ratio': 4.0,
+            'python_ms_per_flight': {'arrays': stats(0.04, 0.035, 0.045),
+                                     'per_row': stats(0.6), 'flights': 1000},
+            'python_ratio': 15.0,
+            'python_ms_per_flight_with_ellipsoid': {'arrays': 0.15, 'per_row': 0.7},
+            'single_plan': {'plan_ms': stats(2.2), 'integration_ms': stats(1.5),
+                            'python_around_ms': stats(0.7)}},
         'bench_recording': {'messages_per_split': 6, 'split_bytes': 105_000,
                             'split_ms_first': stats(18.4), 'split_ms_at_size': stats(45.1),
                             'splits_in_bag': 500, 'metadata_rewrite_ms_at_size': stats(19.2),
@@ -168,6 +181,13 @@ def test_every_row_is_rendered_with_its_figures_target_and_verdict(page, results
     assert rows['22a'][1:] == ['21.00 / 3.50 ms = **6.00×** (3 mass iterations, each flying '
                                'the trip and the alternate)', '≤ 4×', 'missed']
     assert rows['22b'][2:] == ['≥ 0.5×', 'missed']
+    assert rows['26c'][1:] == ['**5,600 plans/s** (5,500-5,700; 30,000 model plans, 5,200 km '
+                               'mean) = 4.00× the per-row path (1,400 plans/s, same run); '
+                               'start-up 7.5 s apart', '≥ 5,000 plans/s', 'met']
+    assert rows['26d'][1:] == ['**0.040 ms** (0.035-0.045); one by one 0.600 ms (15.00×); with '
+                               'a seventh of the flights on the rotating ellipsoid 0.150 ms',
+                               '≤ 0.1 ms', 'met']
+    assert rows['26e'][2:] == ['≤ 0.4 ms', 'missed']
     assert rows['R'][2:] == ['—', 'no target']
     assert rows['R'][1].startswith('a split of one plan (6 messages, 105 kB) 18.4 ms')
     assert rows['L'][1].endswith('when the plan had finished (it succeeded)')

@@ -69,6 +69,8 @@ class BatchOptions:
     workers: Optional[int] = None
     chunk_size: Optional[int] = None
     resume: bool = False
+    #: Every row one by one (``worker.BatchContext.per_row``): the benchmark's comparison.
+    per_row: bool = False
 
 
 @dataclass
@@ -228,7 +230,7 @@ def run_batch(options: BatchOptions, stream: Optional[TextIO] = None,
     flights = check_flights_file(options.flights_path)
     dataset = ResultsDataset(options.out, options.resume)
     done = dataset.done_ids() if options.resume else set()
-    context = BatchContext.from_config()
+    context = BatchContext.from_config(options.per_row)
     report = BatchReport(flights_in_file=flights.row_count, skipped=0)
     remaining = flights.row_count
     if done:
