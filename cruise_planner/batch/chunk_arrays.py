@@ -37,6 +37,7 @@ from cruise_planner.physics.batch import plan_many
 from cruise_planner.physics.direct_plans import DirectFlights
 from cruise_planner.physics.direct_plans import pack_direct
 from cruise_planner.physics.direct_plans import route_distances_m
+from cruise_planner.physics.direct_plans import subset
 from cruise_planner.physics.direct_plans import surely_valid
 from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.physics.errors import PlanningError
@@ -48,8 +49,8 @@ from cruise_planner.physics.request import SEARCH_OBJECTIVES
 from cruise_planner.physics.series import FIGURE_COUNT
 from cruise_planner.physics.series import SUMMARY_FIGURES
 from cruise_planner.physics.settings import PlannerSettings
-from cruise_planner.physics.whole_flight_request import CRUISE_PROFILE
 from cruise_planner.physics.units import FOOT_M
+from cruise_planner.physics.whole_flight_request import CRUISE_PROFILE
 from cruise_planner.points import resolve_point
 from cruise_planner.resolver import RequestDefaults
 import numpy as np
@@ -69,8 +70,9 @@ def airport_positions() -> Dict[str, Position]:
     """Return {code: (lat deg, lon deg, elevation m)} of airportsdata's ICAO and IATA codes."""
     import airportsdata
     table: Dict[str, Position] = {}
-    for kind, form in (('ICAO', ICAO_CODE), ('IATA', IATA_CODE)):
-        for code, entry in airportsdata.load(kind).items():
+    for codes, form in ((airportsdata.load('ICAO'), ICAO_CODE),
+                        (airportsdata.load('IATA'), IATA_CODE)):
+        for code, entry in codes.items():
             if form.match(code):
                 # airportsdata gives the elevation in feet (as airports.airport reads it).
                 table[code] = (float(entry['lat']), float(entry['lon']),
@@ -217,17 +219,7 @@ def plain_flights(table: pa.Table, defaults: RequestDefaults, settings: PlannerS
     chosen = np.flatnonzero(valid)
     ids = [str(cells[ID_COLUMN][kept[k]]) for k in chosen]
     return PlainFlights(candidates[np.array(kept, dtype=np.int64)[chosen]], ids,
-                        [models[k] for k in chosen], _subset(flights, valid))
-
-
-def _subset(flights, mask):
-    return DirectFlights(
-        flights.origin_deg[mask], flights.destination_deg[mask], flights.altitude_m[mask],
-        flights.mach[mask], flights.mass_kg[mask], flights.wind_east_mps[mask],
-        flights.wind_north_mps[mask], flights.isa_deviation_k[mask],
-        flights.origin_elevation_m[mask], flights.destination_elevation_m[mask],
-        [aircraft for aircraft, keep in zip(flights.aircraft, mask) if keep],
-        flights.sample_interval_s)
+                        [models[k] for k in chosen], subset(flights, valid))
 
 
 @dataclass

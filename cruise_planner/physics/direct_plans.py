@@ -188,9 +188,11 @@ def surely_valid(flights: DirectFlights, has_flat: np.ndarray,
                                flights.wind_north_mps, flights.isa_deviation_k])
     ok = np.all(np.isfinite(numbers), axis=1)
     numbers = np.where(np.isfinite(numbers), numbers, 0.0)
-    flights = DirectFlights(numbers[:, 0:2], numbers[:, 2:4], *numbers[:, 4:].T,
-                            flights.origin_elevation_m, flights.destination_elevation_m,
-                            flights.aircraft, flights.sample_interval_s)
+    altitude, mach, mass, east, north, deviation = numbers[:, 4:].T
+    flights = DirectFlights(numbers[:, 0:2], numbers[:, 2:4], altitude, mach, mass, east, north,
+                            deviation, flights.origin_elevation_m,
+                            flights.destination_elevation_m, flights.aircraft,
+                            flights.sample_interval_s)
     ok &= np.abs(flights.isa_deviation_k) <= MAX_ISA_DEVIATION_K
     for ends in (flights.origin_deg, flights.destination_deg):
         ok &= (np.abs(ends[:, 0]) <= 90.0) & (np.abs(ends[:, 1]) <= 180.0)
@@ -205,11 +207,12 @@ def surely_valid(flights: DirectFlights, has_flat: np.ndarray,
     route_ok, length_m = _route_checks(flights, has_flat)
     ok &= route_ok
     if ok.any():
-        ok[ok] &= _air_checks(_subset(flights, ok), settings, length_m[ok])
+        ok[ok] &= _air_checks(subset(flights, ok), settings, length_m[ok])
     return ok
 
 
-def _subset(flights, mask):
+def subset(flights: DirectFlights, mask: np.ndarray) -> DirectFlights:
+    """Return the flights where mask is true."""
     return DirectFlights(
         flights.origin_deg[mask], flights.destination_deg[mask], flights.altitude_m[mask],
         flights.mach[mask], flights.mass_kg[mask], flights.wind_east_mps[mask],

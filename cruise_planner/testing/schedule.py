@@ -100,7 +100,7 @@ def unique_city_pairs(count: int, seed: int, min_km: float = 500.0, max_km: floa
                 if latitude_limit_deg is None or abs(entry['lat']) <= latitude_limit_deg]
     masses = _masses_kg()
     seen = set()
-    flights = []
+    flights: List[Dict[str, str]] = []
     while len(flights) < count:
         a, b = rng.sample(airports, 2)
         key = tuple(sorted((a['iata'], b['iata'])))
@@ -144,4 +144,3 @@ def lengths_km(flights: Sequence[Dict[str, str]]) -> Tuple[float, float, float]:
     lengths = [haversine_m(*position(f['origin']), *position(f['destination'])) / 1000.0
                for f in flights]
     return sum(lengths) / len(lengths), min(lengths), max(lengths)
-

@@ -60,8 +60,12 @@ def table_of(rows):
 
 
 def assert_rows_equal(table, expected):
-    """Assert two result tables agree row by row: exactly, but the geodesic length (PROJ's
-    against geographiclib's: the last bit) and the timing."""
+    """
+    Assert two result tables agree row by row.
+
+    Exactly, but for the geodesic length (PROJ's against geographiclib's: the last bit) and
+    the timing.
+    """
     rows, expected_rows = table.to_pylist(), expected.to_pylist()
     assert len(rows) == len(expected_rows)
     for row, expected_row in zip(rows, expected_rows):
