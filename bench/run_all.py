@@ -45,6 +45,12 @@ def machine():
             'load_average_at_start': os.getloadavg()}
 
 
+#: Seconds a script may take (TIMEOUT_S unless named): the unique schedule's four batches of
+#: 20,000 flights on a LocalCluster each take minutes on a busy 2-core machine.
+TIMEOUT_S = 600
+TIMEOUTS_S = {'bench_batch_unique': 1800}
+
+
 def run_script(name):
     """Run bench/<name>.py in its own process; return (its results, seconds)."""
     path = benchlib.OUT_DIR / f'{name}.json'
@@ -53,7 +59,8 @@ def run_script(name):
     started = time.monotonic()
     print(f'running {name} ...', flush=True)
     subprocess.run([sys.executable, str(benchlib.ROOT / 'bench' / f'{name}.py'),
-                    '--json', str(path)], check=True, cwd=benchlib.ROOT, timeout=600)
+                    '--json', str(path)], check=True, cwd=benchlib.ROOT,
+                   timeout=TIMEOUTS_S.get(name, TIMEOUT_S))
     return json.loads(path.read_text()), time.monotonic() - started
 
 
