@@ -239,6 +239,12 @@ TARGETS = {
             'both models)', '>=', 5.0, 'x'),
     '26b': ('one right-hand side (guidance.derivative, compiled loop, rotating sphere)', '<=',
             1000.0, 'ns'),
+    '26c': ('batch on Dask, 20,000 unique city pairs (500-12,000 km, 26 types, flat and '
+            'sphere models), 2 workers, planning phase', '>=', 5000.0, 'plans/s'),
+    '26d': ('Python per flight of a batch chunk (CPU less the compiled kernel), unique pairs',
+            '<=', 0.1, 'ms'),
+    '26e': ('Python around the kernels of the in-process Zagreb-London plan, both models',
+            '<=', 0.4, 'ms'),
 }
 
 

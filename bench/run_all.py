@@ -25,7 +25,8 @@ SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_service', 'bench_memory', 'bench_batch', 'bench_recording',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
            'bench_routes', 'bench_batch_dask', 'bench_optimal', 'bench_airways',
-           'bench_whole_flight', 'bench_viewer', 'bench_integrators')
+           'bench_whole_flight', 'bench_viewer', 'bench_integrators',
+           'bench_batch_unique')
 
 
 def machine():
@@ -45,6 +46,12 @@ def machine():
             'load_average_at_start': os.getloadavg()}
 
 
+#: Seconds a script may take (TIMEOUT_S unless named): the unique schedule's four batches of
+#: 20,000 flights on a LocalCluster each take minutes on a busy 2-core machine.
+TIMEOUT_S = 600
+TIMEOUTS_S = {'bench_batch_unique': 1800}
+
+
 def run_script(name):
     """Run bench/<name>.py in its own process; return (its results, seconds)."""
     path = benchlib.OUT_DIR / f'{name}.json'
@@ -53,7 +60,8 @@ def run_script(name):
     started = time.monotonic()
     print(f'running {name} ...', flush=True)
     subprocess.run([sys.executable, str(benchlib.ROOT / 'bench' / f'{name}.py'),
-                    '--json', str(path)], check=True, cwd=benchlib.ROOT, timeout=600)
+                    '--json', str(path)], check=True, cwd=benchlib.ROOT,
+                   timeout=TIMEOUTS_S.get(name, TIMEOUT_S))
     return json.loads(path.read_text()), time.monotonic() - started
 
 
@@ -271,6 +279,24 @@ def table_rows(r):
                _triple(c['time_ratio'], c['evaluation_ratio']), 'x')
     for key in ('evaluate', 'derivative'):
         figure('26', f'one guidance.{key}', g['rhs_ns'][key], 'ns')
+    u = r['bench_batch_unique']
+    t = u['throughput']
+    figure('26', f'batch {u["schedule"]["flights"]:,} unique city pairs, 2 workers, arrays',
+           t['plans_per_s_arrays'], 'plans/s')
+    figure('26', '  the same, every row one by one (before)', t['plans_per_s_per_row'],
+           'plans/s')
+    single('26', '  arrays / one by one', u['throughput_ratio'], 'x')
+    figure('26', '  cluster start and warm-up', t['start_s_arrays'], 's')
+    p = u['python_ms_per_flight']
+    figure('26', f'Python per flight, chunk of {p["flights"]:,}, arrays', p['arrays'], 'ms')
+    figure('26', '  the same, one by one', p['per_row'], 'ms')
+    e = u['python_ms_per_flight_with_ellipsoid']
+    single('26', '  with rotating-ellipsoid flights, arrays, one by one',
+           _triple(e['arrays'], e['per_row']), 'ms')
+    s = u['single_plan']
+    figure('26', 'plan Zagreb-London, both models, Python around the kernels',
+           s['python_around_ms'], 'ms')
+    figure('26', '  the whole plan', s['plan_ms'], 'ms')
     return rows
 
 
@@ -303,6 +329,9 @@ def target_values(r):
         '22b': r['bench_whole_flight']['batch']['ratio'],
         '26a': r['bench_integrators']['least_time_ratio'],
         '26b': r['bench_integrators']['rhs_ns']['derivative']['median'],
+        '26c': r['bench_batch_unique']['throughput']['plans_per_s_arrays']['median'],
+        '26d': r['bench_batch_unique']['python_ms_per_flight']['arrays']['median'],
+        '26e': r['bench_batch_unique']['single_plan']['python_around_ms']['median'],
     }
 
 
@@ -342,7 +371,9 @@ PROFILES = {'1': [('bench_inprocess', 'profile')],
             '12a': [('bench_batch_dask', 'profile')],
             '13': [('bench_optimal', 'profile')], '14e': [('bench_airways', 'profile')],
             '22a': [('bench_whole_flight', 'profile_plan')],
-            '22b': [('bench_whole_flight', 'profile_batch')]}
+            '22b': [('bench_whole_flight', 'profile_batch')],
+            '26c': [('bench_batch_unique', 'profile_chunk')],
+            '26e': [('bench_batch_unique', 'profile_single_plan')]}
 
 
 def main():
