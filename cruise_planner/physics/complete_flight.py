@@ -65,6 +65,10 @@ MAX_MASS_ITERATIONS = 12
 #: within 80 % of the distance, at least 1,000 ft above the airports' 1,500 ft points.
 _ALTITUDE_PER_DISTANCE = 0.8 * 1000.0 * FOOT_M / 10000.0
 _LEVEL_STEP_M = 1000.0 * FOOT_M
+#: After two flights of the alternate, its fuel at a landing mass this close to the last one
+#: is their line's (its curvature with the mass is about 1e-7 per kg: 0.01 kg over a tonne,
+#: against the up to 1 kg its 200 m end tolerance leaves), not flown again.
+ALTERNATE_LINEAR_SPAN_KG = 1000.0
 
 
 def complete_model_result(request: RouteRequest, aircraft: Aircraft, model: str,
@@ -177,6 +181,9 @@ class _Trip:
         self.alternate_previous: Optional[CompleteFlight] = None
         self.descent_rate: Optional[float] = None
         self.alternate_descent_rate: Optional[float] = None
+        # (landing mass, alternate fuel) of the alternate's flights, kg.
+        self.alternate_flown: List[Tuple[float, float]] = []
+        self.alternate_flights = 0
         whole = request.whole_flight
         self.destination_hold_m = whole.destination_elevation_m + AIRPORT_HEIGHT_M
         alternate = whole.alternate
@@ -237,7 +244,14 @@ class _Trip:
 
     def _alternate_fuel(self, landing_mass_kg: float, trip_time_s: float) -> float:
         # The alternate's complete flight from 1,500 ft over the destination at the landing
-        # mass (a missed approach there: the take-off allowance), and its approach.
+        # mass (a missed approach there: the take-off allowance), and its approach. The mass
+        # iteration's last steps change the landing mass by a few hundred kg, along which
+        # the alternate's fuel is a straight line: after two flights it is read from it.
+        if len(self.alternate_flown) >= 2:
+            (before, fuel_before), (last, fuel_last) = self.alternate_flown[-2:]
+            if before != last and abs(landing_mass_kg - last) <= ALTERNATE_LINEAR_SPAN_KG:
+                return fuel_last + (fuel_last - fuel_before) / (last - before) * (
+                    landing_mass_kg - last)
         request, params0, tables0, _ = self.alternate
         go_around = takeoff_allowance_kg(params0, request.whole_flight.origin_elevation_m)
         start_mass = landing_mass_kg - go_around
@@ -251,9 +265,12 @@ class _Trip:
                           self.alternate_descent_rate)
         self.alternate_previous = flight
         self.alternate_descent_rate = flight.descent_rate
+        self.alternate_flights += 1
         arrival = float(flight.states[-1, L.MASS])
         approach = approach_allowance_kg(params, arrival, self.reserve_hold_m)
-        return landing_mass_kg - arrival + approach
+        fuel = landing_mass_kg - arrival + approach
+        self.alternate_flown.append((landing_mass_kg, fuel))
+        return fuel
 
 
 def _alternate_request(request: RouteRequest, aircraft: Aircraft, params: np.ndarray):

@@ -40,6 +40,7 @@ from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.propulsion import thrust_available_n
 from cruise_planner.physics.speed_schedule import true_airspeed_of_cas_mps
 from cruise_planner.physics.units import KNOT_MPS
+from numba import njit
 import numpy as np
 
 HOLDING_CAS_LIMIT_MPS = 230.0 * KNOT_MPS
@@ -53,13 +54,17 @@ APPROACH_ALLOWANCE_S = 4.0 * 60.0
 _HOLDING_STEP_S = 360.0
 
 
-def _air(altitude_m: float, params: np.ndarray) -> Tuple[float, float, float]:
+# The holding's functions are compiled (numba): a mass iteration calls them a few dozen times
+# per plan, and from the interpreter each call of a kernel below costs more than its work.
+@njit(cache=True, error_model='numpy')
+def _air(altitude_m, params):
     # (pressure, density, speed of sound) of the ISA plus the plan's deviation.
     _, pressure, density, sound_speed = isa_state_deviated(altitude_m,
                                                            params[L.P_ISA_DEVIATION])
     return pressure, density, sound_speed
 
 
+@njit(cache=True, error_model='numpy')
 def holding_speed_mps(params: np.ndarray, mass_kg: float, altitude_m: float) -> float:
     """Return the holding TAS (m/s): the minimum-drag speed, at most 230 kt CAS."""
     pressure, density, sound_speed = _air(altitude_m, params)
@@ -74,6 +79,7 @@ def holding_speed_mps(params: np.ndarray, mass_kg: float, altitude_m: float) -> 
                                                       sound_speed))
 
 
+@njit(cache=True, error_model='numpy')
 def level_fuel_flow_kgps(params: np.ndarray, mass_kg: float, altitude_m: float,
                          airspeed_mps: float) -> float:
     """Return the fuel flow (kg/s) of level flight at a mass, altitude and TAS (thrust = drag)."""
@@ -82,9 +88,10 @@ def level_fuel_flow_kgps(params: np.ndarray, mass_kg: float, altitude_m: float,
     q = 0.5 * density * airspeed_mps ** 2
     lift_coefficient = mass_kg * STANDARD_GRAVITY_MPS2 / (q * params[L.P_AREA])
     drag_n = q * params[L.P_AREA] * drag_coefficient_at(lift_coefficient, mach, params)
-    return float(fuel_flow_at(drag_n, mach, altitude_m, params))
+    return fuel_flow_at(drag_n, mach, altitude_m, params)
 
 
+@njit(cache=True, error_model='numpy')
 def holding_fuel_kg(params: np.ndarray, mass_kg: float, altitude_m: float,
                     duration_s: float) -> Tuple[float, float]:
     """Return (fuel_kg, holding TAS m/s) of a holding from ``mass_kg`` at an altitude."""
