@@ -52,6 +52,22 @@ def stamp_ns(header: Any) -> int:
     return int(header.stamp.sec) * 1_000_000_000 + int(header.stamp.nanosec)
 
 
+def cdr_earth_model(data: bytes) -> str:
+    """
+    Return the ``earth_model`` of a serialized Trajectory or NavLog (CDR), read in place.
+
+    Both begin with a std_msgs/Header (stamp, frame_id), ``route_id`` and ``earth_model``;
+    the strings are uint32 lengths (with the NUL) at 4-aligned offsets of the body.
+    """
+    body = memoryview(data)[len(_CDR_LITTLE_ENDIAN):]
+    offset = 8                                      # the stamp: int32 sec, uint32 nanosec
+    for _ in range(2):                              # frame_id, route_id
+        offset += 4 + struct.unpack_from('<I', body, offset)[0]
+        offset += -offset % 4
+    length = struct.unpack_from('<I', body, offset)[0]
+    return bytes(body[offset + 4:offset + 3 + length]).decode('utf-8')
+
+
 def _header_cdr(time_ns: int, frame_id: str) -> bytes:
     seconds, nanoseconds = divmod(int(time_ns), 1_000_000_000)
     frame = frame_id.encode('utf-8') + b'\0'
@@ -73,17 +89,47 @@ def nav_sat_fix_cdr(time_ns: int, frame_id: str, latitude_deg: float, longitude_
     return _CDR_LITTLE_ENDIAN + bytes(body)
 
 
+def _fix_layout(frame_id: str) -> Tuple[np.ndarray, int]:
+    # A NavSatFix of this frame as bytes, and where its three float64s begin: every fix of a
+    # frame has the same layout (the alignment depends on the frame's length only).
+    template = np.frombuffer(nav_sat_fix_cdr(0, frame_id, 0.0, 0.0, 0.0), dtype=np.uint8)
+    body = 12 + len(frame_id.encode('utf-8')) + 1 + 1      # header, then the int8 status
+    body += body % 2 + 2                                    # uint16 service, 2-aligned
+    body += -body % 8                                       # float64s, 8-aligned
+    return template, len(_CDR_LITTLE_ENDIAN) + body
+
+
+def nav_sat_fixes_cdr(times_ns: np.ndarray, frame_id: str, latitude_deg: np.ndarray,
+                      longitude_deg: np.ndarray, altitude_m: np.ndarray) -> List[bytes]:
+    """
+    Return NavSatFix CDR messages (fixes) of arrays of positions, as :func:`nav_sat_fix_cdr`.
+
+    Built as one array of rows (a template's bytes with the stamps and positions written in),
+    not message by message: a plan's hundreds of fixes cost one numpy pass.
+    """
+    template, position_at = _fix_layout(frame_id)
+    count, size = len(times_ns), template.size
+    rows = np.tile(template, (count, 1))
+    seconds, nanoseconds = np.divmod(np.asarray(times_ns, dtype=np.int64), 1_000_000_000)
+    rows[:, 4:8] = seconds.astype('<i4').view(np.uint8).reshape(count, 4)
+    rows[:, 8:12] = nanoseconds.astype('<u4').view(np.uint8).reshape(count, 4)
+    positions = np.column_stack([latitude_deg, longitude_deg, altitude_m]).astype('<f8')
+    rows[:, position_at:position_at + 24] = positions.view(np.uint8).reshape(count, 24)
+    blob = rows.tobytes()
+    return [blob[start:start + size] for start in range(0, count * size, size)]
+
+
 def track_fixes(trajectory: Any, departure_ns: int, frame_id: str,
                 max_fixes: int = MAX_FIXES) -> List[Fix]:
     """Return the fixes of a trajectory: (departure + time_s in ns, NavSatFix CDR) each."""
     time_s = np.asarray(trajectory.time_s, dtype=float)
     keep = thinned_indices(len(time_s), max_fixes)
     times_ns = departure_ns + np.round(time_s[keep] * 1e9).astype(np.int64)
-    latitude = np.asarray(trajectory.latitude_deg, dtype=float)[keep].tolist()
-    longitude = np.asarray(trajectory.longitude_deg, dtype=float)[keep].tolist()
-    altitude = np.asarray(trajectory.altitude_m, dtype=float)[keep].tolist()
-    return [(int(t), nav_sat_fix_cdr(int(t), frame_id, lat, lon, alt))
-            for t, lat, lon, alt in zip(times_ns.tolist(), latitude, longitude, altitude)]
+    fixes = nav_sat_fixes_cdr(times_ns, frame_id,
+                              np.asarray(trajectory.latitude_deg, dtype=float)[keep],
+                              np.asarray(trajectory.longitude_deg, dtype=float)[keep],
+                              np.asarray(trajectory.altitude_m, dtype=float)[keep])
+    return list(zip(times_ns.tolist(), fixes))
 
 
 def nav_log_points(nav_log: Any) -> List[Tuple[str, float, float]]:
@@ -98,25 +144,55 @@ def nav_log_points(nav_log: Any) -> List[Tuple[str, float, float]]:
                       float(last.to_position.longitude))]
 
 
-def map_geojson(trajectory: Any, route_id: str, earth_model: str,
-                points: Optional[Sequence[Tuple[str, float, float]]] = None,
-                max_points: int = MAX_TRACK_POINTS) -> dict:
-    """Return a plan's GeoJSON for the Map panel: the model's track and the route's points."""
+def _track_feature(trajectory: Any, route_id: str, earth_model: str, max_points: int) -> dict:
     color = MODEL_COLORS.get(earth_model, '#555555')
-    features = [{'type': 'Feature', 'geometry': track_geometry(
+    return {'type': 'Feature', 'geometry': track_geometry(
         trajectory.latitude_deg, trajectory.longitude_deg, decimals=None,
         max_points=max_points), 'properties': {
-        'model': earth_model, 'route_id': route_id, 'style': {'color': color, 'weight': 3}}}]
-    points = list(points or ())
+        'model': earth_model, 'route_id': route_id, 'style': {'color': color, 'weight': 3}}}
+
+
+def track_feature_json(trajectory: Any, route_id: str, earth_model: str,
+                       max_points: int = MAX_TRACK_POINTS) -> str:
+    """Return the JSON text of a plan's track Feature (encoded once per plan: map_message)."""
+    return json.dumps(_track_feature(trajectory, route_id, earth_model, max_points),
+                      allow_nan=False)
+
+
+def _point_features(points: Sequence[Tuple[str, float, float]]) -> List[dict]:
+    features = []
     for index, (name, latitude_deg, longitude_deg) in enumerate(points):
         role = ('origin' if index == 0 else 'destination' if index == len(points) - 1
                 else 'waypoint')
         features.append({'type': 'Feature', 'properties': {
             'name': name, 'role': role, 'index': index, 'style': {'color': _POINT_COLOR}},
             'geometry': {'type': 'Point', 'coordinates': [longitude_deg, latitude_deg]}})
-    return {'type': 'FeatureCollection', 'features': features}
+    return features
+
+
+def map_geojson(trajectory: Any, route_id: str, earth_model: str,
+                points: Optional[Sequence[Tuple[str, float, float]]] = None,
+                max_points: int = MAX_TRACK_POINTS) -> dict:
+    """Return a plan's GeoJSON for the Map panel: the model's track and the route's points."""
+    return {'type': 'FeatureCollection',
+            'features': [_track_feature(trajectory, route_id, earth_model, max_points)]
+            + _point_features(list(points or ()))}
 
 
 def geojson_message(collection: dict) -> bytes:
     """Return a foxglove.GeoJSON message in JSON encoding: ``{"geojson": text}``."""
     return json.dumps({'geojson': json.dumps(collection, allow_nan=False)}).encode('utf-8')
+
+
+def map_message(track_json: str, points: Sequence[Tuple[str, float, float]]) -> bytes:
+    """
+    Return the foxglove.GeoJSON message of a track Feature's JSON text and the route's points.
+
+    The same bytes as :func:`geojson_message` of :func:`map_geojson`'s collection, the track
+    not encoded again: the viewer sends a plan's map twice (its track, then with the nav log's
+    points), and a track is most of the text.
+    """
+    features = ''.join(', ' + json.dumps(feature, allow_nan=False)
+                       for feature in _point_features(list(points)))
+    text = '{"type": "FeatureCollection", "features": [' + track_json + features + ']}'
+    return ('{"geojson": ' + json.dumps(text) + '}').encode('utf-8')

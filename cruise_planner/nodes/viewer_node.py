@@ -17,18 +17,26 @@ plan-topic QoS, to the plan topics (trajectory, heading, summary, nav_log) and t
 - keeps the last ``history_depth`` messages per topic and the newest plan's map and fixes, and
   sends them to a client that subscribes later (:mod:`cruise_planner.viewer.latest`).
 
+The map layers (most of the viewer's work: the GeoJSON text, a fix per sample) are made when
+a client is subscribed to a map or fix channel, or subscribes to one: until then the newest
+Trajectory and NavLog bytes of each model wait, unread, so that an unwatched viewer costs a
+plan's publication no more than its forwarding.
+
 Messages are logged at their receive time, so Foxglove's live timeline stays at now; the
 fixes' headers carry the plan time of their sample. A planner that restarts is picked up by
 the same subscriptions. Parameters are read at start (read-only). The process runs at nice
 ``NICENESS`` (10): on a busy machine the planner's work goes first.
 """
 
+import collections
 import ipaddress
 import os
+import threading
 import time
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Tuple
 
 from cruise_planner import interface
+from cruise_planner.conversion.map_layers import cdr_earth_model
 from cruise_planner.nodes.spin import run_node
 from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.recording.typestore import build_typestore
@@ -52,6 +60,9 @@ MESSAGE_CLASSES = {interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]: Traj
                    interface.RECORDABLE_TOPICS[interface.NAV_LOG_TOPIC]: NavLog,
                    interface.PATH_MESSAGE_TYPE: Path,
                    interface.NAV_SAT_FIX_MESSAGE_TYPE: NavSatFix}
+#: The plan messages that have map layers (a model's track and fixes, its route's points).
+_LAYER_TYPES = (interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC],
+                interface.RECORDABLE_TOPICS[interface.NAV_LOG_TOPIC])
 MAX_PORT = 65535
 #: CPU niceness of the viewer process: it is a display, the planner is the service (measured:
 #: at nice 0 its map layers competed with the planner's publication on 2 cores, bench V).
@@ -96,11 +107,20 @@ class CruiseViewer(Node):
         self._last_forward_s = 0.0
         self._layers = PlanLayers(parameters['max_fixes'])
         self._latest = LatestMessages(parameters['history_depth'])
+        # The plan messages whose map layers are not made yet, the newest per (type, model),
+        # in arrival order: (topic, type) -> (receive time ns, bytes). The lock also keeps
+        # the layers' state to one thread (the callbacks' or the resender's) at a time.
+        self._pending: 'collections.OrderedDict[Tuple[str, str], Tuple[str, int, bytes]]' = \
+            collections.OrderedDict()
+        self._layers_lock = threading.Lock()
         self._context = foxglove.Context()
         self._channels = PlanChannels(self._context, build_typestore())
         self._types = viewer_topic_types(parameters['planner_node'])
         self._channels.advertise(self._types, MODEL_NAMES)
-        self._resender = Resender(self._latest, self._log, self.get_logger().error)
+        self._layer_channels = [self._channels.get(name) for model in MODEL_NAMES for name in (
+            interface.map_channel(model), interface.fix_channel(model))]
+        self._resender = Resender(self._latest, self._log, self.get_logger().error,
+                                  prepare=lambda _: self._make_layers())
         try:
             self._server = foxglove.start_server(
                 name=NODE_NAME, host=parameters['address'], port=parameters['port'],
@@ -179,18 +199,38 @@ class CruiseViewer(Node):
         self._last_forward_s = time.perf_counter() - started
         self._forwarded += 1
         self._latest.append(topic, now_ns, data)
+        if msgtype not in _LAYER_TYPES:
+            return
         try:
-            layers = self._layers_of(msgtype, data)
+            key = (msgtype, cdr_earth_model(data))
         except Exception as error:  # noqa: B902 - a bad message must not stop the viewer
             self.get_logger().error(f'{topic}: no map layers: {error!r}')
             return
-        for channel, messages in layers.items():
-            # Logged at now, so the live timeline stays at the present; the fixes' headers
-            # carry their plan times.
-            messages = [(now_ns, payload) for _, payload in messages]
-            self._latest.replace(channel, messages)
-            for log_time_ns, payload in messages:
-                self._log(channel, log_time_ns, payload)
+        with self._layers_lock:
+            self._pending.pop(key, None)
+            self._pending[key] = (topic, now_ns, data)
+        if any(channel.has_sinks() for channel in self._layer_channels):
+            for channel, messages in self._make_layers().items():
+                for log_time_ns, payload in messages:
+                    self._log(channel, log_time_ns, payload)
+
+    def _make_layers(self) -> Dict[str, List[Tuple[int, bytes]]]:
+        """Make the waiting messages' map layers, kept for late clients; return them."""
+        made: Dict[str, List[Tuple[int, bytes]]] = {}
+        with self._layers_lock:
+            while self._pending:
+                (msgtype, _), (topic, now_ns, data) = self._pending.popitem(last=False)
+                try:
+                    layers = self._layers_of(msgtype, data)
+                except Exception as error:  # noqa: B902 - a bad message must not stop it
+                    self.get_logger().error(f'{topic}: no map layers: {error!r}')
+                    continue
+                for channel, messages in layers.items():
+                    # Logged at the plan's receive time, so the live timeline stays at the
+                    # present; the fixes' headers carry their plan times.
+                    made[channel] = [(now_ns, payload) for _, payload in messages]
+                    self._latest.replace(channel, made[channel])
+        return made
 
     def _layers_of(self, msgtype: str, data: bytes) -> dict:
         if msgtype == interface.RECORDABLE_TOPICS[interface.TRAJECTORY_TOPIC]:

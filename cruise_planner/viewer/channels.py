@@ -105,8 +105,8 @@ class PlanLayers:
     def __init__(self, max_fixes: int = map_layers.MAX_FIXES):
         """Keep up to max_fixes fixes per model and plan."""
         self.max_fixes = int(max_fixes)
-        # model -> (stamp ns, route_id, series) / (stamp ns, points)
-        self._tracks: Dict[str, Tuple[int, str, Any]] = {}
+        # model -> (stamp ns, the track Feature's JSON text) / (stamp ns, points)
+        self._tracks: Dict[str, Tuple[int, str]] = {}
         self._points: Dict[str, Tuple[int, list]] = {}
 
     def on_trajectory(self, message: Any) -> Dict[str, Logged]:
@@ -118,7 +118,8 @@ class PlanLayers:
         stamp_ns = map_layers.stamp_ns(message.header)
         model = str(message.earth_model)
         series = _Series(message)
-        self._tracks[model] = (stamp_ns, str(message.route_id), series)
+        self._tracks[model] = (stamp_ns, map_layers.track_feature_json(
+            series, str(message.route_id), model))
         out = self._map(model)
         out[interface.fix_channel(model)] = map_layers.track_fixes(
             series, stamp_ns, str(message.header.frame_id), self.max_fixes)
@@ -134,12 +135,10 @@ class PlanLayers:
     def _map(self, model: str) -> Dict[str, Logged]:
         if model not in self._tracks:
             return {}
-        stamp_ns, route_id, series = self._tracks[model]
+        stamp_ns, track_json = self._tracks[model]
         stamp_points, points = self._points.get(model, (None, []))
-        collection = map_layers.map_geojson(
-            series, route_id, model, points if stamp_points == stamp_ns else [])
-        return {interface.map_channel(model): [(stamp_ns,
-                                                map_layers.geojson_message(collection))]}
+        message = map_layers.map_message(track_json, points if stamp_points == stamp_ns else [])
+        return {interface.map_channel(model): [(stamp_ns, message)]}
 
 
 class _Series:

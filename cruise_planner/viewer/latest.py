@@ -55,11 +55,18 @@ class Resender:
     """Logs a channel's kept messages again after a subscription, on a thread of its own."""
 
     def __init__(self, latest: LatestMessages, log: Callable[[str, int, bytes], None],
-                 on_error: Optional[Callable[[str], None]] = None):
-        """``log(channel, log_time_ns, data)`` logs one message (to all its subscribers)."""
+                 on_error: Optional[Callable[[str], None]] = None,
+                 prepare: Optional[Callable[[str], None]] = None):
+        """
+        ``log(channel, log_time_ns, data)`` logs one message (to all its subscribers).
+
+        ``prepare(channel)``, if given, runs first: it brings the kept messages up to date
+        (the viewer makes its map layers only when a client wants them).
+        """
         self._latest = latest
         self._log = log
         self._on_error = on_error
+        self._prepare = prepare
         self._queue: 'queue.Queue[Optional[str]]' = queue.Queue()
         self.resent = 0
         self._thread = threading.Thread(target=self._run, name='viewer_resend', daemon=True)
@@ -78,6 +85,8 @@ class Resender:
             if topic is None:
                 return
             try:
+                if self._prepare is not None:
+                    self._prepare(topic)
                 for log_time_ns, data in self._latest.of(topic):
                     self._log(topic, log_time_ns, data)
                     self.resent += 1
