@@ -29,6 +29,7 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.flight import AIRPORT_HEIGHT_M
 from cruise_planner.physics.flight import CompleteFlight
+from cruise_planner.physics.flight import FIRST_FLIGHT_MAX_MISS_M
 from cruise_planner.physics.flight import flight_profile
 from cruise_planner.physics.flight import fly_complete
 from cruise_planner.physics.flight import FOOT_M
@@ -69,6 +70,8 @@ _LEVEL_STEP_M = 1000.0 * FOOT_M
 #: is their line's (its curvature with the mass is about 1e-7 per kg: 0.01 kg over a tonne,
 #: against the up to 1 kg its 200 m end tolerance leaves), not flown again.
 ALTERNATE_LINEAR_SPAN_KG = 1000.0
+#: ... from two flights at least this far apart (kg): closer ones give no slope.
+ALTERNATE_LINE_BASE_KG = 50.0
 
 
 def complete_model_result(request: RouteRequest, aircraft: Aircraft, model: str,
@@ -198,13 +201,20 @@ class _Trip:
             alternate_tables = pack_profile(alternate_params, alternate_tables, flown, aircraft)
             self.alternate = (flown, alternate_params, alternate_tables, distance_m)
 
-    def fly(self, request, params, tables, top_of_descent_m, progress, descent_rate):
+    def fly(self, request, params, tables, top_of_descent_m, progress, descent_rate,
+            accept_miss_m=0.0):
         return fly_complete(request, params, tables, self.settings,
                             self.time_limit(request, params), top_of_descent_m, progress,
-                            descent_rate)
+                            descent_rate, accept_miss_m)
 
-    def fuel(self, takeoff_mass_kg: float) -> _Parts:
-        """Return the fuel plan's parts at a take-off mass (its trip and alternate flown)."""
+    def fuel(self, takeoff_mass_kg: float, first: bool = False) -> _Parts:
+        """
+        Return the fuel plan's parts at a take-off mass (its trip and alternate flown).
+
+        ``first``: the mass iteration's first, guessed mass, whose trip may keep its first
+        shot (``flight.FIRST_FLIGHT_MAX_MISS_M``) with its fuel corrected for the miss: only
+        the next masses depend on it, and they are flown placed.
+        """
         whole = self.request.whole_flight
         start_mass = takeoff_mass_kg - self.takeoff_allowance
         params = self.params.copy()
@@ -212,12 +222,12 @@ class _Trip:
         flown = replace(self.request, mass_kg=start_mass)
         flight = self.fly(flown, params, tables, None if self.previous is None else
                           predicted_top_of_descent_m(self.previous, flown), self.progress,
-                          self.descent_rate)
+                          self.descent_rate, FIRST_FLIGHT_MAX_MISS_M if first else 0.0)
         self.progress = None
         self.previous = flight
         self.descent_rate = flight.descent_rate
         self.flights[takeoff_mass_kg] = flight
-        arrival_mass = float(flight.states[-1, L.MASS])
+        arrival_mass = float(flight.states[-1, L.MASS]) - flight.miss_fuel_kg
         approach = approach_allowance_kg(params, arrival_mass, self.destination_hold_m)
         landing_mass = arrival_mass - approach
         trip = takeoff_mass_kg - landing_mass
@@ -249,7 +259,8 @@ class _Trip:
         # the alternate's fuel is a straight line: after two flights it is read from it.
         if len(self.alternate_flown) >= 2:
             (before, fuel_before), (last, fuel_last) = self.alternate_flown[-2:]
-            if before != last and abs(landing_mass_kg - last) <= ALTERNATE_LINEAR_SPAN_KG:
+            if abs(last - before) >= ALTERNATE_LINE_BASE_KG and \
+                    abs(landing_mass_kg - last) <= ALTERNATE_LINEAR_SPAN_KG:
                 return fuel_last + (fuel_last - fuel_before) / (last - before) * (
                     landing_mass_kg - last)
         request, params0, tables0, _ = self.alternate
@@ -318,7 +329,10 @@ def _close_masses(trip: _Trip, zero_fuel_kg: float, aircraft: Aircraft) -> Tuple
     residuals = []
     ceiling = 1.3 * aircraft.maximum_takeoff_mass_kg
     for iteration in range(1, MAX_MASS_ITERATIONS + 1):
-        parts = trip.fuel(masses[-1])
+        parts = trip.fuel(masses[-1], first=iteration == 1)
+        if not trip.flights[masses[-1]].placed and abs(
+                zero_fuel_kg + parts.takeoff_fuel_kg - masses[-1]) < MASS_TOLERANCE_KG:
+            parts = trip.fuel(masses[-1])       # the plan's flight: its descent placed
         residuals.append(zero_fuel_kg + parts.takeoff_fuel_kg - masses[-1])
         if abs(residuals[-1]) < MASS_TOLERANCE_KG:
             if len(masses) > 1:
