@@ -49,6 +49,13 @@ def _planned(monkeypatch, settings, aircraft, span_kg,
     return fuel, sum(name.endswith('_alternate') for name in flown)
 
 
+def _closure_kg(fuel):
+    """Return |ZFW + take-off fuel - take-off mass| of a fuel plan (kg)."""
+    takeoff_fuel = (fuel.trip_kg + fuel.contingency_kg + fuel.alternate_kg
+                    + fuel.final_reserve_kg + fuel.extra_kg)
+    return abs(fuel.zero_fuel_mass_kg + takeoff_fuel - fuel.takeoff_mass_kg)
+
+
 @pytest.mark.parametrize('aircraft_name', ['a320', 'b747'])
 def test_the_alternate_read_from_its_line_is_the_flown_one(monkeypatch, settings,
                                                            aircraft_name):
@@ -61,10 +68,7 @@ def test_the_alternate_read_from_its_line_is_the_flown_one(monkeypatch, settings
     assert read.takeoff_mass_kg == pytest.approx(flown.takeoff_mass_kg, abs=0.5)
     assert read.block_kg == pytest.approx(flown.block_kg, abs=0.5)
     # The masses close with the line's alternate too, and it was flown less often.
-    takeoff_fuel = (read.trip_kg + read.contingency_kg + read.alternate_kg
-                    + read.final_reserve_kg + read.extra_kg)
-    assert read.zero_fuel_mass_kg + takeoff_fuel == pytest.approx(read.takeoff_mass_kg,
-                                                                  abs=0.5)
+    assert _closure_kg(read) < 0.5
     assert read_flights < flown_flights
 
 
@@ -79,10 +83,7 @@ def test_a_kept_first_shot_leaves_the_plan_as_placed_shots_do(monkeypatch, setti
     assert kept.takeoff_mass_kg == pytest.approx(placed.takeoff_mass_kg, abs=1.0)
     assert kept.block_kg == pytest.approx(placed.block_kg, abs=1.0)
     assert kept.trip_kg == pytest.approx(placed.trip_kg, abs=1.0)
-    takeoff_fuel = (kept.trip_kg + kept.contingency_kg + kept.alternate_kg
-                    + kept.final_reserve_kg + kept.extra_kg)
-    assert kept.zero_fuel_mass_kg + takeoff_fuel == pytest.approx(kept.takeoff_mass_kg,
-                                                                  abs=0.5)
+    assert _closure_kg(kept) < 0.5
     # Never more shots; the first flight (the trip's, flown first) in one where placing it
     # took more (the guessed top of descent misses by 1-5 km).
     assert sum(kept_shots) <= sum(placed_shots)
