@@ -29,6 +29,7 @@ from cruise_planner.physics.atmosphere import isa_state
 from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.flight import AIRPORT_HEIGHT_M
 from cruise_planner.physics.flight import CompleteFlight
+from cruise_planner.physics.flight import FIRST_FLIGHT_MAX_MISS_M
 from cruise_planner.physics.flight import flight_profile
 from cruise_planner.physics.flight import fly_complete
 from cruise_planner.physics.flight import FOOT_M
@@ -65,6 +66,12 @@ MAX_MASS_ITERATIONS = 12
 #: within 80 % of the distance, at least 1,000 ft above the airports' 1,500 ft points.
 _ALTITUDE_PER_DISTANCE = 0.8 * 1000.0 * FOOT_M / 10000.0
 _LEVEL_STEP_M = 1000.0 * FOOT_M
+#: After two flights of the alternate, its fuel at a landing mass this close to the last one
+#: is their line's (its curvature with the mass is about 1e-7 per kg: 0.01 kg over a tonne,
+#: against the up to 1 kg its 200 m end tolerance leaves), not flown again.
+ALTERNATE_LINEAR_SPAN_KG = 1000.0
+#: ... from two flights at least this far apart (kg): closer ones give no slope.
+ALTERNATE_LINE_BASE_KG = 50.0
 
 
 def complete_model_result(request: RouteRequest, aircraft: Aircraft, model: str,
@@ -177,6 +184,9 @@ class _Trip:
         self.alternate_previous: Optional[CompleteFlight] = None
         self.descent_rate: Optional[float] = None
         self.alternate_descent_rate: Optional[float] = None
+        # (landing mass, alternate fuel) of the alternate's flights, kg.
+        self.alternate_flown: List[Tuple[float, float]] = []
+        self.alternate_flights = 0
         whole = request.whole_flight
         self.destination_hold_m = whole.destination_elevation_m + AIRPORT_HEIGHT_M
         alternate = whole.alternate
@@ -191,13 +201,20 @@ class _Trip:
             alternate_tables = pack_profile(alternate_params, alternate_tables, flown, aircraft)
             self.alternate = (flown, alternate_params, alternate_tables, distance_m)
 
-    def fly(self, request, params, tables, top_of_descent_m, progress, descent_rate):
+    def fly(self, request, params, tables, top_of_descent_m, progress, descent_rate,
+            accept_miss_m=0.0):
         return fly_complete(request, params, tables, self.settings,
                             self.time_limit(request, params), top_of_descent_m, progress,
-                            descent_rate)
+                            descent_rate, accept_miss_m)
 
-    def fuel(self, takeoff_mass_kg: float) -> _Parts:
-        """Return the fuel plan's parts at a take-off mass (its trip and alternate flown)."""
+    def fuel(self, takeoff_mass_kg: float, first: bool = False) -> _Parts:
+        """
+        Return the fuel plan's parts at a take-off mass (its trip and alternate flown).
+
+        ``first``: the mass iteration's first, guessed mass, whose trip may keep its first
+        shot (``flight.FIRST_FLIGHT_MAX_MISS_M``) with its fuel corrected for the miss: only
+        the next masses depend on it, and they are flown placed.
+        """
         whole = self.request.whole_flight
         start_mass = takeoff_mass_kg - self.takeoff_allowance
         params = self.params.copy()
@@ -205,12 +222,12 @@ class _Trip:
         flown = replace(self.request, mass_kg=start_mass)
         flight = self.fly(flown, params, tables, None if self.previous is None else
                           predicted_top_of_descent_m(self.previous, flown), self.progress,
-                          self.descent_rate)
+                          self.descent_rate, FIRST_FLIGHT_MAX_MISS_M if first else 0.0)
         self.progress = None
         self.previous = flight
         self.descent_rate = flight.descent_rate
         self.flights[takeoff_mass_kg] = flight
-        arrival_mass = float(flight.states[-1, L.MASS])
+        arrival_mass = float(flight.states[-1, L.MASS]) - flight.miss_fuel_kg
         approach = approach_allowance_kg(params, arrival_mass, self.destination_hold_m)
         landing_mass = arrival_mass - approach
         trip = takeoff_mass_kg - landing_mass
@@ -237,7 +254,15 @@ class _Trip:
 
     def _alternate_fuel(self, landing_mass_kg: float, trip_time_s: float) -> float:
         # The alternate's complete flight from 1,500 ft over the destination at the landing
-        # mass (a missed approach there: the take-off allowance), and its approach.
+        # mass (a missed approach there: the take-off allowance), and its approach. The mass
+        # iteration's last steps change the landing mass by a few hundred kg, along which
+        # the alternate's fuel is a straight line: after two flights it is read from it.
+        if len(self.alternate_flown) >= 2:
+            (before, fuel_before), (last, fuel_last) = self.alternate_flown[-2:]
+            if abs(last - before) >= ALTERNATE_LINE_BASE_KG and \
+                    abs(landing_mass_kg - last) <= ALTERNATE_LINEAR_SPAN_KG:
+                return fuel_last + (fuel_last - fuel_before) / (last - before) * (
+                    landing_mass_kg - last)
         request, params0, tables0, _ = self.alternate
         go_around = takeoff_allowance_kg(params0, request.whole_flight.origin_elevation_m)
         start_mass = landing_mass_kg - go_around
@@ -251,9 +276,12 @@ class _Trip:
                           self.alternate_descent_rate)
         self.alternate_previous = flight
         self.alternate_descent_rate = flight.descent_rate
+        self.alternate_flights += 1
         arrival = float(flight.states[-1, L.MASS])
         approach = approach_allowance_kg(params, arrival, self.reserve_hold_m)
-        return landing_mass_kg - arrival + approach
+        fuel = landing_mass_kg - arrival + approach
+        self.alternate_flown.append((landing_mass_kg, fuel))
+        return fuel
 
 
 def _alternate_request(request: RouteRequest, aircraft: Aircraft, params: np.ndarray):
@@ -301,7 +329,10 @@ def _close_masses(trip: _Trip, zero_fuel_kg: float, aircraft: Aircraft) -> Tuple
     residuals = []
     ceiling = 1.3 * aircraft.maximum_takeoff_mass_kg
     for iteration in range(1, MAX_MASS_ITERATIONS + 1):
-        parts = trip.fuel(masses[-1])
+        parts = trip.fuel(masses[-1], first=iteration == 1)
+        if not trip.flights[masses[-1]].placed and abs(
+                zero_fuel_kg + parts.takeoff_fuel_kg - masses[-1]) < MASS_TOLERANCE_KG:
+            parts = trip.fuel(masses[-1])       # the plan's flight: its descent placed
         residuals.append(zero_fuel_kg + parts.takeoff_fuel_kg - masses[-1])
         if abs(residuals[-1]) < MASS_TOLERANCE_KG:
             if len(masses) > 1:
