@@ -9,9 +9,10 @@ the integrator alone (``integrate.INTEGRATORS``, on arrays packed beforehand) wi
 the planner's default step (rk4_max_step_s of config/planner.yaml) and with ``dp54``
 (physics.embedded_rk, its default tolerance), interleaved in one loop; the integration time
 and the right-hand-side evaluations (rk4: four per step, its located steps included; dp54:
-counted by the kernel, rejected steps included), and their ratios. 26b: nanoseconds per call of ``guidance.evaluate`` (the right-hand side and the
-published aux outputs) and of ``guidance.derivative`` (the right-hand side alone, what both
-integrators now call) at the seed's cruise state, each in a compiled loop of 20 000 calls.
+counted by the kernel, rejected steps included), and their ratios. 26b: nanoseconds per call
+of ``guidance.evaluate`` (the right-hand side and the published aux outputs) and of
+``guidance.derivative`` (the right-hand side alone, what both integrators now call) at the
+seed's cruise state, each in a compiled loop of 20 000 calls.
 """
 
 import benchlib
