@@ -191,7 +191,7 @@ def stop_nodes(processes: Sequence['NodeProcess'], progress: Progress, ready: bo
 
 def run(arguments: argparse.Namespace, domain_id: int) -> Dict[str, Any]:
     """Run every step; return the summary data. Raises DemoError naming a failed step."""
-    from cruise_planner.demo import complete, optimal, recording, replays, summary
+    from cruise_planner.demo import complete, cost_index, optimal, recording, replays, summary
     from cruise_planner.nodes.planner_client import PlanRouteClient
     from cruise_planner.nodes.processes import planner_params_file
     progress = Progress()
@@ -270,10 +270,12 @@ def run(arguments: argparse.Namespace, domain_id: int) -> Dict[str, Any]:
     complete_flight = complete.fly_and_write(progress, out_dir, figure_dir,
                                              arguments.sample_interval_s)
     files.append(complete_flight['figure'])
+    cost_indices = cost_index.fly_and_compare(progress, arguments.sample_interval_s)
     timings['total_before_summary'] = progress.elapsed()
     data = summary.summary_data(responses, flown, files, out_dir, bag_dir, csvs, timings)
     data['wind_optimal'] = wind_optimal
     data['complete_flight'] = complete_flight
+    data['cost_index'] = cost_indices
     (out_dir / 'responses.json').write_text(json.dumps(
         {route_id: summary.message_to_dict(r) for route_id, r in responses.items()}),
         encoding='utf-8')
