@@ -15,7 +15,7 @@ import pytest
 
 @pytest.fixture(scope='module')
 def rows():
-    """Return the comparison's rows (three complete flights, in process)."""
+    """Fly the comparison (three complete flights, in process): its rows."""
     pytest.importorskip('openap')
     return cost_index.fly_and_compare(Progress())
 

@@ -14,6 +14,7 @@ shows that each is the cheapest at its own CI (``physics.cost_index_summary``).
 from typing import Any, Dict, List, TYPE_CHECKING
 
 from cruise_planner.demo.progress import Progress, say
+from cruise_planner.physics.units import KNOT_MPS
 
 if TYPE_CHECKING:
     from cruise_planner.physics.results import ModelResult
@@ -58,7 +59,8 @@ def fly_and_compare(progress: Progress, sample_interval_s: float = 0.0) -> List[
         for ci in COST_INDICES:
             result = fly(ci, sample_interval_s)
             row = cost_index_summary(result, ci).as_dict()
-            row['climb_cas_mps'] = result.profile.climb_cas_mps
+            profile = result.profile        # a complete flight always has its profile
+            row['climb_cas_mps'] = profile.climb_cas_mps if profile is not None else None
             row['cost_at_kg'] = {f'{other:g}': flight_cost_kg(row['fuel_kg'], row['time_s'], other)
                                  for other in COST_INDICES}
             rows.append(row)
@@ -69,7 +71,7 @@ def fly_and_compare(progress: Progress, sample_interval_s: float = 0.0) -> List[
     for row in rows:
         say(f'    {row["cost_index_kg_per_min"]:11g}  {row["cruise_mach_mean"]:.3f} '
             f'({row["cruise_mach_min"]:.3f}-{row["cruise_mach_max"]:.3f})  '
-            f'{row["climb_cas_mps"] / 0.514444:14.0f}  {row["time_s"] / 60:10.1f}  '
+            f'{row["climb_cas_mps"] / KNOT_MPS:14.0f}  {row["time_s"] / 60:10.1f}  '
             f'{row["fuel_kg"]:14.0f}  '
             + '  '.join(f'{row["cost_at_kg"][f"{ci:g}"]:>{len(f"cost @CI {ci:g}")}.0f}'
                         for ci in COST_INDICES))
