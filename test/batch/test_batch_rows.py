@@ -35,7 +35,7 @@ CLI_OPTIONS = {
     'earth_models': '--models', 'wind_east_mps': '--wind-east-mps',
     'wind_north_mps': '--wind-north-mps', 'isa_deviation_k': '--isa-deviation-k',
     'weather': '--weather', 'departure_time': '--departure-time',
-    'route_objective': '--route-objective', 'route': '--route'}
+    'route_objective': '--route-objective', 'route': '--route', 'cost_index': '--cost-index'}
 ZAGREB = '45.743,16.069'
 LONDON = '51.470,-0.454'
 LAGOS = '6.577,3.321'
@@ -105,6 +105,8 @@ def good_rows(jet):
          'departure_time': '2017-10-18T13:30Z'},
         {'flight_id': 'lagos', 'origin': LONDON, 'destination': LAGOS, 'aircraft': 'b744',
          'earth_models': 'rotating_ellipsoid,rotating_sphere'},
+        {'flight_id': 'econ', 'origin': ZAGREB, 'destination': LONDON, 'aircraft': 'a320',
+         'mass_kg': '60000', 'cost_index': '5', 'earth_models': 'rotating_sphere'},
     ]
 
 
@@ -116,6 +118,8 @@ def bad_rows():
          'aircraft': 'zz99'},
         {'flight_id': 'nan_mass', 'origin': ZAGREB, 'destination': LONDON, 'mass_kg': 'nan'},
         {'flight_id': 'mmo', 'origin': ZAGREB, 'destination': LONDON, 'mach': '0.99'},
+        {'flight_id': 'cost_index', 'origin': ZAGREB, 'destination': LONDON,
+         'cost_index': '1000'},
         {'flight_id': 'same_ends', 'origin': ZAGREB, 'destination': ZAGREB},
         {'flight_id': 'model', 'origin': ZAGREB, 'destination': LONDON,
          'earth_models': 'flat,bogus'},
@@ -137,7 +141,7 @@ def test_rows_equal_plan_json(context, jet, capsys):
                                        if flight == row['flight_id']}
         for model, entry in data['models'].items():
             assert_row_equals_summary(planned[(row['flight_id'], model)], entry['summary'])
-    assert result.plans == len(planned) == 12
+    assert result.plans == len(planned) == 13
 
 
 def test_bad_rows_fail_alone_with_the_message_of_plan(context, jet, capsys):

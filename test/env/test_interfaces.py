@@ -102,7 +102,7 @@ PLAN_REQUEST = {
     'flight_profile': 'string', 'payload_kg': 'double', 'zero_fuel_mass_kg': 'double',
     'extra_fuel_kg': 'double', 'alternate_id': 'string', 'climb_cas_kt': 'double',
     'climb_mach': 'double', 'descent_mach': 'double', 'descent_cas_kt': 'double',
-    'taxi_out_min': 'double', 'contingency_percent': 'double',
+    'taxi_out_min': 'double', 'contingency_percent': 'double', 'cost_index': 'double',
 }
 PLAN_RESPONSE = {
     'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
@@ -225,6 +225,7 @@ def test_defaults_are_zero_and_empty():
     assert (request.extra_fuel_kg, request.climb_cas_kt, request.climb_mach,
             request.descent_mach, request.descent_cas_kt) == (0.0,) * 5
     assert PlanRouteAction.Goal().payload_kg == -1.0
+    assert request.cost_index == -1.0 and PlanRouteAction.Goal().cost_index == -1.0
     summary = RouteSummary()
     assert not summary.fuel_plan.valid and not summary.profile.valid
     assert list(summary.fuel_plan.limits) == [] and summary.flight_profile == ''
