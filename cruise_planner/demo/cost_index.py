@@ -3,7 +3,7 @@
 """
 The demo's cost-index comparison: one long flight flown at CI 0, 50 and 200 kg/min.
 
-London Heathrow (EGLL) to New York JFK (KJFK), the A350-900 (OpenAP's a359) at 250 t, the
+London Heathrow (EGLL) to New York JFK (KJFK), the A350-900 (OpenAP's a359) at 200 t, FL312, the
 complete flight (climb, cruise at ECON, descent) in the rotating-ellipsoid model, planned in
 process by the resolver and planner the node uses. For each cost index it prints and returns
 the ECON Mach flown in the cruise (mean, min, max), the climb CAS, time, trip fuel and the
@@ -22,10 +22,12 @@ if TYPE_CHECKING:
 ORIGIN, DESTINATION = 'EGLL', 'KJFK'
 AIRCRAFT = 'a359'
 MASS_KG = 200000.0
-CRUISE_ALTITUDE_M = 10000.0
+CRUISE_ALTITUDE_M = 9500.0
 MODEL = 'rotating_ellipsoid'
 COST_INDICES = (0.0, 50.0, 200.0)
-#: The output sample interval (s) when the demo gives none: a long flight, coarse samples.
+#: The output sample interval (s): at most this, whatever the demo's (the complete flight's
+#: 300 ft/min check at the top of climb reads the sample before it: coarser samples, an
+#: earlier state, and at 300 s the CI 200 climb is found short of it).
 SAMPLE_INTERVAL_S = 60.0
 
 
@@ -41,7 +43,7 @@ def fly(cost_index_kg_per_min: float, sample_interval_s: float = 0.0) -> 'ModelR
         route_id=f'{ORIGIN.lower()}_{DESTINATION.lower()}_ci{cost_index_kg_per_min:g}',
         origin_point=ORIGIN, destination_point=DESTINATION, aircraft=AIRCRAFT,
         mass_kg=MASS_KG, cruise_altitude_m=CRUISE_ALTITUDE_M, earth_models=(MODEL,),
-        sample_interval_s=sample_interval_s or SAMPLE_INTERVAL_S,
+        sample_interval_s=min(sample_interval_s or SAMPLE_INTERVAL_S, SAMPLE_INTERVAL_S),
         whole_flight=WholeFlightInputs(flight_profile='complete'),
         cost_index_kg_per_min=cost_index_kg_per_min)
     resolved = resolve_inputs(inputs, defaults, fleet.aircraft_named)
