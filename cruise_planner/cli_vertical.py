@@ -18,7 +18,7 @@ from cruise_planner.physics.vertical.request import CRUISE_LEVELS
 def add_vertical_arguments(parser: argparse.ArgumentParser) -> None:
     """Add the cruise levels' options to the ``plan`` parser."""
     parser.add_argument('--levels', choices=CRUISE_LEVELS, default=None, dest='cruise_levels',
-                        help='fixed: the cruise altitude and the waypoints\' levels as given '
+                        help="fixed: the cruise altitude and the waypoints' levels as given "
                              '(default); auto: the planner chooses the levels and step '
                              'climbs of least cost (an --altitude-m given is the first level)')
     parser.add_argument('--level-rule', choices=LEVEL_RULES, default=None,

@@ -52,8 +52,8 @@ def check_start_thrust(c: Any) -> None:
     A cruise starts at its level; a complete flight starts climbing, and its level is checked
     by the climb (``physics.flight``: at least 300 ft/min at the top of climb).
     """
-    if c.request.flight_profile != 'cruise' or (c.request.vertical.auto
-                                                 and not c.request.vertical.altitude_given):
+    vertical = c.request.vertical
+    if c.request.flight_profile != 'cruise' or (vertical.auto and not vertical.altitude_given):
         # The planner chooses the levels: each is checked by the search (physics.vertical).
         return
     # Level-flight thrust required at the start against thrust available, both from the

@@ -43,13 +43,9 @@ from cruise_planner.physics.vertical.search import search_levels
 from cruise_planner.physics.vertical.search import VerticalSettings
 import numpy as np
 
-#: The request's attribute of the cost index (kg/min; None: none given).
-COST_INDEX_FIELD = 'cost_index_kg_per_min'
-
-
 def cost_index_of(request: RouteRequest) -> Optional[float]:
     """Return the request's cost index (kg/min), None when it gives none (a fixed Mach)."""
-    value = getattr(request, COST_INDEX_FIELD, None)
+    value = request.cost_index_kg_per_min
     return None if value is None else float(value)
 
 
@@ -264,7 +260,7 @@ def _fixed_mach(request: RouteRequest) -> RouteRequest:
     """Return the request at its own Mach: without its cost index (no ECON)."""
     if cost_index_of(request) is None:
         return request
-    return replace(request, **{COST_INDEX_FIELD: None})
+    return replace(request, cost_index_kg_per_min=None)
 
 
 @dataclass(frozen=True)

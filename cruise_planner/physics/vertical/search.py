@@ -169,17 +169,17 @@ def level_geometries(params: np.ndarray, field: np.ndarray, levels: Sequence[int
                      origin_deg: Sequence[float], nodes: np.ndarray
                      ) -> Tuple[np.ndarray, np.ndarray]:
     """Return each level's search geometry (levels, G_SIZE) and field table (levels, n)."""
-    geometries = []
+    rows = []
     for level in levels:
         at_level = params.copy()
         at_level[L.P_ALTITUDE] = level_altitude_m(level)
-        geometries.append(geometry_vector(at_level, origin_deg))
-    geometries = np.array(geometries)
+        rows.append(geometry_vector(at_level, origin_deg))
+    geometries = np.array(rows)
     if params[L.P_WEATHER] == 0.0:
         return geometries, np.zeros((len(levels), 1))
     latitude, _ = latitudes_longitudes(nodes.reshape(-1, 3), geometries[0])
-    rows = corridor_rows(params, field, latitude.min(), latitude.max())
-    tables = np.array([level_table(geometry[G_PRESSURE], params, field, *rows)
+    first_row, row_count = corridor_rows(params, field, latitude.min(), latitude.max())
+    tables = np.array([level_table(geometry[G_PRESSURE], params, field, first_row, row_count)
                        for geometry in geometries])
     return geometries, tables
 

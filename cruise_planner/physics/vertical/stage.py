@@ -178,8 +178,8 @@ def step_climb(a, b, time_s, mass_kg, lower, upper, cost_index_kg_s, econ, geome
     height = geometry[G_HEIGHT]
     pressure = geometry[G_PRESSURE]
     # The cruise's level-change law (``guidance``): the thrust available less the reserve.
-    thrust = (1.0 - p[L.P_THRUST_RESERVE]) * thrust_available_at(pressure, density, mach,
-                                                                  height, p)
+    available = thrust_available_at(pressure, density, mach, height, p)
+    thrust = (1.0 - p[L.P_THRUST_RESERVE]) * available
     # The energy equation at constant Mach: in the troposphere the TAS falls as the air
     # cools, (V / g) dV/dh = V^2 dT/dh / (2 g T), and that kinetic energy helps the climb.
     lapse = TROPOSPHERE_LAPSE_KPM if geopotential_altitude_m(height) < (
