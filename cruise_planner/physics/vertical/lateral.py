@@ -18,6 +18,7 @@ from typing import Any, Tuple
 
 from cruise_planner.physics import layout as L
 from cruise_planner.physics.aircraft import Aircraft
+from cruise_planner.physics.errors import Infeasible
 from cruise_planner.physics.packing import kernel_parameters
 from cruise_planner.physics.request import RouteRequest
 from cruise_planner.physics.request import Waypoint
@@ -43,13 +44,21 @@ def cost_track(request: RouteRequest, aircraft: Aircraft, settings: PlannerSetti
     found = search_corridor(params, tables[L.FIELD], *ends, weather=weather)
     corridor = Corridor(nodes=found.nodes, allowed=found.allowed, reach=found.reach,
                         station_m=found.search_station_m, sub_intervals=found.search_parts)
-    levels = search_levels(params, aircraft.ceiling_m, request.vertical.level_rule,
-                           vertical.corridor_lowest_fl, weather)
     wind_mps = (weather.max_wind_speed_mps if weather is not None
                 else math.hypot(request.wind_east_mps, request.wind_north_mps))
-    plan = least_cost_levels(params, tables, corridor, levels, request.vertical.level_rule,
-                             mass_kg, objective, request.vertical.min_step_interval_min,
-                             aircraft.maximum_operating_mach, wind_mps, ends[0])
+    for lowest_fl in (vertical.corridor_lowest_fl, vertical.lowest_fl):
+        # From the corridor's floor; lower if no level above it can be climbed to.
+        levels = search_levels(params, aircraft.ceiling_m, request.vertical.level_rule,
+                               lowest_fl, weather)
+        try:
+            plan = least_cost_levels(params, tables, corridor, levels,
+                                     request.vertical.level_rule, mass_kg, objective,
+                                     request.vertical.min_step_interval_min,
+                                     aircraft.maximum_operating_mach, wind_mps, ends[0])
+            break
+        except Infeasible:
+            if lowest_fl == vertical.lowest_fl:
+                raise
     waypoints = tuple(Waypoint(waypoint_name(lat, lon), float(lat), float(lon))
                       for lat, lon in plan.position_deg[1:-1])
     return waypoints, plan

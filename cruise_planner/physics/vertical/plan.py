@@ -229,14 +229,22 @@ def _fly_chosen(base, aircraft, settings, weather, plan_fn, model, objective, ma
     """Return (the chosen levels' RoutePlan, their LevelPlan) as flown."""
     below_fl = None
     reserve = 0.0
+    failure = None
     for attempt in range(_RETRIES + 1):
-        flown_request, levels = choose_levels(base, aircraft, settings, model, weather,
-                                              objective, start_mass_kg=mass_kg,
-                                              below_fl=below_fl, extra_reserve=reserve)
+        try:
+            flown_request, levels = choose_levels(base, aircraft, settings, model, weather,
+                                                  objective, start_mass_kg=mass_kg,
+                                                  below_fl=below_fl, extra_reserve=reserve)
+        except Infeasible:
+            # Nothing left to choose after a flight's failure: that failure is the answer.
+            if failure is None:
+                raise
+            raise failure from None
         try:
             return plan_fn(flown_request, aircraft, settings, weather, progress,
                            replays), levels
         except Infeasible as error:
+            failure = error
             if attempt == _RETRIES:
                 raise
             if 'thrust required' in str(error):

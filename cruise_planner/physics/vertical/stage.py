@@ -151,10 +151,13 @@ def stage_cost(a, b, time_s, mass_kg, sub_intervals, w_fuel, w_time, cost_index_
     ``p`` is a work copy of the plan's parameters: its ``P_MACH`` is set to the stage's Mach.
     """
     mach = stage_mach(a, b, time_s, mass_kg, cost_index_kg_s, econ, geometry, p, field, level)
-    # Both ends: the air (a warmer stretch lowers the thrust) changes along the stage.
-    if min(level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level),
-           level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level,
-                                 1.0)) < 0.0:
+    # A fixed Mach at both ends: the air (a warmer stretch lowers the thrust) changes along
+    # the stage. ECON is bounded by the thrust where it is evaluated, and the kernel's ECON
+    # is evaluated all along (``econ``): its limit follows the air.
+    if not econ and min(
+            level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level),
+            level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level,
+                                  1.0)) < 0.0:
         return math.inf, math.inf, math.inf, mach
     p[L.P_MACH] = mach
     dt, df = fly_edge(a, b, time_s, mass_kg, sub_intervals, True, geometry, p, field, level, y)
