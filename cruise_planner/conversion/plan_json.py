@@ -46,6 +46,7 @@ from cruise_planner.physics.navlog import TOP_OF_DESCENT
 from cruise_planner.physics.results import Summary
 from cruise_planner.physics.results import Trajectory
 from cruise_planner.physics.route import route_points
+from cruise_planner.physics.vertical.request import VerticalRequest
 
 if TYPE_CHECKING:
     from cruise_planner.physics.request import RouteRequest
@@ -67,6 +68,8 @@ def route_to_dict(request: 'RouteRequest') -> Dict[str, Any]:
         del data['flight_profile'], data['whole_flight']
     if request.cost_index_kg_per_min is None:
         del data['cost_index_kg_per_min']     # a fixed-Mach plan's JSON stays what it was
+    if request.vertical == VerticalRequest():
+        del data['vertical']          # nor does a plan of fixed levels by the defaults
     data['earth_models'] = list(request.earth_models)
     data['via'] = data.pop('waypoints')
     airways = leg_airways(request)
