@@ -4,8 +4,9 @@
 Benchmark 23: the vertical plan, a 6,000 km complete flight with the 4-D least-cost search.
 
 New York (JFK) - Frankfurt (6,190 km), the B747-400 (OpenAP), payload 40 t (the take-off
-mass found by the fuel plan), no cost index (the fixed Mach 0.84: ECON at the thrust limit in the jet is not yet flyable, see docs/vertical-plan.md), ``--profile complete --levels auto
---route-objective cost`` through the synthetic Atlantic jet (0.5 deg, the complete flight's
+mass found by the fuel plan), no cost index (the fixed Mach 0.84: ECON at the thrust limit
+in the jet is not yet flyable, see docs/vertical-plan.md), ``--profile complete --levels
+auto --route-objective cost`` through the synthetic Atlantic jet (0.5 deg, the complete flight's
 pressure levels), rotating_sphere, 60 s samples: ``physics.plan`` as a whole (the fixed
 level's lateral least-fuel search and complete flight for the comparison, the 4-D search,
 the levels along its track, the chosen complete flight), and its parts (the fixed level's

@@ -66,7 +66,7 @@ def edge_parts(stage_m: float, cell_m: float, cells_per_part: float) -> int:
 
 
 @njit(cache=True, error_model='numpy')
-def _air(latitude, longitude, time_s, geometry, p, field, level):
+def level_air_at(latitude, longitude, time_s, geometry, p, field, level):
     """
     Return (wind_east_mps, wind_north_mps, temperature_k) at a point of the cruise level.
 
@@ -127,8 +127,8 @@ def fly_edge(a, b, start_time_s, start_mass_kg, sub_intervals, with_fuel, geomet
             u = (part + (_GAUSS_LOW if g == 0 else _GAUSS_HIGH)) / sub_intervals
             latitude, longitude, sc, cc, ds_du = point_on_edge(a, tx, ty, tz, angle, u,
                                                                geometry)
-            wind_e, wind_n, temperature = _air(latitude, longitude, start_time_s + duration,
-                                               geometry, p, field, level)
+            wind_e, wind_n, temperature = level_air_at(
+                latitude, longitude, start_time_s + duration, geometry, p, field, level)
             airspeed = mach * math.sqrt(HEAT_CAPACITY_RATIO * GAS_CONSTANT_JPKGK * temperature)
             along = wind_e * sc + wind_n * cc
             across = wind_e * cc - wind_n * sc

@@ -43,6 +43,7 @@ from cruise_planner.physics.vertical.search import search_levels
 from cruise_planner.physics.vertical.search import VerticalSettings
 import numpy as np
 
+
 def cost_index_of(request: RouteRequest) -> Optional[float]:
     """Return the request's cost index (kg/min), None when it gives none (a fixed Mach)."""
     value = request.cost_index_kg_per_min

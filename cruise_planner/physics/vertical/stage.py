@@ -32,15 +32,14 @@ from cruise_planner.physics.atmosphere import HEAT_CAPACITY_RATIO
 from cruise_planner.physics.atmosphere import TROPOPAUSE_GEOPOTENTIAL_M
 from cruise_planner.physics.atmosphere import TROPOSPHERE_LAPSE_KPM
 from cruise_planner.physics.econ import econ_mach_at
-from cruise_planner.physics.field_interpolation import level_weather_at
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.layout import G_HEIGHT
-from cruise_planner.physics.layout import G_ISA_TEMPERATURE
 from cruise_planner.physics.layout import G_PRESSURE
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.route_search.cost import fly_edge
+from cruise_planner.physics.route_search.cost import level_air_at as air_at_node
 from cruise_planner.physics.route_search.geometry import edge_frame
 from cruise_planner.physics.route_search.geometry import latitudes_longitudes
 from cruise_planner.physics.route_search.geometry import point_on_edge
@@ -50,24 +49,6 @@ import numpy as np
 
 #: The least climb rate a step climb must have (m/s): 300 ft/min.
 MIN_STEP_CLIMB_RATE_MPS = 300.0 * FOOT_M / 60.0
-
-
-@njit(cache=True, error_model='numpy')
-def air_at_node(latitude, longitude, time_s, geometry, p, field, level):
-    """
-    Return (wind_east_mps, wind_north_mps, temperature_k) at a point of a level.
-
-    The field at the level's pressure (``level``: its ``level_table``), or the constant wind
-    and the ISA with its deviation (``geometry[G_ISA_TEMPERATURE]``) without a field, or
-    where the field has no temperature.
-    """
-    if p[L.P_WEATHER] == 0.0:
-        return p[L.P_WIND_EAST], p[L.P_WIND_NORTH], geometry[G_ISA_TEMPERATURE]
-    wind_e, wind_n, temperature, _ = level_weather_at(
-        latitude, longitude, time_s + p[L.P_WEATHER_TIME_SHIFT], p, field, level)
-    if math.isnan(temperature):
-        temperature = geometry[G_ISA_TEMPERATURE]
-    return wind_e, wind_n, temperature
 
 
 @njit(cache=True, error_model='numpy')
