@@ -43,13 +43,10 @@ from cruise_planner.physics.vertical.search import search_levels
 from cruise_planner.physics.vertical.search import VerticalSettings
 import numpy as np
 
-#: The request's attribute of the cost index (kg/min; None: none given).
-COST_INDEX_FIELD = 'cost_index_kg_per_min'
-
 
 def cost_index_of(request: RouteRequest) -> Optional[float]:
     """Return the request's cost index (kg/min), None when it gives none (a fixed Mach)."""
-    value = getattr(request, COST_INDEX_FIELD, None)
+    value = request.cost_index_kg_per_min
     return None if value is None else float(value)
 
 
@@ -233,14 +230,22 @@ def _fly_chosen(base, aircraft, settings, weather, plan_fn, model, objective, ma
     """Return (the chosen levels' RoutePlan, their LevelPlan) as flown."""
     below_fl = None
     reserve = 0.0
+    failure = None
     for attempt in range(_RETRIES + 1):
-        flown_request, levels = choose_levels(base, aircraft, settings, model, weather,
-                                              objective, start_mass_kg=mass_kg,
-                                              below_fl=below_fl, extra_reserve=reserve)
+        try:
+            flown_request, levels = choose_levels(base, aircraft, settings, model, weather,
+                                                  objective, start_mass_kg=mass_kg,
+                                                  below_fl=below_fl, extra_reserve=reserve)
+        except Infeasible:
+            # Nothing left to choose after a flight's failure: that failure is the answer.
+            if failure is None:
+                raise
+            raise failure from None
         try:
             return plan_fn(flown_request, aircraft, settings, weather, progress,
                            replays), levels
         except Infeasible as error:
+            failure = error
             if attempt == _RETRIES:
                 raise
             if 'thrust required' in str(error):
@@ -264,7 +269,7 @@ def _fixed_mach(request: RouteRequest) -> RouteRequest:
     """Return the request at its own Mach: without its cost index (no ECON)."""
     if cost_index_of(request) is None:
         return request
-    return replace(request, **{COST_INDEX_FIELD: None})
+    return replace(request, cost_index_kg_per_min=None)
 
 
 @dataclass(frozen=True)

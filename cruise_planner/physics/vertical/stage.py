@@ -32,15 +32,14 @@ from cruise_planner.physics.atmosphere import HEAT_CAPACITY_RATIO
 from cruise_planner.physics.atmosphere import TROPOPAUSE_GEOPOTENTIAL_M
 from cruise_planner.physics.atmosphere import TROPOSPHERE_LAPSE_KPM
 from cruise_planner.physics.econ import econ_mach_at
-from cruise_planner.physics.field_interpolation import level_weather_at
 from cruise_planner.physics.gravity import normal_gravity_mps2
 from cruise_planner.physics.layout import G_HEIGHT
-from cruise_planner.physics.layout import G_ISA_TEMPERATURE
 from cruise_planner.physics.layout import G_PRESSURE
 from cruise_planner.physics.performance import drag_coefficient_at
 from cruise_planner.physics.performance import fuel_flow_at
 from cruise_planner.physics.performance import thrust_available_at
 from cruise_planner.physics.route_search.cost import fly_edge
+from cruise_planner.physics.route_search.cost import level_air_at as air_at_node
 from cruise_planner.physics.route_search.geometry import edge_frame
 from cruise_planner.physics.route_search.geometry import latitudes_longitudes
 from cruise_planner.physics.route_search.geometry import point_on_edge
@@ -50,24 +49,6 @@ import numpy as np
 
 #: The least climb rate a step climb must have (m/s): 300 ft/min.
 MIN_STEP_CLIMB_RATE_MPS = 300.0 * FOOT_M / 60.0
-
-
-@njit(cache=True, error_model='numpy')
-def air_at_node(latitude, longitude, time_s, geometry, p, field, level):
-    """
-    Return (wind_east_mps, wind_north_mps, temperature_k) at a point of a level.
-
-    The field at the level's pressure (``level``: its ``level_table``), or the constant wind
-    and the ISA with its deviation (``geometry[G_ISA_TEMPERATURE]``) without a field, or
-    where the field has no temperature.
-    """
-    if p[L.P_WEATHER] == 0.0:
-        return p[L.P_WIND_EAST], p[L.P_WIND_NORTH], geometry[G_ISA_TEMPERATURE]
-    wind_e, wind_n, temperature, _ = level_weather_at(
-        latitude, longitude, time_s + p[L.P_WEATHER_TIME_SHIFT], p, field, level)
-    if math.isnan(temperature):
-        temperature = geometry[G_ISA_TEMPERATURE]
-    return wind_e, wind_n, temperature
 
 
 @njit(cache=True, error_model='numpy')
@@ -151,10 +132,13 @@ def stage_cost(a, b, time_s, mass_kg, sub_intervals, w_fuel, w_time, cost_index_
     ``p`` is a work copy of the plan's parameters: its ``P_MACH`` is set to the stage's Mach.
     """
     mach = stage_mach(a, b, time_s, mass_kg, cost_index_kg_s, econ, geometry, p, field, level)
-    # Both ends: the air (a warmer stretch lowers the thrust) changes along the stage.
-    if min(level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level),
-           level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level,
-                                 1.0)) < 0.0:
+    # A fixed Mach at both ends: the air (a warmer stretch lowers the thrust) changes along
+    # the stage. ECON is bounded by the thrust where it is evaluated, and the kernel's ECON
+    # is evaluated all along (``econ``): its limit follows the air.
+    if not econ and min(
+            level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level),
+            level_flight_margin_n(a, b, time_s, mass_kg, mach, geometry, p, field, level,
+                                  1.0)) < 0.0:
         return math.inf, math.inf, math.inf, mach
     p[L.P_MACH] = mach
     dt, df = fly_edge(a, b, time_s, mass_kg, sub_intervals, True, geometry, p, field, level, y)
@@ -178,8 +162,8 @@ def step_climb(a, b, time_s, mass_kg, lower, upper, cost_index_kg_s, econ, geome
     height = geometry[G_HEIGHT]
     pressure = geometry[G_PRESSURE]
     # The cruise's level-change law (``guidance``): the thrust available less the reserve.
-    thrust = (1.0 - p[L.P_THRUST_RESERVE]) * thrust_available_at(pressure, density, mach,
-                                                                  height, p)
+    available = thrust_available_at(pressure, density, mach, height, p)
+    thrust = (1.0 - p[L.P_THRUST_RESERVE]) * available
     # The energy equation at constant Mach: in the troposphere the TAS falls as the air
     # cools, (V / g) dV/dh = V^2 dT/dh / (2 g T), and that kinetic energy helps the climb.
     lapse = TROPOSPHERE_LAPSE_KPM if geopotential_altitude_m(height) < (
