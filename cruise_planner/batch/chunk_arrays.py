@@ -39,6 +39,7 @@ from cruise_planner.physics.direct_plans import pack_direct
 from cruise_planner.physics.direct_plans import route_distances_m
 from cruise_planner.physics.direct_plans import subset
 from cruise_planner.physics.direct_plans import surely_valid
+from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.physics.earth_models import MODEL_NAMES
 from cruise_planner.physics.errors import PlanningError
 from cruise_planner.physics.outputs import checked_series_mask
@@ -214,7 +215,8 @@ def plain_flights(table: pa.Table, defaults: RequestDefaults, settings: PlannerS
         ends_array[:, 0:2], ends_array[:, 3:5], numbers_array[:, 1], numbers_array[:, 2],
         numbers_array[:, 0], numbers_array[:, 3], numbers_array[:, 4], numbers_array[:, 5],
         ends_array[:, 2], ends_array[:, 5], fleet, defaults.sample_interval_s)
-    has_flat = np.array(['flat' in row_models for row_models in models], dtype=bool)
+    has_flat = np.array([any(earth_model(name).plane for name in row_models)
+                         for row_models in models], dtype=bool)
     valid = surely_valid(flights, has_flat, settings) if kept else np.zeros(0, dtype=bool)
     chosen = np.flatnonzero(valid)
     ids = [str(cells[ID_COLUMN][kept[k]]) for k in chosen]

@@ -19,6 +19,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 from cruise_planner.airports import IATA_CODE
 from cruise_planner.airports import ICAO_CODE
+from cruise_planner.physics.earth_models import earth_model
 from cruise_planner.testing.reference import haversine_m
 
 #: Range (km) of each type at its reference mass (OEW + 0.4 (MTOW - OEW)) and typical
@@ -118,7 +119,7 @@ def unique_city_pairs(count: int, seed: int, min_km: float = 500.0, max_km: floa
         mix = index % len(models)
         flat_ok = (distance_km <= FLAT_MAX_KM
                    and max(abs(a['lat']), abs(b['lat'])) <= FLAT_MAX_LATITUDE_DEG)
-        while not flat_ok and 'flat' in models[mix].split(','):
+        while not flat_ok and any(earth_model(name).plane for name in models[mix].split(',')):
             mix = (mix + 1) % len(models)
         flights.append({
             'flight_id': f'{prefix}{index:06d}',
