@@ -35,7 +35,9 @@ CLI_OPTIONS = {
     'earth_models': '--models', 'wind_east_mps': '--wind-east-mps',
     'wind_north_mps': '--wind-north-mps', 'isa_deviation_k': '--isa-deviation-k',
     'weather': '--weather', 'departure_time': '--departure-time',
-    'route_objective': '--route-objective', 'route': '--route'}
+    'route_objective': '--route-objective', 'route': '--route',
+    'cruise_levels': '--levels', 'level_rule': '--level-rule',
+    'min_step_interval_min': '--min-step-interval-min'}
 ZAGREB = '45.743,16.069'
 LONDON = '51.470,-0.454'
 LAGOS = '6.577,3.321'
