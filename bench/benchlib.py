@@ -235,6 +235,8 @@ TARGETS = {
             'plan, same run', '<=', 4.0, 'x'),
     '22b': ('batch chunk: complete flights / cruise flights, plans per second', '>=', 0.5,
             'x'),
+    '23': ('a 6,190 km complete flight, levels auto, route objective cost through a jet, '
+           'flown (plan as a whole)', '<=', 300.0, 'ms'),
     '26a': ('integration per plan, rk4 / dp54, same run (worst of the seed case and ATH-SYD, '
             'both models)', '>=', 5.0, 'x'),
     '26b': ('one right-hand side (guidance.derivative, compiled loop, rotating sphere)', '<=',

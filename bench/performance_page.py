@@ -272,6 +272,20 @@ def _row_22b(r):
             f'**{_x(b["ratio"])}** (one process, `plan_chunk`)')
 
 
+def _row_23(r):
+    v = r['bench_vertical']
+    levels = '-'.join(f'FL{level:.0f}' for level in v['levels'])
+    fixed = v['fixed_cost_kg']
+    saved = ('' if fixed is None
+             else f', {_n(fixed - v["cost_kg"], 0)} kg less than the fixed level')
+    whole = v['plan_ms']['whole']
+    return (f'**{_n(whole["median"], 0)} ms** ({_range(whole, 0)}; '
+            "the fixed level's plan for the comparison "
+            f'{_n(v["plan_ms"]["fixed_level_plan"]["median"], 0)} ms of it); '
+            f'{v["aircraft"].upper()} {_n(v["route_km"], 0)} km: {levels}, '
+            f'{_n(v["cost_kg"], 0)} kg{saved}')
+
+
 def _row_26a(r):
     cases = r['bench_integrators']['cases']
     parts = [f'{case}: {_pair(c["integration_ms"]["rk4"], c["integration_ms"]["dp54"], 3)} ms '
@@ -328,6 +342,7 @@ ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '14c': ('bench_airways', _row_14c), '14d': ('bench_airways', _row_14d),
         '14e': ('bench_airways', _row_14e),
         '22a': ('bench_whole_flight', _row_22a), '22b': ('bench_whole_flight', _row_22b),
+        '23': ('bench_vertical', _row_23),
         '26a': ('bench_integrators', _row_26a), '26b': ('bench_integrators', _row_26b),
         '26c': ('bench_batch_unique', _row_26c), '26d': ('bench_batch_unique', _row_26d),
         '26e': ('bench_batch_unique', _row_26e),

@@ -26,7 +26,7 @@ SCRIPTS = ('bench_inprocess', 'bench_seed', 'bench_accuracy', 'bench_scaling',
            'bench_earth_models', 'bench_aircraft', 'bench_weather', 'bench_lifecycle',
            'bench_routes', 'bench_batch_dask', 'bench_optimal', 'bench_airways',
            'bench_whole_flight', 'bench_viewer', 'bench_integrators',
-           'bench_batch_unique')
+           'bench_batch_unique', 'bench_vertical')
 
 
 def machine():
@@ -271,6 +271,10 @@ def table_rows(r):
     figure('22', f'  {b["flights"]["cruise"]} cruise flights', b['plans_per_s']['cruise'],
            'plans/s')
     single('22', '  complete / cruise', b['ratio'], 'x')
+    v = r['bench_vertical']
+    figure('23', f'vertical plan {v["route_km"]:,.0f} km, complete, levels auto, cost',
+           v['plan_ms']['whole'], 'ms')
+    figure('23', "  of which the fixed level's plan", v['plan_ms']['fixed_level_plan'], 'ms')
     g = r['bench_integrators']
     for case, c in g['cases'].items():
         figure('26', f'integration {case}, rk4', c['integration_ms']['rk4'], 'ms')
@@ -327,6 +331,7 @@ def target_values(r):
         '14e': r['bench_airways']['plan_ratio'],
         '22a': r['bench_whole_flight']['plan']['ratio'],
         '22b': r['bench_whole_flight']['batch']['ratio'],
+        '23': r['bench_vertical']['plan_ms']['whole']['median'],
         '26a': r['bench_integrators']['least_time_ratio'],
         '26b': r['bench_integrators']['rhs_ns']['derivative']['median'],
         '26c': r['bench_batch_unique']['throughput']['plans_per_s_arrays']['median'],

@@ -123,6 +123,11 @@ def fake_results():
                             'split_ms_first': stats(18.4), 'split_ms_at_size': stats(45.1),
                             'splits_in_bag': 500, 'metadata_rewrite_ms_at_size': stats(19.2),
                             'csv_ms_per_trajectory': stats(3.2)},
+        'bench_vertical': {'route_km': 6190.4, 'aircraft': 'b744', 'cost_index': None,
+                           'plan_ms': {'whole': stats(450.0, 400.0, 500.0),
+                                       'fixed_level_plan': stats(80.0)},
+                           'levels': [350, 370, 390], 'cost_kg': 73500.0,
+                           'fixed_cost_kg': 81900.0},
         'bench_integrators': {
             'cases': {'zagreb_london flat': {
                 'integration_ms': {'rk4': stats(0.5), 'dp54': stats(0.1)},
@@ -188,6 +193,9 @@ def test_every_row_is_rendered_with_its_figures_target_and_verdict(page, results
     assert rows['22a'][1:] == ['21.00 / 3.50 ms = **6.00×** (3 mass iterations, each flying '
                                'the trip and the alternate)', '≤ 4×', 'missed']
     assert rows['22b'][2:] == ['≥ 0.5×', 'missed']
+    assert rows['23'][1:] == ["**450 ms** (400-500; the fixed level's plan for the comparison "
+                              '80 ms of it); B744 6,190 km: FL350-FL370-FL390, 73,500 kg, '
+                              '8,400 kg less than the fixed level', '≤ 300 ms', 'missed']
     assert rows['26a'][1:] == ['zagreb_london flat: 0.500 / 0.100 ms = 5.00×, right-hand sides '
                                '680 / 90; worst **5.00×**', '≥ 5×', 'met']
     assert rows['26b'][1:] == ['**520 ns** (468-624); guidance.evaluate (with the aux outputs) '
