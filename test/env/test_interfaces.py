@@ -103,6 +103,7 @@ PLAN_REQUEST = {
     'extra_fuel_kg': 'double', 'alternate_id': 'string', 'climb_cas_kt': 'double',
     'climb_mach': 'double', 'descent_mach': 'double', 'descent_cas_kt': 'double',
     'taxi_out_min': 'double', 'contingency_percent': 'double', 'cost_index': 'double',
+    'cruise_levels': 'string', 'level_rule': 'string', 'min_step_interval_min': 'double',
 }
 PLAN_RESPONSE = {
     'success': 'boolean', 'error_code': 'uint8', 'message': 'string',
