@@ -329,6 +329,16 @@ def _row_26e(r):
             f'(integration {_n(s["integration_ms"]["median"])} ms)')
 
 
+def _row_v(r):
+    v = r['bench_viewer']
+    return (f'{_pair(v["round_trip_ms_with_viewer"], v["round_trip_ms_without_viewer"])} ms: '
+            f'**{_n(v["publication_added_ms"])} ms** added; a Foxglove client gets the first '
+            f'Trajectory {_n(v["client_after_ros_subscriber_ms"]["median"])} ms after a ROS '
+            f'subscriber (the viewer\'s forward and WebSocket hop '
+            f'{_n(v["viewer_forward_and_websocket_ms"]["median"])} ms of it); RSS '
+            f'{v["viewer_rss_mb"]:.0f} MB, peak {v["viewer_peak_rss_mb"]:.0f} MB')
+
+
 #: Row key -> (the bench script it reads, its renderer).
 ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '3a': ('bench_seed', _row_3a), '3b': ('bench_accuracy', _row_3b),
@@ -345,7 +355,7 @@ ROWS = {'1': ('bench_inprocess', _row_1), '2': ('bench_service', _row_2),
         '23': ('bench_vertical', _row_23),
         '26a': ('bench_integrators', _row_26a), '26b': ('bench_integrators', _row_26b),
         '26c': ('bench_batch_unique', _row_26c), '26d': ('bench_batch_unique', _row_26d),
-        '26e': ('bench_batch_unique', _row_26e),
+        '26e': ('bench_batch_unique', _row_26e), 'V': ('bench_viewer', _row_v),
         'R': ('bench_recording', _row_r), 'L': ('bench_lifecycle', _row_l)}
 
 

@@ -337,6 +337,7 @@ def target_values(r):
         '26c': r['bench_batch_unique']['throughput']['plans_per_s_arrays']['median'],
         '26d': r['bench_batch_unique']['python_ms_per_flight']['arrays']['median'],
         '26e': r['bench_batch_unique']['single_plan']['python_around_ms']['median'],
+        'V': r['bench_viewer']['publication_added_ms'],
     }
 
 

@@ -128,6 +128,12 @@ def fake_results():
                                        'fixed_level_plan': stats(80.0)},
                            'levels': [350, 370, 390], 'cost_kg': 73500.0,
                            'fixed_cost_kg': 81900.0},
+        'bench_viewer': {'round_trip_ms_without_viewer': stats(12.5),
+                         'round_trip_ms_with_viewer': stats(13.0),
+                         'publication_added_ms': 0.5,
+                         'client_after_ros_subscriber_ms': stats(5.4),
+                         'viewer_forward_and_websocket_ms': stats(1.4),
+                         'viewer_rss_mb': 91.0, 'viewer_peak_rss_mb': 92.0},
         'bench_integrators': {
             'cases': {'zagreb_london flat': {
                 'integration_ms': {'rk4': stats(0.5), 'dp54': stats(0.1)},
@@ -207,6 +213,10 @@ def test_every_row_is_rendered_with_its_figures_target_and_verdict(page, results
                                'a seventh of the flights on the rotating ellipsoid 0.150 ms',
                                '≤ 0.1 ms', 'met']
     assert rows['26e'][2:] == ['≤ 0.4 ms', 'missed']
+    assert rows['V'][1:] == ['13.00 / 12.50 ms: **0.50 ms** added; a Foxglove client gets the '
+                             "first Trajectory 5.40 ms after a ROS subscriber (the viewer's "
+                             'forward and WebSocket hop 1.40 ms of it); RSS 91 MB, peak 92 MB',
+                             '≤ 1 ms', 'met']
     assert rows['R'][2:] == ['—', 'no target']
     assert rows['R'][1].startswith('a split of one plan (6 messages, 105 kB) 18.4 ms')
     assert rows['L'][1].endswith('when the plan had finished (it succeeded)')
