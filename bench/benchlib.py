@@ -247,7 +247,7 @@ TARGETS = {
             '<=', 0.1, 'ms'),
     '26e': ('Python around the kernels of the in-process Zagreb-London plan, both models',
             '<=', 0.4, 'ms'),
-    'V': ('viewer_node: what forwarding to a Foxglove client adds to a plan\'s publication',
+    'V': ("viewer_node: what forwarding to a Foxglove client adds to a plan's publication",
           '<=', 1.0, 'ms'),
 }
 

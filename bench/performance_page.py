@@ -334,7 +334,7 @@ def _row_v(r):
     return (f'{_pair(v["round_trip_ms_with_viewer"], v["round_trip_ms_without_viewer"])} ms: '
             f'**{_n(v["publication_added_ms"])} ms** added; a Foxglove client gets the first '
             f'Trajectory {_n(v["client_after_ros_subscriber_ms"]["median"])} ms after a ROS '
-            f'subscriber (the viewer\'s forward and WebSocket hop '
+            f"subscriber (the viewer's forward and WebSocket hop "
             f'{_n(v["viewer_forward_and_websocket_ms"]["median"])} ms of it); RSS '
             f'{v["viewer_rss_mb"]:.0f} MB, peak {v["viewer_peak_rss_mb"]:.0f} MB')
 
