@@ -13,10 +13,8 @@ The objective ``cost`` (track, levels and ECON speeds at once) and levels at a c
 
 from dataclasses import replace
 
-from cruise_planner.config import load_planner_defaults
 from cruise_planner.fleet import aircraft_named
 from cruise_planner.physics import plan
-from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import RouteRequest
 from cruise_planner.physics import WeatherField
 from cruise_planner.physics.errors import InvalidRequest
@@ -41,11 +39,6 @@ def altitude_of(flight_level):
 @pytest.fixture(scope='module')
 def a359():
     return aircraft_named('a359')
-
-
-@pytest.fixture(scope='module')
-def settings():
-    return PlannerSettings.from_parameters(load_planner_defaults())
 
 
 @pytest.fixture(scope='module')

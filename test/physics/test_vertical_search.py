@@ -16,10 +16,8 @@ The levels the planner chooses (``cruise_levels`` auto), flown, against brute fo
 
 from dataclasses import replace
 
-from cruise_planner.config import load_planner_defaults
 from cruise_planner.fleet import aircraft_named
 from cruise_planner.physics import plan
-from cruise_planner.physics import PlannerSettings
 from cruise_planner.physics import RouteRequest
 from cruise_planner.physics.errors import InvalidRequest
 from cruise_planner.physics.request import Waypoint
@@ -59,11 +57,6 @@ def level_of(altitude_m):
 @pytest.fixture(scope='module')
 def b744():
     return aircraft_named('b744')
-
-
-@pytest.fixture(scope='module')
-def settings():
-    return PlannerSettings.from_parameters(load_planner_defaults())
 
 
 def request_for(mass_kg, origin=JFK, destination=LHR, **vertical):
